@@ -1,0 +1,1 @@
+sprung_folder_library(sprung_storage_memory LIBS sprung_storage)

@@ -1,0 +1,1 @@
+sprung_folder_library(sprung_storage_postgres LIBS sprung_storage PostgreSQL::PostgreSQL nlohmann_json::nlohmann_json)

@@ -1,0 +1,128 @@
+// StudyStore: where studies, evaluations, fronts, checkpoints, decisions and analyses live.
+// The only place SQL lives is behind this interface (storage/postgres); storage/memory holds
+// an in-memory fake for unit tests of the layers above. Implementations are safe for
+// concurrent use from several threads.
+//
+// Writes are idempotent: committing the same generation twice stores each evaluation once
+// (keyed on study id and evaluation id) and replaces that generation's front and checkpoint.
+#ifndef SPRUNG_STORAGE_STUDY_STORE_H_
+#define SPRUNG_STORAGE_STUDY_STORE_H_
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "absl/status/status.h"
+#include "absl/status/statusor.h"
+
+namespace sprung::storage {
+
+enum class StudyState { kPending, kRunning, kWaiting, kCompleted, kFailed, kCancelled };
+
+// "pending", "running", ... (the text stored in the database).
+const char* StudyStateName(StudyState state);
+absl::StatusOr<StudyState> ParseStudyState(const std::string& name);
+
+struct StudyRecord {
+  std::string id;           // chosen by the caller; unique
+  std::string name;
+  std::string owner;
+  std::string spec;         // the StudySpec as serialised protobuf bytes
+  std::string spec_json;    // the same spec as JSON, for people and SQL queries
+  StudyState state = StudyState::kPending;
+  std::string message;      // why it is waiting, failed or cancelled
+  int64_t created_at_ms = 0;   // unix ms; filled by the store
+  int64_t started_at_ms = 0;   // 0 when not yet
+  int64_t finished_at_ms = 0;
+  int64_t evaluations_done = 0;    // rows in evaluations
+  int64_t evaluations_failed = 0;  // rows with status other than "ok"
+  int64_t evaluations_total = 0;   // the study's budget as given at creation
+  int generation = -1;             // last committed generation (-1: none)
+};
+
+struct EvaluationRecord {
+  int64_t eval_id = 0;
+  int generation = 0;
+  int island = 0;
+  std::map<std::string, double> params;
+  std::vector<double> objectives;
+  std::vector<double> constraints;
+  std::map<std::string, double> metrics;
+  std::string status;       // "ok", "invalid", "failed"
+  std::string error;
+  std::string worker;
+  double sim_ms = 0.0;
+  int64_t created_at_ms = 0;  // filled by the store
+};
+
+struct FrontRecord {
+  int generation = 0;
+  std::vector<int64_t> eval_ids;
+  double hypervolume = 0.0;
+};
+
+struct CheckpointRecord {
+  int generation = 0;
+  std::string state;        // Algorithm::Checkpoint() bytes
+};
+
+// Everything one generation produced, written in one transaction.
+struct GenerationCommit {
+  std::string study_id;
+  int generation = 0;
+  std::vector<EvaluationRecord> evaluations;
+  std::optional<FrontRecord> front;
+  CheckpointRecord checkpoint;
+};
+
+struct EvaluationFilter {
+  std::optional<int> generation;
+  std::optional<std::string> status;
+  int64_t after_eval_id = -1;   // keyset pagination: eval_id > after_eval_id
+  int64_t limit = 0;            // 0: no limit
+};
+
+class StudyStore {
+ public:
+  virtual ~StudyStore() = default;
+
+  // ALREADY_EXISTS when the id is taken.
+  virtual absl::Status CreateStudy(const StudyRecord& study) = 0;
+  // NOT_FOUND when unknown.
+  virtual absl::StatusOr<StudyRecord> GetStudy(const std::string& id) = 0;
+  // All studies (of `owner` when non-empty), newest first.
+  virtual absl::StatusOr<std::vector<StudyRecord>> ListStudies(const std::string& owner) = 0;
+  // Studies in a state that must be resumed at start (pending, running, waiting).
+  virtual absl::StatusOr<std::vector<StudyRecord>> ListUnfinishedStudies() = 0;
+  // Sets state and message; started_at / finished_at are set on entering running / a
+  // terminal state. NOT_FOUND when unknown.
+  virtual absl::Status UpdateStudyState(const std::string& id, StudyState state,
+                                        const std::string& message) = 0;
+
+  // One transaction: the evaluations (idempotent on eval_id), the front and the checkpoint of
+  // the generation. On failure nothing of it is stored.
+  virtual absl::Status CommitGeneration(const GenerationCommit& commit) = 0;
+
+  virtual absl::StatusOr<std::optional<CheckpointRecord>> LatestCheckpoint(
+      const std::string& study_id) = 0;
+  virtual absl::StatusOr<std::vector<EvaluationRecord>> ListEvaluations(
+      const std::string& study_id, const EvaluationFilter& filter) = 0;
+  // The front of `generation`, or the latest when nullopt; nullopt when none stored.
+  virtual absl::StatusOr<std::optional<FrontRecord>> GetFront(
+      const std::string& study_id, std::optional<int> generation) = 0;
+
+  // A decision (TOPSIS pick, ...) or an analysis (DOE table, identification report) as JSON.
+  virtual absl::Status SaveDecision(const std::string& study_id, const std::string& method,
+                                    const std::string& spec_json,
+                                    const std::string& ranking_json) = 0;
+  virtual absl::Status SaveAnalysis(const std::string& study_id, const std::string& kind,
+                                    const std::string& result_json) = 0;
+  virtual absl::StatusOr<std::vector<std::pair<std::string, std::string>>> ListAnalyses(
+      const std::string& study_id) = 0;
+};
+
+}  // namespace sprung::storage
+
+#endif  // SPRUNG_STORAGE_STUDY_STORE_H_

@@ -1,0 +1,1 @@
+# Multi-process tests (real workers, real PostgreSQL) are added here.

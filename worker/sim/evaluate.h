@@ -1,0 +1,46 @@
+// Evaluation entry point of the sim library: validate a request once, then evaluate any
+// number of candidates against it.
+//
+//   absl::StatusOr<std::unique_ptr<PreparedRequest>> prepared = Prepare(input);
+//   if (!prepared.ok()) return prepared.status();   // INVALID_ARGUMENT naming the field
+//   CandidateResult r = (*prepared)->Evaluate(candidate);
+//
+// A PreparedRequest is immutable after Prepare and may be used from several threads at once
+// (Evaluate is const and allocates its own working state). Work that does not depend on the
+// candidate (road synthesis, series resampling) is done once in Prepare.
+#ifndef SPRUNG_WORKER_SIM_EVALUATE_H_
+#define SPRUNG_WORKER_SIM_EVALUATE_H_
+
+#include <memory>
+
+#include "absl/status/statusor.h"
+#include "worker/sim/spec.h"
+
+namespace sprung::sim {
+
+// Documented limits on what one candidate may ask for; beyond them a candidate is INVALID.
+struct Limits {
+  double max_duration = 3600.0;        // s of simulated time per scenario
+  double max_sample_rate = 100000.0;   // Hz
+  double max_samples = 2.0e7;          // duration * sample_rate per scenario
+};
+
+class PreparedRequest {
+ public:
+  virtual ~PreparedRequest() = default;
+  // Evaluates one candidate. Never aborts on bad values: a refused value is kInvalid with a
+  // message naming the parameter; divergence or non-finite state is kFailed with the reason.
+  virtual CandidateResult Evaluate(const Candidate& candidate) const = 0;
+};
+
+// Checks the request as a whole: unknown topology, connection, element type, element role,
+// excitation type, scenario, output or metric kind, duplicate names, malformed series. Errors
+// are INVALID_ARGUMENT with the field path, e.g. "scenarios[1].excitation.type: unknown
+// excitation type 'bumpp'". Fixed parameter values are checked per candidate (they may be
+// overridden), so an out-of-range fixed value fails every candidate, not the request.
+absl::StatusOr<std::unique_ptr<PreparedRequest>> Prepare(const EvaluateInput& input,
+                                                         const Limits& limits = {});
+
+}  // namespace sprung::sim
+
+#endif  // SPRUNG_WORKER_SIM_EVALUATE_H_

@@ -1,0 +1,33 @@
+// Welch's averaged periodogram: one-sided power spectral density of a real signal.
+// Pure function; thread-safe.
+#ifndef SPRUNG_WORKER_SIM_METRICS_WELCH_H_
+#define SPRUNG_WORKER_SIM_METRICS_WELCH_H_
+
+#include <cstddef>
+#include <span>
+#include <vector>
+
+namespace sprung::sim {
+
+struct WelchOptions {
+  std::size_t segment_length = 0;  // samples; 0: the largest power of two <= n/4 (min 16)
+  double overlap = 0.5;            // fraction of a segment shared with the next
+  bool detrend_mean = true;        // remove each segment's mean
+};
+
+struct Spectrum {
+  double df = 0.0;                 // Hz between bins; bin k is at k * df
+  std::vector<double> psd;         // one-sided PSD in units^2 / Hz, bins 0 .. N/2
+};
+
+// REQUIRES: samples.size() >= 16, sample_rate > 0. Hann window, density scaling, so that
+// sum(psd) * df equals the mean-square of the (detrended) signal.
+Spectrum Welch(std::span<const double> samples, double sample_rate,
+               const WelchOptions& options = {});
+
+// Integral of the PSD over [f_low, f_high] Hz, bins weighted by their overlap with the band.
+double BandIntegral(const Spectrum& spectrum, double f_low, double f_high);
+
+}  // namespace sprung::sim
+
+#endif  // SPRUNG_WORKER_SIM_METRICS_WELCH_H_

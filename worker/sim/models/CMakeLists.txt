@@ -1,0 +1,1 @@
+sprung_folder_library(sprung_sim_models LIBS sprung_sim_elements sprung_sim_excitation sprung_sim_metrics sprung_sim_benchmarks sprung_common Eigen3::Eigen)
