@@ -40,8 +40,9 @@ function(sprung_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main GTest::gmock)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
-    PROPERTIES ENVIRONMENT "SPRUNG_BUILD_DIR=${CMAKE_BINARY_DIR};SPRUNG_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+  # Tests are named "<binary>.<Suite>.<Test>" so `ctest -R sprung_study` selects a binary.
+  # Test support finds the build and source trees from paths compiled into it.
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_PREFIX "${name}.")
 endfunction()
 
 # sprung_folder_library(NAME LIBS ...) builds every non-test .cc in the calling folder into a

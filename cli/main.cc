@@ -1,1 +1,34 @@
-int main() { return 0; }  // placeholder, replaced by the service work
+// sprung: the command-line client. main only wires the verbs (cli/verbs.h) into CLI11.
+#include <iostream>
+#include <vector>
+
+#include "cli/verbs.h"
+
+int main(int argc, char** argv) {
+  using namespace sprung::cli;
+  CLI::App app{"sprung: suspension and ride-comfort optimisation"};
+  app.require_subcommand(1);
+  const std::vector<Verb> verbs = {
+      AddModelsVerb(app),
+      AddSimulateVerb(app),
+      AddEvaluateVerb(app),
+      AddModalVerb(app),
+      AddSubmitVerb(app),
+      AddWatchVerb(app),
+      AddStudiesVerb(app),
+      AddShowVerb(app),
+      AddFrontVerb(app),
+      AddEvaluationsVerb(app),
+      AddCancelVerb(app),
+  };
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --help and --version are "errors" with exit code 0; everything else is usage.
+    return app.exit(e) == 0 ? kExitOk : kExitUsage;
+  }
+  for (const Verb& verb : verbs) {
+    if (verb.command->parsed()) return verb.run();
+  }
+  return kExitUsage;  // unreachable: require_subcommand(1)
+}

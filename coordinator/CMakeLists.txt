@@ -1,1 +1,7 @@
 add_subdirectory(algorithms)
+add_subdirectory(dispatch)
+add_subdirectory(study)
+add_subdirectory(service)
+
+add_executable(sprung-coordinator main.cc)
+target_link_libraries(sprung-coordinator PRIVATE sprung_coordinator_service)

@@ -1,1 +1,41 @@
-# Multi-process tests (real workers, real PostgreSQL) are added here.
+# Multi-process tests: real sprung-worker and sprung processes on loopback ports.
+
+# Client stubs for grpc.health.v1 (Debian ships the health server but not its .proto).
+set(HEALTH_GEN ${CMAKE_CURRENT_BINARY_DIR}/gen)
+set(HEALTH_OUT ${HEALTH_GEN}/grpc/health/v1/health)
+get_target_property(SPRUNG_GRPC_CPP_PLUGIN gRPC::grpc_cpp_plugin LOCATION)
+add_custom_command(
+  OUTPUT ${HEALTH_OUT}.pb.cc ${HEALTH_OUT}.pb.h ${HEALTH_OUT}.grpc.pb.cc ${HEALTH_OUT}.grpc.pb.h
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${HEALTH_GEN}
+  COMMAND protobuf::protoc --proto_path=${CMAKE_CURRENT_SOURCE_DIR}/support/proto
+    --cpp_out=${HEALTH_GEN} --grpc_out=${HEALTH_GEN}
+    --plugin=protoc-gen-grpc=${SPRUNG_GRPC_CPP_PLUGIN}
+    ${CMAKE_CURRENT_SOURCE_DIR}/support/proto/grpc/health/v1/health.proto
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/proto/grpc/health/v1/health.proto protobuf::protoc
+  COMMENT "protoc grpc/health/v1/health.proto")
+
+# sprung_test_support: child processes, free ports, built-binary paths, a worker process,
+# a health client. Reused by every multi-process test and by bench/.
+file(GLOB SPRUNG_TEST_SUPPORT_SRCS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cc)
+add_library(sprung_test_support STATIC ${SPRUNG_TEST_SUPPORT_SRCS}
+  ${HEALTH_OUT}.pb.cc ${HEALTH_OUT}.grpc.pb.cc)
+set_source_files_properties(${HEALTH_OUT}.pb.cc ${HEALTH_OUT}.grpc.pb.cc
+  PROPERTIES COMPILE_OPTIONS "-Wno-pedantic;-Wno-error")
+target_include_directories(sprung_test_support PUBLIC ${HEALTH_GEN})
+target_compile_definitions(sprung_test_support PRIVATE
+  SPRUNG_DEFAULT_BUILD_DIR="${CMAKE_BINARY_DIR}" SPRUNG_DEFAULT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_link_libraries(sprung_test_support PUBLIC absl::status absl::statusor absl::strings
+  absl::time protobuf::libprotobuf gRPC::grpc++ sprung_proto)
+
+sprung_test(sprung_worker_loopback_test SOURCES worker_loopback_test.cc
+  LIBS sprung_test_support sprung_worker_service)
+add_dependencies(sprung_worker_loopback_test sprung-worker)
+
+sprung_test(sprung_cli_process_test SOURCES cli_test.cc
+  LIBS sprung_test_support sprung_worker_service nlohmann_json::nlohmann_json)
+add_dependencies(sprung_cli_process_test sprung sprung-worker)
+
+# Studies end to end: real PostgreSQL, two real workers, the real coordinator.
+sprung_test(sprung_study_integration_test SOURCES study_integration_test.cc
+  LIBS sprung_test_support sprung_cli sprung_algorithms sprung_storage_postgres sprung_pg_testing)
+add_dependencies(sprung_study_integration_test sprung-coordinator sprung-worker)

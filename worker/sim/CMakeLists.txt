@@ -4,5 +4,6 @@ add_subdirectory(metrics)
 add_subdirectory(benchmarks)
 add_subdirectory(elements)
 add_subdirectory(models)
-sprung_folder_library(sprung_sim LIBS sprung_sim_models sprung_sim_elements
+add_subdirectory(solver)
+sprung_folder_library(sprung_sim LIBS sprung_sim_solver sprung_sim_models sprung_sim_elements
   sprung_sim_excitation sprung_sim_metrics sprung_sim_benchmarks sprung_common Eigen3::Eigen)

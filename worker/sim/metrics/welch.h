@@ -18,6 +18,7 @@ struct WelchOptions {
 struct Spectrum {
   double df = 0.0;                 // Hz between bins; bin k is at k * df
   std::vector<double> psd;         // one-sided PSD in units^2 / Hz, bins 0 .. N/2
+  double nyquist = 0.0;            // Hz, sample_rate / 2; 0: (psd.size() - 1) * df
 };
 
 // REQUIRES: samples.size() >= 16, sample_rate > 0. Hann window, density scaling, so that

@@ -1,0 +1,223 @@
+#include "cli/study_output.h"
+
+#include <cmath>
+#include <iomanip>
+#include <set>
+#include <sstream>
+
+#include "absl/strings/ascii.h"
+#include "absl/strings/str_format.h"
+
+namespace sprung::cli {
+namespace {
+
+nlohmann::json Number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
+
+template <typename Map>
+nlohmann::json MapToJson(const Map& m) {
+  nlohmann::json out = nlohmann::json::object();
+  for (const auto& [k, v] : m) out[k] = Number(v);
+  return out;
+}
+
+// CSV field: quoted when it holds a comma, quote or newline.
+std::string Csv(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+std::string Num(double v) { return absl::StrFormat("%.10g", v); }
+
+template <typename Map>
+std::set<std::string> Keys(const Map& m) {
+  std::set<std::string> out;
+  for (const auto& [k, v] : m) out.insert(k);
+  return out;
+}
+
+}  // namespace
+
+std::string StateName(v1::StudyState state) {
+  return absl::AsciiStrToLower(v1::StudyState_Name(state));
+}
+
+bool IsTerminal(v1::StudyState s) {
+  return s == v1::COMPLETED || s == v1::FAILED || s == v1::CANCELLED;
+}
+
+nlohmann::json StudyToJson(const v1::Study& s) {
+  return {{"id", s.id()},
+          {"name", s.name()},
+          {"owner", s.owner()},
+          {"state", StateName(s.state())},
+          {"message", s.message()},
+          {"evaluations_done", s.evaluations_done()},
+          {"evaluations_failed", s.evaluations_failed()},
+          {"evaluations_total", s.evaluations_total()},
+          {"generation", s.generation()},
+          {"created_at_ms", s.created_at_ms()},
+          {"started_at_ms", s.started_at_ms()},
+          {"finished_at_ms", s.finished_at_ms()}};
+}
+
+nlohmann::json ProgressToJson(const v1::ProgressEvent& e) {
+  return {{"study_id", e.study_id()},
+          {"state", StateName(e.state())},
+          {"generation", e.generation()},
+          {"evaluations_done", e.evaluations_done()},
+          {"evaluations_total", e.evaluations_total()},
+          {"evaluations_failed", e.evaluations_failed()},
+          {"best_objective", e.has_best_objective() ? Number(e.best_objective()) : nlohmann::json()},
+          {"front_size", e.front_size()},
+          {"hypervolume", Number(e.hypervolume())},
+          {"evaluations_per_second", Number(e.evaluations_per_second())},
+          {"eta_seconds", Number(e.eta_seconds())},
+          {"message", e.message()}};
+}
+
+nlohmann::json EvaluationToJson(const v1::StoredEvaluation& e) {
+  nlohmann::json objectives = nlohmann::json::array();
+  for (double v : e.objectives()) objectives.push_back(Number(v));
+  nlohmann::json constraints = nlohmann::json::array();
+  for (double v : e.constraints()) constraints.push_back(Number(v));
+  return {{"eval_id", e.eval_id()},     {"generation", e.generation()},
+          {"island", e.island()},       {"params", MapToJson(e.params())},
+          {"objectives", objectives},   {"constraints", constraints},
+          {"metrics", MapToJson(e.metrics())}, {"status", e.status()},
+          {"error", e.error()},         {"worker", e.worker()},
+          {"sim_ms", Number(e.sim_ms())}};
+}
+
+nlohmann::json FrontToJson(const v1::ParetoFront& f) {
+  nlohmann::json points = nlohmann::json::array();
+  for (const auto& p : f.points()) {
+    nlohmann::json objectives = nlohmann::json::array();
+    for (double v : p.objectives()) objectives.push_back(Number(v));
+    points.push_back({{"eval_id", p.eval_id()},
+                      {"params", MapToJson(p.params())},
+                      {"objectives", objectives},
+                      {"metrics", MapToJson(p.metrics())}});
+  }
+  return {{"study_id", f.study_id()},
+          {"generation", f.generation()},
+          {"hypervolume", Number(f.hypervolume())},
+          {"objective_names", std::vector<std::string>(f.objective_names().begin(),
+                                                       f.objective_names().end())},
+          {"points", points}};
+}
+
+void PrintStudyTable(const std::vector<v1::Study>& studies, std::ostream& out) {
+  out << absl::StrFormat("%-20s %-10s %-24s %12s %6s\n", "ID", "STATE", "NAME", "EVALUATIONS",
+                         "GEN");
+  for (const auto& s : studies) {
+    out << absl::StrFormat("%-20s %-10s %-24s %12s %6d\n", s.id(), StateName(s.state()),
+                           s.name().substr(0, 24),
+                           absl::StrFormat("%d/%d", s.evaluations_done(), s.evaluations_total()),
+                           s.generation());
+  }
+}
+
+void PrintStudyDetails(const v1::Study& s, std::ostream& out) {
+  out << "study        " << s.id() << "\n"
+      << "name         " << s.name() << "\n"
+      << "owner        " << s.owner() << "\n"
+      << "state        " << StateName(s.state()) << " (" << s.message() << ")\n"
+      << "model        " << s.spec().model().topology() << "\n"
+      << "evaluations  " << s.evaluations_done() << " of " << s.evaluations_total() << ", "
+      << s.evaluations_failed() << " failed\n"
+      << "generation   " << s.generation() << "\n";
+  out << "variables   ";
+  for (const auto& v : s.spec().variables()) {
+    out << " " << v.name() << " [" << Num(v.lower()) << ", " << Num(v.upper()) << "]";
+  }
+  out << "\nobjectives  ";
+  for (const auto& o : s.spec().objectives()) {
+    out << " " << o.name() << " (" << (o.sense() == v1::Objective::MAXIMIZE ? "max" : "min")
+        << " " << o.metric().kind() << " of " << o.metric().output() << ")";
+  }
+  out << "\n";
+}
+
+std::string ProgressLine(const v1::ProgressEvent& e) {
+  std::ostringstream line;
+  line << StateName(e.state()) << "  gen " << e.generation() << "  " << e.evaluations_done()
+       << "/" << e.evaluations_total() << " evals";
+  if (e.evaluations_failed() > 0) line << "  " << e.evaluations_failed() << " failed";
+  if (e.has_best_objective()) line << "  best " << Num(e.best_objective());
+  if (e.front_size() > 0 && !e.has_best_objective()) {
+    line << "  front " << e.front_size() << "  hv " << Num(e.hypervolume());
+  }
+  if (e.evaluations_per_second() > 0) {
+    line << "  " << absl::StrFormat("%.0f", e.evaluations_per_second()) << " eval/s  eta "
+         << absl::StrFormat("%.0f", e.eta_seconds()) << "s";
+  }
+  if (!e.message().empty()) line << "  " << e.message();
+  return line.str();
+}
+
+void PrintFrontCsv(const v1::ParetoFront& f, std::ostream& out) {
+  std::set<std::string> params, metrics;
+  for (const auto& p : f.points()) {
+    for (const auto& k : Keys(p.params())) params.insert(k);
+    for (const auto& k : Keys(p.metrics())) metrics.insert(k);
+  }
+  out << "eval_id";
+  for (const auto& k : params) out << "," << Csv(k);
+  for (const auto& k : metrics) out << "," << Csv(k);
+  out << "\n";
+  for (const auto& p : f.points()) {
+    out << p.eval_id();
+    for (const auto& k : params) out << "," << (p.params().count(k) ? Num(p.params().at(k)) : "");
+    for (const auto& k : metrics) {
+      out << "," << (p.metrics().count(k) ? Num(p.metrics().at(k)) : "");
+    }
+    out << "\n";
+  }
+}
+
+void PrintFrontTable(const v1::ParetoFront& f, std::ostream& out) {
+  out << "generation " << f.generation() << ", " << f.points_size() << " points";
+  if (f.objective_names_size() > 1) out << ", hypervolume " << Num(f.hypervolume());
+  out << "\n";
+  std::set<std::string> params;
+  for (const auto& p : f.points()) {
+    for (const auto& k : Keys(p.params())) params.insert(k);
+  }
+  out << absl::StrFormat("%8s", "EVAL");
+  for (const auto& k : params) out << absl::StrFormat(" %14s", k.substr(0, 14));
+  for (const auto& k : f.objective_names()) out << absl::StrFormat(" %14s", k.substr(0, 14));
+  out << "\n";
+  for (const auto& p : f.points()) {
+    out << absl::StrFormat("%8d", p.eval_id());
+    for (const auto& k : params) {
+      out << absl::StrFormat(" %14s", p.params().count(k) ? Num(p.params().at(k)) : "");
+    }
+    for (double v : p.objectives()) out << absl::StrFormat(" %14s", Num(v));
+    out << "\n";
+  }
+}
+
+void PrintEvaluationsCsv(const std::vector<v1::StoredEvaluation>& evaluations,
+                         std::ostream& out) {
+  std::set<std::string> params, metrics;
+  for (const auto& e : evaluations) {
+    for (const auto& k : Keys(e.params())) params.insert(k);
+    for (const auto& k : Keys(e.metrics())) metrics.insert(k);
+  }
+  out << "eval_id,generation,island,status";
+  for (const auto& k : params) out << "," << Csv(k);
+  for (const auto& k : metrics) out << "," << Csv(k);
+  out << ",worker,sim_ms,error\n";
+  for (const auto& e : evaluations) {
+    out << e.eval_id() << "," << e.generation() << "," << e.island() << "," << e.status();
+    for (const auto& k : params) out << "," << (e.params().count(k) ? Num(e.params().at(k)) : "");
+    for (const auto& k : metrics) {
+      out << "," << (e.metrics().count(k) ? Num(e.metrics().at(k)) : "");
+    }
+    out << "," << Csv(e.worker()) << "," << Num(e.sim_ms()) << "," << Csv(e.error()) << "\n";
+  }
+}
+
+}  // namespace sprung::cli

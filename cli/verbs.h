@@ -1,0 +1,24 @@
+// Every verb of the `sprung` binary; main.cc registers them in this order.
+#ifndef SPRUNG_CLI_VERBS_H_
+#define SPRUNG_CLI_VERBS_H_
+
+#include "cli/verb.h"
+
+namespace sprung::cli {
+
+Verb AddModelsVerb(CLI::App& app);    // cli/models_verb.cc: the catalogue
+Verb AddSimulateVerb(CLI::App& app);  // cli/simulate_verb.cc: one request, in-process
+Verb AddEvaluateVerb(CLI::App& app);  // cli/evaluate_verb.cc: one request, through a worker
+Verb AddModalVerb(CLI::App& app);     // cli/modal_verb.cc: natural frequencies and modes
+// cli/study_verbs.cc: studies on a coordinator.
+Verb AddSubmitVerb(CLI::App& app);
+Verb AddWatchVerb(CLI::App& app);
+Verb AddStudiesVerb(CLI::App& app);
+Verb AddShowVerb(CLI::App& app);
+Verb AddFrontVerb(CLI::App& app);
+Verb AddEvaluationsVerb(CLI::App& app);
+Verb AddCancelVerb(CLI::App& app);
+
+}  // namespace sprung::cli
+
+#endif  // SPRUNG_CLI_VERBS_H_

@@ -1,0 +1,124 @@
+#include "coordinator/algorithms/state_codec.h"
+
+#include <bit>
+#include <cstdint>
+#include <cstdio>
+#include <stdexcept>
+
+#include "absl/strings/str_cat.h"
+
+namespace sprung::coordinator {
+
+using nlohmann::json;
+
+std::string DoubleToHex(double value) {
+  char buf[17];
+  std::snprintf(buf, sizeof(buf), "%016llx",
+                static_cast<unsigned long long>(std::bit_cast<uint64_t>(value)));
+  return buf;
+}
+
+double DoubleFromHex(const std::string& hex) {
+  if (hex.size() != 16) {
+    throw std::invalid_argument("double must be 16 hex digits: \"" + hex + "\"");
+  }
+  uint64_t bits = 0;
+  for (char c : hex) {
+    int digit;
+    if (c >= '0' && c <= '9') {
+      digit = c - '0';
+    } else if (c >= 'a' && c <= 'f') {
+      digit = c - 'a' + 10;
+    } else {
+      throw std::invalid_argument("bad hex digit in double \"" + hex + "\"");
+    }
+    bits = (bits << 4) | static_cast<uint64_t>(digit);
+  }
+  return std::bit_cast<double>(bits);
+}
+
+json DoublesToJson(const std::vector<double>& values) {
+  json out = json::array();
+  for (double v : values) out.push_back(DoubleToHex(v));
+  return out;
+}
+
+std::vector<double> DoublesFromJson(const json& j) {
+  std::vector<double> out;
+  // get<> throws type_error unless j is an array of strings.
+  for (const std::string& e : j.get<std::vector<std::string>>()) out.push_back(DoubleFromHex(e));
+  return out;
+}
+
+json IndividualToJson(const Individual& ind) {
+  return json{{"id", ind.id},
+              {"island", ind.island},
+              {"x", DoublesToJson(ind.x)},
+              {"ok", ind.ok},
+              {"objectives", DoublesToJson(ind.objectives)},
+              {"violations", DoublesToJson(ind.violations)},
+              {"total_violation", DoubleToHex(ind.total_violation)}};
+}
+
+Individual IndividualFromJson(const json& j) {
+  Individual ind;
+  ind.id = j.at("id").get<int64_t>();
+  ind.island = j.at("island").get<int>();
+  ind.x = DoublesFromJson(j.at("x"));
+  ind.ok = j.at("ok").get<bool>();
+  ind.objectives = DoublesFromJson(j.at("objectives"));
+  ind.violations = DoublesFromJson(j.at("violations"));
+  ind.total_violation = DoubleFromHex(j.at("total_violation").get<std::string>());
+  return ind;
+}
+
+json CandidateToJson(const CandidatePoint& c) {
+  return json{
+      {"id", c.id}, {"generation", c.generation}, {"island", c.island}, {"x", DoublesToJson(c.x)}};
+}
+
+CandidatePoint CandidateFromJson(const json& j) {
+  CandidatePoint c;
+  c.id = j.at("id").get<int64_t>();
+  c.generation = j.at("generation").get<int>();
+  c.island = j.at("island").get<int>();
+  c.x = DoublesFromJson(j.at("x"));
+  return c;
+}
+
+json ProblemToJson(const Problem& problem) {
+  json variables = json::array();
+  for (const Variable& v : problem.variables) {
+    variables.push_back(json{{"name", v.name},
+                             {"lower", DoubleToHex(v.lower)},
+                             {"upper", DoubleToHex(v.upper)},
+                             {"integer", v.integer},
+                             {"levels", DoublesToJson(v.levels)}});
+  }
+  return json{{"variables", variables},
+              {"num_objectives", problem.num_objectives},
+              {"num_constraints", problem.num_constraints}};
+}
+
+absl::Status RestoreGuard(const std::function<absl::Status()>& body) {
+  try {
+    return body();
+  } catch (const std::exception& e) {  // json::exception or std::invalid_argument
+    return absl::InvalidArgumentError(absl::StrCat("checkpoint is malformed: ", e.what()));
+  }
+}
+
+absl::Status CheckSameOptions(const json& expected, const json& stored) {
+  if (expected == stored) return absl::OkStatus();
+  for (auto it = expected.begin(); it != expected.end(); ++it) {
+    if (!stored.contains(it.key()) || stored.at(it.key()) != it.value()) {
+      return absl::InvalidArgumentError(
+          absl::StrCat("checkpoint was written with different options: \"", it.key(), "\" is ",
+                       stored.contains(it.key()) ? stored.at(it.key()).dump() : "absent",
+                       " there and ", it.value().dump(), " here"));
+    }
+  }
+  return absl::InvalidArgumentError("checkpoint was written with different options");
+}
+
+}  // namespace sprung::coordinator

@@ -1,0 +1,130 @@
+// sprung-coordinator: serves sprung.v1.Studies (plus grpc.health.v1 and server reflection),
+// runs studies on a pool of sprung-worker processes and keeps everything in PostgreSQL.
+//
+//   sprung-coordinator --listen HOST:PORT --db POSTGRES_URL --workers LIST_OR_DNS
+//
+// Prints "sprung-coordinator listening on HOST:PORT" once it accepts calls (the bound port
+// when PORT is 0), resumes unfinished studies from their checkpoints, and on SIGTERM or SIGINT
+// stops without changing their stored state, so the next start resumes them again.
+#include <pthread.h>
+#include <signal.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <thread>
+
+#include "CLI/CLI.hpp"
+#include "coordinator/dispatch/grpc_evaluator.h"
+#include "coordinator/service/studies_service.h"
+#include "coordinator/study/study_manager.h"
+#include "grpcpp/ext/proto_server_reflection_plugin.h"
+#include "grpcpp/grpcpp.h"
+#include "grpcpp/health_check_service_interface.h"
+#include "storage/postgres/postgres_study_store.h"
+
+namespace {
+
+std::string Env(const char* name) {
+  const char* v = std::getenv(name);
+  return v == nullptr ? "" : v;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string listen = "127.0.0.1:7070";
+  std::string db = Env("SPRUNG_DB");
+  std::string workers = Env("SPRUNG_WORKERS");
+  int batch_in_flight = 2;
+  double call_timeout_s = 60.0;
+  CLI::App app{"sprung-coordinator: runs Sprung studies on sprung-worker processes"};
+  app.add_option("--listen", listen, "HOST:PORT to listen on; port 0 picks a free port");
+  app.add_option("--db", db, "PostgreSQL URL or conninfo (env SPRUNG_DB)");
+  app.add_option("--workers", workers,
+                 "worker targets: host:port[,host:port...] or dns:///host:port (env SPRUNG_WORKERS)");
+  app.add_option("--in-flight", batch_in_flight, "batches in flight per worker (default 2)")
+      ->check(CLI::Range(1, 1024));
+  app.add_option("--call-timeout", call_timeout_s,
+                 "deadline of one worker call in seconds (default 60)")
+      ->check(CLI::PositiveNumber);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+  if (db.empty()) {
+    std::cerr << "sprung-coordinator: --db: a PostgreSQL URL is required (or SPRUNG_DB)\n";
+    return 2;
+  }
+  if (workers.empty()) {
+    std::cerr << "sprung-coordinator: --workers: at least one worker is required "
+                 "(or SPRUNG_WORKERS)\n";
+    return 2;
+  }
+
+  sigset_t shutdown_signals;
+  sigemptyset(&shutdown_signals);
+  sigaddset(&shutdown_signals, SIGTERM);
+  sigaddset(&shutdown_signals, SIGINT);
+  pthread_sigmask(SIG_BLOCK, &shutdown_signals, nullptr);
+
+  auto store = sprung::storage::PostgresStudyStore::Connect(db, {});
+  if (!store.ok()) {
+    std::cerr << "sprung-coordinator: --db: " << store.status().message() << "\n";
+    return 1;
+  }
+  sprung::coordinator::GrpcEvaluatorOptions eval_options;
+  eval_options.targets = sprung::coordinator::ParseTargets(workers);
+  eval_options.max_in_flight_per_target = batch_in_flight;
+  eval_options.call_deadline =
+      std::chrono::milliseconds(static_cast<long>(call_timeout_s * 1000));
+  auto evaluator = sprung::coordinator::GrpcEvaluator::Create(eval_options);
+  if (!evaluator.ok()) {
+    std::cerr << "sprung-coordinator: " << evaluator.status().message() << "\n";
+    return 2;
+  }
+  sprung::coordinator::StudyManager manager(store->get(), evaluator->get());
+  sprung::coordinator::StudiesService service(store->get(), &manager);
+
+  grpc::EnableDefaultHealthCheckService(true);
+  grpc::reflection::InitProtoReflectionServerBuilderPlugin();
+  grpc::ServerBuilder builder;
+  int selected_port = 0;
+  builder.AddListeningPort(listen, grpc::InsecureServerCredentials(), &selected_port);
+  builder.RegisterService(&service);
+  builder.SetMaxReceiveMessageSize(64 << 20);
+  builder.SetMaxSendMessageSize(64 << 20);
+  std::unique_ptr<grpc::Server> server = builder.BuildAndStart();
+  if (server == nullptr || selected_port == 0) {
+    std::cerr << "sprung-coordinator: cannot listen on " << listen << "\n";
+    return 1;
+  }
+  auto resumed = service.ResumeUnfinished();
+  if (!resumed.ok()) {
+    std::cerr << "sprung-coordinator: resuming studies: " << resumed.status().message() << "\n";
+  } else if (*resumed > 0) {
+    std::cerr << "sprung-coordinator: resumed " << *resumed << " unfinished studies\n";
+  }
+  server->GetHealthCheckService()->SetServingStatus(true);
+
+  std::thread signal_thread([&] {
+    int signal_number = 0;
+    sigwait(&shutdown_signals, &signal_number);
+    std::cerr << "sprung-coordinator: shutting down\n";
+    server->GetHealthCheckService()->SetServingStatus(false);
+    server->Shutdown(std::chrono::system_clock::now() + std::chrono::seconds(5));
+  });
+  const std::string host = listen.substr(0, listen.rfind(':'));
+  std::cout << "sprung-coordinator listening on " << host << ":" << selected_port << std::endl;
+  server->Wait();
+  signal_thread.join();
+  service.Drain();
+  manager.Shutdown();
+  server.reset();
+  std::cerr << "sprung-coordinator: stopped\n";
+  return 0;
+}

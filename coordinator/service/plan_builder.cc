@@ -1,0 +1,322 @@
+#include "coordinator/service/plan_builder.h"
+
+#include <cmath>
+#include <set>
+#include <utility>
+
+#include "absl/strings/match.h"
+#include "absl/strings/numbers.h"
+#include "absl/strings/str_cat.h"
+#include "coordinator/algorithms/factory.h"
+#include "common/status_macros.h"
+#include "worker/service/convert.h"
+#include "worker/sim/evaluate.h"
+#include "worker/sim/models/compiled_model.h"
+
+namespace sprung::coordinator {
+namespace {
+
+absl::Status Invalid(const std::string& field, const std::string& what) {
+  return absl::InvalidArgumentError(absl::StrCat(field, ": ", what));
+}
+
+absl::Status WithPrefix(const absl::Status& s, const std::string& prefix) {
+  return absl::Status(s.code(), absl::StrCat(prefix, s.message()));
+}
+
+bool Finite(double v) { return std::isfinite(v); }
+
+// The evaluation input lists objectives' metrics first, then constraints', then the extra
+// ones; sim::Prepare names them "metrics[k]", which this maps back to the spec's own field.
+absl::Status RenameMetricField(const absl::Status& s, const v1::StudySpec& spec) {
+  const std::string msg(s.message());
+  if (!absl::StartsWith(msg, "metrics[")) return s;
+  const size_t close = msg.find(']');
+  int k = 0;
+  if (close == std::string::npos || !absl::SimpleAtoi(msg.substr(8, close - 8), &k)) return s;
+  const int no = spec.objectives_size();
+  const int nc = spec.constraints_size();
+  std::string field;
+  if (k < no) {
+    field = absl::StrCat("objectives[", k, "].metric");
+  } else if (k < no + nc) {
+    field = absl::StrCat("constraints[", k - no, "].metric");
+  } else {
+    field = absl::StrCat("metrics[", k - no - nc, "]");
+  }
+  return absl::Status(s.code(), field + msg.substr(close + 1));
+}
+
+absl::Status CheckVariables(const v1::StudySpec& spec, const sim::CompiledModel& model,
+                            const SpecLimits& limits, std::vector<Variable>* out) {
+  if (spec.variables_size() == 0) return Invalid("variables", "at least one design variable is required");
+  if (spec.variables_size() > limits.max_variables) {
+    return Invalid("variables", absl::StrCat(spec.variables_size(), " variables exceed the limit of ",
+                                             limits.max_variables));
+  }
+  std::set<std::string> seen;
+  for (int i = 0; i < spec.variables_size(); ++i) {
+    const v1::DesignVariable& v = spec.variables(i);
+    const std::string f = absl::StrCat("variables[", i, "]");
+    const sim::ParameterInfo* info = nullptr;
+    for (const auto& p : model.parameters()) {
+      if (p.name == v.name()) info = &p;
+    }
+    if (info == nullptr) {
+      return Invalid(f + ".name", absl::StrCat("'", v.name(), "' is not a parameter of model ",
+                                               model.name()));
+    }
+    if (!seen.insert(v.name()).second) return Invalid(f + ".name", "'" + v.name() + "' repeated");
+    Variable var;
+    var.name = v.name();
+    var.integer = v.integer();
+    var.lower = v.lower();
+    var.upper = v.upper();
+    for (int l = 0; l < v.levels_size(); ++l) {
+      if (!Finite(v.levels(l))) return Invalid(absl::StrCat(f, ".levels[", l, "]"), "must be finite");
+      var.levels.push_back(v.levels(l));
+    }
+    if (!var.levels.empty() && var.lower == 0.0 && var.upper == 0.0) {
+      var.lower = *std::min_element(var.levels.begin(), var.levels.end());
+      var.upper = *std::max_element(var.levels.begin(), var.levels.end());
+    }
+    if (!Finite(var.lower)) return Invalid(f + ".lower", "must be finite");
+    if (!Finite(var.upper)) return Invalid(f + ".upper", "must be finite");
+    if (var.lower > var.upper) {
+      return Invalid(f + ".lower", absl::StrCat(var.lower, " is greater than upper ", var.upper));
+    }
+    if (var.levels.empty() && var.lower == var.upper) {
+      return Invalid(f + ".upper", "equals lower: a fixed value belongs in model.parameters");
+    }
+    if (var.lower < info->min || var.upper > info->max) {
+      return Invalid(f, absl::StrCat("[", var.lower, ", ", var.upper, "] leaves the valid range [",
+                                     info->min, ", ", info->max, "] ", info->unit, " of ",
+                                     info->name));
+    }
+    for (double level : var.levels) {
+      if (level < var.lower || level > var.upper) {
+        return Invalid(f + ".levels", absl::StrCat(level, " is outside [", var.lower, ", ",
+                                                   var.upper, "]"));
+      }
+    }
+    if (var.integer && std::ceil(var.lower) > std::floor(var.upper)) {
+      return Invalid(f, "integer variable has no whole number between lower and upper");
+    }
+    out->push_back(std::move(var));
+  }
+  return absl::OkStatus();
+}
+
+// Names objectives, constraints and extra metrics (each becomes a metric key) and fills the
+// plan's definitions.
+absl::Status CheckGoals(const v1::StudySpec& spec, const SpecLimits& limits, StudyPlan* plan,
+                        sim::EvaluateInput* input) {
+  if (spec.objectives_size() == 0) return Invalid("objectives", "at least one objective is required");
+  if (spec.objectives_size() > limits.max_objectives) {
+    return Invalid("objectives", absl::StrCat("more than ", limits.max_objectives));
+  }
+  if (spec.constraints_size() > limits.max_constraints) {
+    return Invalid("constraints", absl::StrCat("more than ", limits.max_constraints));
+  }
+  std::set<std::string> names;
+  auto claim = [&](const std::string& field, const std::string& name) -> absl::Status {
+    if (name.empty()) return Invalid(field, "a name is required");
+    if (name.size() > limits.max_name_length) return Invalid(field, "name too long");
+    if (!names.insert(name).second) {
+      return Invalid(field, "'" + name + "' is already the name of another objective, "
+                            "constraint or metric");
+    }
+    return absl::OkStatus();
+  };
+  for (int i = 0; i < spec.objectives_size(); ++i) {
+    const v1::Objective& o = spec.objectives(i);
+    const std::string f = absl::StrCat("objectives[", i, "]");
+    SPRUNG_RETURN_IF_ERROR(claim(f + ".name", o.name()));
+    ObjectiveDef d;
+    d.name = o.name();
+    d.maximize = o.sense() == v1::Objective::MAXIMIZE;
+    d.weight = o.has_weight() ? o.weight() : 1.0;
+    if (!Finite(d.weight)) return Invalid(f + ".weight", "must be finite");
+    d.normalize_by_nominal = o.normalize_by_nominal();
+    plan->objectives.push_back(d);
+    sim::MetricSpec m = worker::ToSim(o.metric());
+    m.name = o.name();
+    input->metrics.push_back(std::move(m));
+  }
+  for (int i = 0; i < spec.constraints_size(); ++i) {
+    const v1::Constraint& c = spec.constraints(i);
+    const std::string f = absl::StrCat("constraints[", i, "]");
+    SPRUNG_RETURN_IF_ERROR(claim(f + ".name", c.name()));
+    if (!Finite(c.bound())) return Invalid(f + ".bound", "must be finite");
+    if (c.has_weight() && !(Finite(c.weight()) && c.weight() > 0)) {
+      return Invalid(f + ".weight", "must be a positive number");
+    }
+    if (c.has_scale() && !(Finite(c.scale()) && c.scale() > 0)) {
+      return Invalid(f + ".scale", "must be a positive number");
+    }
+    ConstraintDef d;
+    d.name = c.name();
+    d.less_equal = c.op() == v1::Constraint::LESS_EQUAL;
+    d.bound = c.bound();
+    plan->constraints.push_back(d);
+    sim::MetricSpec m = worker::ToSim(c.metric());
+    m.name = c.name();
+    input->metrics.push_back(std::move(m));
+  }
+  for (int i = 0; i < spec.metrics_size(); ++i) {
+    sim::MetricSpec m = worker::ToSim(spec.metrics(i));
+    if (m.name.empty()) m.name = absl::StrCat(m.scenario, m.scenario.empty() ? "" : "/", m.output,
+                                              "/", m.kind);
+    SPRUNG_RETURN_IF_ERROR(claim(absl::StrCat("metrics[", i, "].name"), m.name));
+    input->metrics.push_back(std::move(m));
+  }
+  return absl::OkStatus();
+}
+
+int64_t WholeGenerations(int64_t total, int64_t per_generation, int64_t budget) {
+  if (budget <= 0) return total;
+  return std::min(total, budget / per_generation * per_generation);
+}
+
+absl::Status BuildAlgorithm(const v1::StudySpec& spec, const SpecLimits& limits,
+                            StudyPlan* plan) {
+  const uint64_t seed = spec.seed();
+  AlgorithmOptions options;
+  const bool use_nsga2 = spec.algorithm().has_nsga2() ||
+                         (!spec.algorithm().has_miga() && spec.objectives_size() > 1);
+  if (use_nsga2) {
+    const v1::Nsga2Options& o = spec.algorithm().nsga2();
+    Nsga2Options opt;
+    if (o.has_population_size()) opt.population_size = o.population_size();
+    if (o.has_generations()) opt.generations = o.generations();
+    if (o.has_crossover_probability()) opt.crossover_probability = o.crossover_probability();
+    if (o.has_eta_c()) opt.crossover_eta = o.eta_c();
+    if (o.has_mutation_probability()) opt.mutation_probability = o.mutation_probability();
+    if (o.has_eta_m()) opt.mutation_eta = o.eta_m();
+    if (o.has_islands()) opt.num_islands = o.islands();
+    if (o.has_migration_interval()) opt.migration_interval = o.migration_interval();
+    if (o.has_migrants()) opt.migrants = o.migrants();
+    opt.seed = seed;
+    absl::Status s = opt.Validate();
+    if (!s.ok()) return WithPrefix(s, "algorithm.nsga2.");
+    if (opt.population_size > limits.max_population) {
+      return Invalid("algorithm.nsga2.population_size", "over the limit");
+    }
+    const int64_t per_gen = int64_t{opt.population_size} * opt.num_islands;
+    plan->evaluations_total =
+        WholeGenerations(per_gen * opt.generations, per_gen, spec.max_evaluations());
+    options.name = "nsga2";
+    options.nsga2 = opt;
+  } else {
+    const v1::MigaOptions& o = spec.algorithm().miga();
+    MigaOptions opt;
+    if (o.has_islands()) opt.num_islands = o.islands();
+    if (o.has_subpopulation_size()) opt.subpopulation_size = o.subpopulation_size();
+    if (o.has_generations()) opt.generations = o.generations();
+    if (o.has_crossover_rate()) opt.crossover_rate = o.crossover_rate();
+    if (o.has_mutation_rate()) opt.mutation_rate = o.mutation_rate();
+    if (o.has_migration_rate()) opt.migration_rate = o.migration_rate();
+    if (o.has_migration_interval()) opt.migration_interval = o.migration_interval();
+    if (o.has_elite_size()) opt.elite_size = o.elite_size();
+    if (o.has_relative_tournament_size()) {
+      opt.relative_tournament_size = o.relative_tournament_size();
+    }
+    opt.constraint_handling = o.constraint_handling() == v1::MigaOptions::FEASIBILITY
+                                  ? ConstraintHandling::kFeasibility
+                                  : ConstraintHandling::kPenalty;
+    if (o.has_penalty_base()) opt.penalty_base = o.penalty_base();
+    if (o.has_penalty_multiplier()) opt.penalty_multiplier = o.penalty_multiplier();
+    if (o.has_penalty_exponent()) opt.penalty_exponent = o.penalty_exponent();
+    if (o.has_gene_size()) opt.gene_size = o.gene_size();
+    if (o.has_gray_code()) opt.gray_code = o.gray_code();
+    for (const auto& d : plan->objectives) opt.objective_weights.push_back(d.weight);
+    for (int i = 0; i < spec.constraints_size(); ++i) {
+      const auto& c = spec.constraints(i);
+      opt.constraint_weights.push_back(c.has_weight() ? c.weight() : 1.0);
+      opt.constraint_scales.push_back(c.has_scale() ? c.scale() : 1.0);
+    }
+    opt.seed = seed;
+    absl::Status s = opt.Validate();
+    if (!s.ok()) return WithPrefix(s, "algorithm.miga.");
+    const int64_t per_gen = int64_t{opt.subpopulation_size} * opt.num_islands;
+    if (per_gen > limits.max_population) {
+      return Invalid("algorithm.miga", "islands * subpopulation_size over the limit");
+    }
+    plan->evaluations_total =
+        WholeGenerations(per_gen * opt.generations, per_gen, spec.max_evaluations());
+    options.name = "miga";
+    options.miga = opt;
+  }
+  plan->make_algorithm = [problem = plan->problem, options] {
+    return CreateAlgorithm(problem, options);
+  };
+  if (plan->evaluations_total <= 0) {
+    return Invalid("max_evaluations", absl::StrCat(spec.max_evaluations(),
+                                                   " is less than one generation"));
+  }
+  // Build one now so problems the options cannot see (population vs. variables) show here.
+  auto probe = plan->make_algorithm();
+  if (!probe.ok()) return WithPrefix(probe.status(), "algorithm: ");
+  return absl::OkStatus();
+}
+
+}  // namespace
+
+absl::StatusOr<std::unique_ptr<StudyPlan>> BuildStudyPlan(const v1::StudySpec& spec,
+                                                          const std::string& study_id,
+                                                          const SpecLimits& limits) {
+  if (spec.name().size() > limits.max_name_length) {
+    return Invalid("name", absl::StrCat("longer than ", limits.max_name_length, " characters"));
+  }
+  if (spec.max_evaluations() < 0 || spec.max_evaluations() > limits.max_evaluations) {
+    return Invalid("max_evaluations", absl::StrCat(spec.max_evaluations(), " is outside [0, ",
+                                                   limits.max_evaluations, "]"));
+  }
+  if (spec.batch_size() < 0 || spec.batch_size() > limits.max_batch_size) {
+    return Invalid("batch_size", absl::StrCat(spec.batch_size(), " is outside [0, ",
+                                              limits.max_batch_size, "]"));
+  }
+  auto plan = std::make_unique<StudyPlan>();
+  plan->study_id = study_id;
+  plan->batch_size = spec.batch_size() > 0 ? spec.batch_size() : 16;
+
+  auto input = std::make_shared<sim::EvaluateInput>();
+  input->model = worker::ToSim(spec.model());
+  for (const auto& s : spec.scenarios()) input->scenarios.push_back(worker::ToSim(s));
+  SPRUNG_RETURN_IF_ERROR(CheckGoals(spec, limits, plan.get(), input.get()));
+
+  auto prepared = sim::Prepare(*input);
+  if (!prepared.ok()) return RenameMetricField(prepared.status(), spec);
+  auto compiled = sim::CompiledModel::Compile(input->model);
+  if (!compiled.ok()) return compiled.status();
+  SPRUNG_RETURN_IF_ERROR(CheckVariables(spec, **compiled, limits, &plan->problem.variables));
+
+  // The nominal design must be valid: a refused fixed value (a negative mass in
+  // model.parameters, a duration over the limits) fails here, not in every evaluation.
+  sim::CandidateResult nominal = (*prepared)->Evaluate(sim::Candidate{"nominal", {}});
+  if (nominal.status == sim::EvaluationStatus::kInvalid) {
+    return Invalid("model", nominal.message);
+  }
+
+  plan->problem.num_objectives = spec.objectives_size();
+  plan->problem.num_constraints = spec.constraints_size();
+  if (spec.hypervolume_reference_size() > 0) {
+    if (spec.hypervolume_reference_size() != spec.objectives_size()) {
+      return Invalid("hypervolume_reference",
+                     absl::StrCat("has ", spec.hypervolume_reference_size(),
+                                  " values for ", spec.objectives_size(), " objectives"));
+    }
+    for (int i = 0; i < spec.hypervolume_reference_size(); ++i) {
+      if (!Finite(spec.hypervolume_reference(i))) {
+        return Invalid(absl::StrCat("hypervolume_reference[", i, "]"), "must be finite");
+      }
+      plan->reference_point.push_back(spec.hypervolume_reference(i));
+    }
+  }
+  plan->input = std::move(input);
+  plan->max_evaluations = spec.max_evaluations();
+  SPRUNG_RETURN_IF_ERROR(BuildAlgorithm(spec, limits, plan.get()));
+  return plan;
+}
+
+}  // namespace sprung::coordinator

@@ -1,0 +1,34 @@
+// Turns a StudySpec (the wire type) into a StudyPlan (plain types for the runner), validating
+// the whole spec first: every mistake is INVALID_ARGUMENT naming the field, e.g.
+// "variables[2].lower: 5 is greater than upper 3". Nothing is stored before this passes.
+// Pure function; thread-safe.
+#ifndef SPRUNG_COORDINATOR_SERVICE_PLAN_BUILDER_H_
+#define SPRUNG_COORDINATOR_SERVICE_PLAN_BUILDER_H_
+
+#include <memory>
+#include <string>
+
+#include "absl/status/statusor.h"
+#include "coordinator/study/study_plan.h"
+#include "sprung/v1/studies.pb.h"
+
+namespace sprung::coordinator {
+
+// Documented ceilings on what one study may ask for.
+struct SpecLimits {
+  int64_t max_evaluations = 10'000'000;
+  int max_variables = 1000;
+  int max_objectives = 16;
+  int max_constraints = 64;
+  int max_population = 100'000;
+  int max_batch_size = 4096;
+  size_t max_name_length = 200;
+};
+
+absl::StatusOr<std::unique_ptr<StudyPlan>> BuildStudyPlan(const v1::StudySpec& spec,
+                                                          const std::string& study_id,
+                                                          const SpecLimits& limits = {});
+
+}  // namespace sprung::coordinator
+
+#endif  // SPRUNG_COORDINATOR_SERVICE_PLAN_BUILDER_H_

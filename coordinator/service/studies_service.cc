@@ -1,0 +1,234 @@
+#include "coordinator/service/studies_service.h"
+
+#include <random>
+#include <set>
+#include <utility>
+
+#include "absl/strings/str_cat.h"
+#include "absl/strings/str_format.h"
+#include "boost/asio/post.hpp"
+#include "common/status_macros.h"
+#include "coordinator/service/study_convert.h"
+#include "coordinator/service/watch_reactors.h"
+#include "google/protobuf/util/json_util.h"
+#include "worker/service/grpc_status.h"
+
+namespace sprung::coordinator {
+namespace {
+
+std::string NewStudyId() {
+  // 64 random bits: ids are not secrets, only unique.
+  std::random_device rd;
+  const uint64_t v = (uint64_t{rd()} << 32) ^ rd();
+  return absl::StrFormat("st-%016x", v);
+}
+
+}  // namespace
+
+StudiesService::StudiesService(storage::StudyStore* store, StudyManager* manager,
+                               StudiesServiceOptions options)
+    : store_(store), manager_(manager), options_(std::move(options)),
+      pool_(static_cast<size_t>(std::max(1, options_.threads))) {}
+
+StudiesService::~StudiesService() { Drain(); }
+
+void StudiesService::Drain() { pool_.join(); }
+
+grpc::ServerUnaryReactor* StudiesService::Offload(grpc::CallbackServerContext* ctx,
+                                                  std::function<absl::Status()> body) {
+  grpc::ServerUnaryReactor* reactor = ctx->DefaultReactor();
+  boost::asio::post(pool_, [reactor, body = std::move(body)] {
+    reactor->Finish(worker::ToGrpcStatus(body()));
+  });
+  return reactor;
+}
+
+absl::StatusOr<v1::Study> StudiesService::DoCreate(const v1::StudySpec& spec,
+                                                   const std::string& owner) {
+  const std::string id = NewStudyId();
+  auto plan = BuildStudyPlan(spec, id, options_.limits);
+  if (!plan.ok()) return plan.status();
+
+  storage::StudyRecord record;
+  record.id = id;
+  record.name = spec.name();
+  record.owner = owner.empty() ? options_.default_owner : owner;
+  if (!spec.SerializeToString(&record.spec)) {
+    return absl::InternalError("spec: could not be serialised");
+  }
+  google::protobuf::util::JsonPrintOptions json;
+  json.preserve_proto_field_names = true;
+  if (!google::protobuf::util::MessageToJsonString(spec, &record.spec_json, json).ok()) {
+    return absl::InternalError("spec: could not be written as JSON");
+  }
+  record.state = storage::StudyState::kPending;
+  record.message = "queued";
+  record.evaluations_total = (*plan)->evaluations_total;
+  SPRUNG_RETURN_IF_ERROR(store_->CreateStudy(record));
+
+  Progress initial;
+  initial.study_id = id;
+  initial.evaluations_total = record.evaluations_total;
+  initial.message = "queued";
+  SPRUNG_RETURN_IF_ERROR(manager_->Launch(std::move(*plan), initial));
+  return DoGet(id);
+}
+
+absl::StatusOr<v1::Study> StudiesService::DoGet(const std::string& id) {
+  if (id.empty()) return absl::InvalidArgumentError("id: a study id is required");
+  auto record = store_->GetStudy(id);
+  if (!record.ok()) return record.status();
+  return ToProto(*record);
+}
+
+absl::StatusOr<v1::Study> StudiesService::DoCancel(const std::string& id) {
+  auto study = DoGet(id);
+  if (!study.ok()) return study.status();
+  absl::Status s = manager_->Cancel(id);
+  if (absl::IsNotFound(s)) {
+    // Not running in this process: a stored unfinished study is cancelled in the store.
+    const auto state = study->state();
+    if (state == v1::PENDING || state == v1::RUNNING || state == v1::WAITING) {
+      SPRUNG_RETURN_IF_ERROR(store_->UpdateStudyState(id, storage::StudyState::kCancelled,
+                                                      "cancelled by request"));
+    }
+  } else if (!s.ok()) {
+    return s;
+  } else {
+    // Wait briefly so the answer shows the cancelled state in the common case.
+    for (int i = 0; i < 100; ++i) {
+      auto hub = manager_->Hub(id);
+      if (hub == nullptr || hub->Latest().Terminal()) break;
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+  }
+  return DoGet(id);
+}
+
+absl::StatusOr<v1::ParetoFront> StudiesService::DoFront(const v1::GetParetoFrontRequest& req) {
+  auto study = DoGet(req.id());
+  if (!study.ok()) return study.status();
+  std::optional<int> generation;
+  if (req.has_generation()) generation = req.generation();
+  auto front = store_->GetFront(req.id(), generation);
+  if (!front.ok()) return front.status();
+  v1::ParetoFront out;
+  out.set_study_id(req.id());
+  for (const auto& o : study->spec().objectives()) out.add_objective_names(o.name());
+  if (!front->has_value()) {
+    if (generation.has_value()) {
+      return absl::NotFoundError(absl::StrCat("generation ", *generation, " of study ", req.id(),
+                                              " has no stored front"));
+    }
+    out.set_generation(-1);
+    return out;
+  }
+  out.set_generation((*front)->generation);
+  out.set_hypervolume((*front)->hypervolume);
+  const std::set<int64_t> ids((*front)->eval_ids.begin(), (*front)->eval_ids.end());
+  storage::EvaluationFilter filter;
+  filter.limit = 5000;
+  for (;;) {
+    auto page = store_->ListEvaluations(req.id(), filter);
+    if (!page.ok()) return page.status();
+    for (const auto& e : *page) {
+      if (!ids.count(e.eval_id)) continue;
+      v1::FrontPoint* p = out.add_points();
+      p->set_eval_id(e.eval_id);
+      for (const auto& [k, v] : e.params) (*p->mutable_params())[k] = v;
+      for (double v : e.objectives) p->add_objectives(v);
+      for (const auto& [k, v] : e.metrics) (*p->mutable_metrics())[k] = v;
+    }
+    if (static_cast<int64_t>(page->size()) < filter.limit) break;
+    filter.after_eval_id = page->back().eval_id;
+  }
+  return out;
+}
+
+absl::StatusOr<int> StudiesService::ResumeUnfinished() {
+  auto studies = store_->ListUnfinishedStudies();
+  if (!studies.ok()) return studies.status();
+  int resumed = 0;
+  for (const auto& r : *studies) {
+    v1::StudySpec spec;
+    absl::StatusOr<std::unique_ptr<StudyPlan>> plan =
+        spec.ParseFromString(r.spec) ? BuildStudyPlan(spec, r.id, options_.limits)
+                                     : absl::DataLossError("stored spec cannot be parsed");
+    if (!plan.ok()) {
+      SPRUNG_RETURN_IF_ERROR(store_->UpdateStudyState(
+          r.id, storage::StudyState::kFailed,
+          absl::StrCat("cannot resume: ", plan.status().message())));
+      continue;
+    }
+    SPRUNG_RETURN_IF_ERROR(manager_->Launch(std::move(*plan), ProgressFromRecord(r)));
+    ++resumed;
+  }
+  return resumed;
+}
+
+grpc::ServerUnaryReactor* StudiesService::CreateStudy(grpc::CallbackServerContext* ctx,
+                                                      const v1::CreateStudyRequest* request,
+                                                      v1::Study* response) {
+  return Offload(ctx, [this, request, response]() -> absl::Status {
+    auto s = DoCreate(request->spec(), "");
+    if (!s.ok()) return s.status();
+    *response = std::move(*s);
+    return absl::OkStatus();
+  });
+}
+
+grpc::ServerUnaryReactor* StudiesService::GetStudy(grpc::CallbackServerContext* ctx,
+                                                   const v1::GetStudyRequest* request,
+                                                   v1::Study* response) {
+  return Offload(ctx, [this, request, response]() -> absl::Status {
+    auto s = DoGet(request->id());
+    if (!s.ok()) return s.status();
+    *response = std::move(*s);
+    return absl::OkStatus();
+  });
+}
+
+grpc::ServerUnaryReactor* StudiesService::ListStudies(grpc::CallbackServerContext* ctx,
+                                                      const v1::ListStudiesRequest* request,
+                                                      v1::ListStudiesResponse* response) {
+  return Offload(ctx, [this, response]() -> absl::Status {
+    auto list = store_->ListStudies("");
+    if (!list.ok()) return list.status();
+    for (const auto& r : *list) *response->add_studies() = ToProto(r);
+    return absl::OkStatus();
+  });
+}
+
+grpc::ServerUnaryReactor* StudiesService::CancelStudy(grpc::CallbackServerContext* ctx,
+                                                      const v1::CancelStudyRequest* request,
+                                                      v1::Study* response) {
+  return Offload(ctx, [this, request, response]() -> absl::Status {
+    auto s = DoCancel(request->id());
+    if (!s.ok()) return s.status();
+    *response = std::move(*s);
+    return absl::OkStatus();
+  });
+}
+
+grpc::ServerUnaryReactor* StudiesService::GetParetoFront(grpc::CallbackServerContext* ctx,
+                                                         const v1::GetParetoFrontRequest* request,
+                                                         v1::ParetoFront* response) {
+  return Offload(ctx, [this, request, response]() -> absl::Status {
+    auto s = DoFront(*request);
+    if (!s.ok()) return s.status();
+    *response = std::move(*s);
+    return absl::OkStatus();
+  });
+}
+
+grpc::ServerWriteReactor<v1::ProgressEvent>* StudiesService::WatchStudy(
+    grpc::CallbackServerContext* ctx, const v1::WatchStudyRequest* request) {
+  return NewWatchReactor(this, request->id());
+}
+
+grpc::ServerWriteReactor<v1::StoredEvaluation>* StudiesService::ListEvaluations(
+    grpc::CallbackServerContext* ctx, const v1::ListEvaluationsRequest* request) {
+  return NewListEvaluationsReactor(this, *request);
+}
+
+}  // namespace sprung::coordinator

@@ -1,0 +1,87 @@
+// The Studies gRPC service (proto/sprung/v1/studies.proto) on the callback API.
+//
+// Handlers never block gRPC's threads: validation (which simulates the nominal design once)
+// and database calls run on the service's own small thread pool, which finishes the call.
+// WatchStudy subscribes to the study's progress hub and writes the latest event whenever the
+// previous write has completed, so a slow watcher sees fewer events and never slows the study.
+//
+// Thread-safe. The store and manager are borrowed and must outlive the service; call Drain()
+// after the server has shut down.
+#ifndef SPRUNG_COORDINATOR_SERVICE_STUDIES_SERVICE_H_
+#define SPRUNG_COORDINATOR_SERVICE_STUDIES_SERVICE_H_
+
+#include <memory>
+#include <string>
+
+#include "absl/status/statusor.h"
+#include "boost/asio/thread_pool.hpp"
+#include "coordinator/service/plan_builder.h"
+#include "coordinator/study/study_manager.h"
+#include "sprung/v1/studies.grpc.pb.h"
+#include "storage/study_store.h"
+
+namespace sprung::coordinator {
+
+struct StudiesServiceOptions {
+  int threads = 4;                    // pool for blocking handler work
+  std::string default_owner = "local";
+  SpecLimits limits;
+};
+
+class StudiesService final : public v1::Studies::CallbackService {
+ public:
+  StudiesService(storage::StudyStore* store, StudyManager* manager,
+                 StudiesServiceOptions options = {});
+  ~StudiesService() override;
+
+  // Loads every unfinished study from the store and launches it from its checkpoint.
+  // Returns how many were resumed; studies whose spec no longer validates are marked failed.
+  absl::StatusOr<int> ResumeUnfinished();
+
+  // Waits for pool work to finish. REQUIRES: the server is shut down.
+  void Drain();
+
+  grpc::ServerUnaryReactor* CreateStudy(grpc::CallbackServerContext* ctx,
+                                        const v1::CreateStudyRequest* request,
+                                        v1::Study* response) override;
+  grpc::ServerUnaryReactor* GetStudy(grpc::CallbackServerContext* ctx,
+                                     const v1::GetStudyRequest* request,
+                                     v1::Study* response) override;
+  grpc::ServerUnaryReactor* ListStudies(grpc::CallbackServerContext* ctx,
+                                        const v1::ListStudiesRequest* request,
+                                        v1::ListStudiesResponse* response) override;
+  grpc::ServerUnaryReactor* CancelStudy(grpc::CallbackServerContext* ctx,
+                                        const v1::CancelStudyRequest* request,
+                                        v1::Study* response) override;
+  grpc::ServerWriteReactor<v1::ProgressEvent>* WatchStudy(
+      grpc::CallbackServerContext* ctx, const v1::WatchStudyRequest* request) override;
+  grpc::ServerUnaryReactor* GetParetoFront(grpc::CallbackServerContext* ctx,
+                                           const v1::GetParetoFrontRequest* request,
+                                           v1::ParetoFront* response) override;
+  grpc::ServerWriteReactor<v1::StoredEvaluation>* ListEvaluations(
+      grpc::CallbackServerContext* ctx, const v1::ListEvaluationsRequest* request) override;
+
+  // The blocking bodies, also used directly by tests.
+  absl::StatusOr<v1::Study> DoCreate(const v1::StudySpec& spec, const std::string& owner);
+  absl::StatusOr<v1::Study> DoGet(const std::string& id);
+  absl::StatusOr<v1::Study> DoCancel(const std::string& id);
+  absl::StatusOr<v1::ParetoFront> DoFront(const v1::GetParetoFrontRequest& request);
+
+  boost::asio::thread_pool& pool() { return pool_; }
+  storage::StudyStore* store() { return store_; }
+  StudyManager* manager() { return manager_; }
+
+ private:
+  // Runs `body` on the pool and finishes the unary call with its status.
+  grpc::ServerUnaryReactor* Offload(grpc::CallbackServerContext* ctx,
+                                    std::function<absl::Status()> body);
+
+  storage::StudyStore* store_;
+  StudyManager* manager_;
+  StudiesServiceOptions options_;
+  boost::asio::thread_pool pool_;
+};
+
+}  // namespace sprung::coordinator
+
+#endif  // SPRUNG_COORDINATOR_SERVICE_STUDIES_SERVICE_H_

@@ -1,0 +1,182 @@
+#include "coordinator/service/watch_reactors.h"
+
+#include <memory>
+#include <utility>
+#include <vector>
+
+#include "absl/synchronization/mutex.h"
+#include "boost/asio/post.hpp"
+#include "coordinator/service/studies_service.h"
+#include "coordinator/service/study_convert.h"
+#include "worker/service/grpc_status.h"
+
+namespace sprung::coordinator {
+namespace {
+
+// Writes the hub's latest event whenever no write is in flight and the event is newer than
+// the last one written; finishes after writing a terminal event. Without a hub (the study
+// is not running here) it writes the stored state once and finishes.
+class WatchReactor : public grpc::ServerWriteReactor<v1::ProgressEvent> {
+ public:
+  WatchReactor(StudiesService* service, std::string id) : service_(service), id_(std::move(id)) {
+    hub_ = service_->manager()->Hub(id_);
+    if (hub_ != nullptr) {
+      token_ = hub_->Subscribe([this] { MaybeWrite(); });
+      MaybeWrite();
+      return;
+    }
+    // Not running here: the stored record answers, read on the pool (it blocks).
+    pending_read_ = true;
+    boost::asio::post(service_->pool(), [this] { WriteStoredState(); });
+  }
+
+  void OnWriteDone(bool ok) override {
+    {
+      absl::MutexLock lock(&mu_);
+      writing_ = false;
+      if (finished_) return;
+      if (!ok || last_terminal_) {
+        finished_ = true;
+        Finish(ok ? grpc::Status::OK : grpc::Status(grpc::StatusCode::CANCELLED, "watcher gone"));
+        return;
+      }
+    }
+    MaybeWrite();
+  }
+
+  void OnCancel() override {
+    absl::MutexLock lock(&mu_);
+    cancelled_ = true;
+    // While the stored state is being read, that read finishes the call (this object must
+    // stay alive until it returns).
+    if (finished_ || pending_read_) return;
+    finished_ = true;
+    Finish(grpc::Status(grpc::StatusCode::CANCELLED, "watch cancelled"));
+  }
+
+  void OnDone() override {
+    if (hub_ != nullptr) hub_->Unsubscribe(token_);
+    delete this;
+  }
+
+ private:
+  void WriteStoredState() {
+    auto record = service_->store()->GetStudy(id_);
+    absl::MutexLock lock(&mu_);
+    pending_read_ = false;
+    finished_ = true;  // whatever happens below ends the call
+    if (cancelled_) {
+      Finish(grpc::Status(grpc::StatusCode::CANCELLED, "watch cancelled"));
+    } else if (!record.ok()) {
+      Finish(worker::ToGrpcStatus(record.status()));
+    } else {
+      event_ = ToProto(ProgressFromRecord(*record));
+      // One event, then done: WriteAndFinish avoids a second round trip.
+      StartWriteAndFinish(&event_, grpc::WriteOptions(), grpc::Status::OK);
+    }
+  }
+
+  void MaybeWrite() {
+    absl::MutexLock lock(&mu_);
+    if (writing_ || finished_ || last_terminal_) return;
+    Progress p = hub_->Latest();
+    if (p.sequence <= last_sequence_) return;
+    last_sequence_ = p.sequence;
+    last_terminal_ = p.Terminal();
+    event_ = ToProto(p);
+    writing_ = true;
+    StartWrite(&event_);
+  }
+
+  StudiesService* service_;
+  const std::string id_;
+  std::shared_ptr<ProgressHub> hub_;
+  int token_ = -1;
+  absl::Mutex mu_;
+  v1::ProgressEvent event_ ABSL_GUARDED_BY(mu_);
+  bool writing_ ABSL_GUARDED_BY(mu_) = false;
+  bool finished_ ABSL_GUARDED_BY(mu_) = false;
+  bool last_terminal_ ABSL_GUARDED_BY(mu_) = false;
+  bool cancelled_ ABSL_GUARDED_BY(mu_) = false;
+  bool pending_read_ ABSL_GUARDED_BY(mu_) = false;
+  int64_t last_sequence_ ABSL_GUARDED_BY(mu_) = -1;
+};
+
+// Streams stored evaluations a page at a time: the next page is fetched (on the service's
+// pool) only when the previous one has been written, so memory stays bounded.
+class ListEvaluationsReactor : public grpc::ServerWriteReactor<v1::StoredEvaluation> {
+ public:
+  ListEvaluationsReactor(StudiesService* service, const v1::ListEvaluationsRequest& request)
+      : service_(service), id_(request.id()) {
+    if (request.has_generation()) filter_.generation = request.generation();
+    if (!request.status().empty()) filter_.status = request.status();
+    filter_.limit = kPage;
+    boost::asio::post(service_->pool(), [this] { Fetch(true); });
+  }
+
+  void OnWriteDone(bool ok) override {
+    if (!ok) {
+      Finish(grpc::Status(grpc::StatusCode::CANCELLED, "reader gone"));
+      return;
+    }
+    WriteNext();
+  }
+
+  void OnDone() override { delete this; }
+
+ private:
+  static constexpr int64_t kPage = 1000;
+
+  void Fetch(bool first) {
+    if (first) {
+      auto study = service_->store()->GetStudy(id_);
+      if (!study.ok()) {
+        Finish(worker::ToGrpcStatus(study.status()));
+        return;
+      }
+    }
+    auto page = service_->store()->ListEvaluations(id_, filter_);
+    if (!page.ok()) {
+      Finish(worker::ToGrpcStatus(page.status()));
+      return;
+    }
+    page_ = std::move(*page);
+    next_ = 0;
+    last_page_ = static_cast<int64_t>(page_.size()) < kPage;
+    if (!page_.empty()) filter_.after_eval_id = page_.back().eval_id;
+    WriteNext();
+  }
+
+  void WriteNext() {
+    if (next_ < page_.size()) {
+      message_ = ToProto(page_[next_++]);
+      StartWrite(&message_);
+    } else if (last_page_) {
+      Finish(grpc::Status::OK);
+    } else {
+      boost::asio::post(service_->pool(), [this] { Fetch(false); });
+    }
+  }
+
+  StudiesService* service_;
+  const std::string id_;
+  storage::EvaluationFilter filter_;
+  std::vector<storage::EvaluationRecord> page_;
+  size_t next_ = 0;
+  bool last_page_ = false;
+  v1::StoredEvaluation message_;
+};
+
+}  // namespace
+
+grpc::ServerWriteReactor<v1::ProgressEvent>* NewWatchReactor(StudiesService* service,
+                                                             const std::string& study_id) {
+  return new WatchReactor(service, study_id);
+}
+
+grpc::ServerWriteReactor<v1::StoredEvaluation>* NewListEvaluationsReactor(
+    StudiesService* service, const v1::ListEvaluationsRequest& request) {
+  return new ListEvaluationsReactor(service, request);
+}
+
+}  // namespace sprung::coordinator

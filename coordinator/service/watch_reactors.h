@@ -1,0 +1,24 @@
+// Server-streaming reactors of the Studies service: WatchStudy (progress events until the
+// study ends) and ListEvaluations (stored rows, fetched a page at a time). Each reactor owns
+// itself and is deleted in OnDone, as gRPC's callback API expects.
+#ifndef SPRUNG_COORDINATOR_SERVICE_WATCH_REACTORS_H_
+#define SPRUNG_COORDINATOR_SERVICE_WATCH_REACTORS_H_
+
+#include <string>
+
+#include "grpcpp/grpcpp.h"
+#include "sprung/v1/studies.pb.h"
+
+namespace sprung::coordinator {
+
+class StudiesService;
+
+grpc::ServerWriteReactor<v1::ProgressEvent>* NewWatchReactor(StudiesService* service,
+                                                             const std::string& study_id);
+
+grpc::ServerWriteReactor<v1::StoredEvaluation>* NewListEvaluationsReactor(
+    StudiesService* service, const v1::ListEvaluationsRequest& request);
+
+}  // namespace sprung::coordinator
+
+#endif  // SPRUNG_COORDINATOR_SERVICE_WATCH_REACTORS_H_

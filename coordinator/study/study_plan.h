@@ -1,0 +1,53 @@
+// StudyPlan: a validated study spec turned into what the runner needs, in plain types
+// (coordinator/service builds it from the StudySpec proto). Immutable once built.
+#ifndef SPRUNG_COORDINATOR_STUDY_STUDY_PLAN_H_
+#define SPRUNG_COORDINATOR_STUDY_STUDY_PLAN_H_
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "absl/status/statusor.h"
+#include "coordinator/algorithms/algorithm.h"
+#include "worker/sim/spec.h"
+
+namespace sprung::coordinator {
+
+struct ObjectiveDef {
+  std::string name;          // also the metric's name in the evaluation input
+  bool maximize = false;
+  double weight = 1.0;
+  bool normalize_by_nominal = false;
+};
+
+struct ConstraintDef {
+  std::string name;          // also the metric's name in the evaluation input
+  bool less_equal = true;    // metric <= bound (false: metric >= bound)
+  double bound = 0.0;
+};
+
+using AlgorithmFactory = std::function<absl::StatusOr<std::unique_ptr<Algorithm>>()>;
+
+struct StudyPlan {
+  std::string study_id;
+  // Model, scenarios and every metric: one per objective and constraint (named after them)
+  // plus the extra metrics the spec asked to record.
+  std::shared_ptr<const sim::EvaluateInput> input;
+  Problem problem;
+  std::vector<ObjectiveDef> objectives;
+  std::vector<ConstraintDef> constraints;
+  AlgorithmFactory make_algorithm;
+  int64_t max_evaluations = 0;       // 0: as many as the algorithm asks for
+  int64_t evaluations_total = 0;     // expected evaluations, for progress and ETA
+  int batch_size = 16;
+  // Hypervolume reference in the algorithm's space (objectives minimised, maximised ones
+  // negated, normalised ones divided by the nominal value). Empty: derived from the first
+  // generation (worst successful value of each objective plus 10 % of its range).
+  std::vector<double> reference_point;
+};
+
+}  // namespace sprung::coordinator
+
+#endif  // SPRUNG_COORDINATOR_STUDY_STUDY_PLAN_H_

@@ -1,0 +1,181 @@
+// Unit tests of the study runner against the in-memory store and the in-process evaluator.
+// (The same paths with PostgreSQL and real workers are covered in tests/.)
+#include "coordinator/study/study_runner.h"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <memory>
+
+#include "coordinator/algorithms/nsga2.h"
+#include "coordinator/dispatch/in_process_evaluator.h"
+#include "storage/memory/memory_study_store.h"
+
+namespace sprung::coordinator {
+namespace {
+
+using storage::StudyState;
+
+// ZDT1 with 6 variables, NSGA-II with 12 individuals for 5 generations.
+std::unique_ptr<StudyPlan> Zdt1Plan(const std::string& id, int generations = 5) {
+  auto plan = std::make_unique<StudyPlan>();
+  plan->study_id = id;
+  auto input = std::make_shared<sim::EvaluateInput>();
+  input->model.topology = "zdt1";
+  input->model.parameters["n"] = 6;
+  for (const char* f : {"f1", "f2"}) {
+    sim::MetricSpec m;
+    m.name = f;
+    m.output = f;
+    m.kind = "value";
+    input->metrics.push_back(m);
+  }
+  plan->input = input;
+  for (int i = 1; i <= 6; ++i) {
+    plan->problem.variables.push_back(Variable{"x" + std::to_string(i), 0.0, 1.0, false, {}});
+  }
+  plan->problem.num_objectives = 2;
+  plan->objectives = {ObjectiveDef{"f1"}, ObjectiveDef{"f2"}};
+  plan->reference_point = {11, 11};
+  Nsga2Options opt;
+  opt.population_size = 12;
+  opt.generations = generations;
+  opt.seed = 7;
+  const Problem problem = plan->problem;
+  plan->make_algorithm = [problem, opt]() -> absl::StatusOr<std::unique_ptr<Algorithm>> {
+    auto a = Nsga2::Create(problem, opt);
+    if (!a.ok()) return a.status();
+    return std::unique_ptr<Algorithm>(std::move(*a));
+  };
+  plan->evaluations_total = 12 * generations;
+  plan->batch_size = 5;
+  return plan;
+}
+
+storage::StudyRecord Record(const std::string& id, int64_t total) {
+  storage::StudyRecord r;
+  r.id = id;
+  r.name = "zdt1";
+  r.owner = "test";
+  r.evaluations_total = total;
+  return r;
+}
+
+// Runs a plan to its end and returns the final front's evaluation ids.
+std::vector<int64_t> RunToEnd(storage::StudyStore& store, Evaluator& evaluator,
+                              const StudyPlan& plan) {
+  ProgressHub hub(Progress{});
+  StudyRunner runner(plan, &store, &evaluator, &hub);
+  runner.Start();
+  runner.Join();
+  EXPECT_TRUE(hub.Latest().Terminal());
+  auto front = store.GetFront(plan.study_id, std::nullopt);
+  EXPECT_TRUE(front.ok() && front->has_value());
+  return front.ok() && front->has_value() ? (*front)->eval_ids : std::vector<int64_t>{};
+}
+
+TEST(StudyRunner, CompletesAndStoresEveryEvaluationOnceWithAFrontPerGeneration) {
+  storage::MemoryStudyStore store;
+  InProcessEvaluator evaluator(2);
+  auto plan = Zdt1Plan("s1");
+  ASSERT_TRUE(store.CreateStudy(Record("s1", plan->evaluations_total)).ok());
+  ProgressHub hub(Progress{});
+  StudyRunner runner(*plan, &store, &evaluator, &hub);
+  runner.Start();
+  runner.Join();
+  const Progress last = hub.Latest();
+  EXPECT_EQ(last.state, StudyState::kCompleted) << last.message;
+  EXPECT_EQ(last.evaluations_done, 60);
+  EXPECT_GT(last.hypervolume, 0.0);
+  auto evals = store.ListEvaluations("s1", {});
+  ASSERT_TRUE(evals.ok());
+  ASSERT_EQ(evals->size(), 60u);
+  for (size_t i = 0; i < evals->size(); ++i) {
+    EXPECT_EQ((*evals)[i].eval_id, static_cast<int64_t>(i));
+    EXPECT_EQ((*evals)[i].status, "ok");
+    EXPECT_EQ((*evals)[i].objectives.size(), 2u);
+  }
+  for (int g = 0; g < 5; ++g) {
+    auto f = store.GetFront("s1", g);
+    ASSERT_TRUE(f.ok());
+    EXPECT_TRUE(f->has_value()) << "generation " << g;
+  }
+  auto study = store.GetStudy("s1");
+  ASSERT_TRUE(study.ok());
+  EXPECT_EQ(study->state, StudyState::kCompleted);
+}
+
+TEST(StudyRunner, GivesTheSameFrontWhateverTheThreadCountAndBatchSize) {
+  storage::MemoryStudyStore store_a, store_b;
+  InProcessEvaluator one(1), three(3);
+  auto plan_a = Zdt1Plan("a");
+  auto plan_b = Zdt1Plan("a");
+  plan_b->batch_size = 1;
+  ASSERT_TRUE(store_a.CreateStudy(Record("a", 60)).ok());
+  ASSERT_TRUE(store_b.CreateStudy(Record("a", 60)).ok());
+  EXPECT_EQ(RunToEnd(store_a, one, *plan_a), RunToEnd(store_b, three, *plan_b));
+}
+
+// Abandons its runner (as a coordinator dying would) after `calls` evaluation calls.
+class AbandoningEvaluator : public Evaluator {
+ public:
+  AbandoningEvaluator(Evaluator* inner, int calls) : inner_(inner), left_(calls) {}
+  StudyRunner* runner = nullptr;
+  absl::StatusOr<std::vector<Outcome>> Evaluate(const EvaluationJob& job,
+                                                const std::vector<sim::Candidate>& c,
+                                                const EvaluateControl& control) override {
+    if (--left_ < 0) {
+      runner->Abandon();
+      return absl::CancelledError("abandoned");
+    }
+    return inner_->Evaluate(job, c, control);
+  }
+
+ private:
+  Evaluator* inner_;
+  std::atomic<int> left_;
+};
+
+TEST(StudyRunner, ResumedFromItsCheckpointEndsWithTheSameFrontAsAnUninterruptedRun) {
+  InProcessEvaluator evaluator(2);
+  storage::MemoryStudyStore reference_store;
+  auto plan = Zdt1Plan("r");
+  ASSERT_TRUE(reference_store.CreateStudy(Record("r", 60)).ok());
+  const std::vector<int64_t> reference = RunToEnd(reference_store, evaluator, *plan);
+
+  storage::MemoryStudyStore store;
+  ASSERT_TRUE(store.CreateStudy(Record("r", 60)).ok());
+  {
+    AbandoningEvaluator dying(&evaluator, 3);
+    ProgressHub hub(Progress{});
+    StudyRunner runner(*plan, &store, &dying, &hub);
+    dying.runner = &runner;
+    runner.Start();
+    runner.Join();
+  }
+  auto partial = store.ListEvaluations("r", {});
+  ASSERT_TRUE(partial.ok());
+  EXPECT_EQ(partial->size(), 36u);  // three whole generations committed
+  EXPECT_EQ(store.GetStudy("r")->state, StudyState::kRunning);  // left resumable
+  EXPECT_EQ(RunToEnd(store, evaluator, *plan), reference);
+  EXPECT_EQ(store.ListEvaluations("r", {})->size(), 60u);
+}
+
+TEST(StudyRunner, CancelStopsTheStudyAndMarksItCancelled) {
+  storage::MemoryStudyStore store;
+  InProcessEvaluator evaluator(1);
+  auto plan = Zdt1Plan("c", 1000);
+  ASSERT_TRUE(store.CreateStudy(Record("c", plan->evaluations_total)).ok());
+  ProgressHub hub(Progress{});
+  StudyRunner runner(*plan, &store, &evaluator, &hub);
+  runner.Start();
+  while (hub.Latest().evaluations_done < 24) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  runner.Cancel();
+  runner.Join();
+  EXPECT_EQ(hub.Latest().state, StudyState::kCancelled);
+  EXPECT_EQ(store.GetStudy("c")->state, StudyState::kCancelled);
+  EXPECT_LT(store.ListEvaluations("c", {})->size(), 12000u);
+}
+
+}  // namespace
+}  // namespace sprung::coordinator

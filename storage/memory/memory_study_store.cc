@@ -1,0 +1,206 @@
+#include "storage/memory/memory_study_store.h"
+
+#include <algorithm>
+#include <chrono>
+
+#include "absl/strings/str_cat.h"
+#include "common/status_macros.h"
+#include "nlohmann/json.hpp"
+#include "storage/validation.h"
+
+namespace sprung::storage {
+namespace {
+
+int64_t NowMs() {
+  return std::chrono::duration_cast<std::chrono::milliseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+absl::Status NotFound(const std::string& id) {
+  return absl::NotFoundError(absl::StrCat("no study \"", id, "\""));
+}
+
+// PostgreSQL refuses invalid JSON in jsonb columns; so does the fake.
+absl::Status CheckJson(const char* field, const std::string& text) {
+  if (!nlohmann::json::accept(text)) {
+    return absl::InvalidArgumentError(absl::StrCat(field, " is not valid JSON"));
+  }
+  return absl::OkStatus();
+}
+
+bool IsTerminal(StudyState s) {
+  return s == StudyState::kCompleted || s == StudyState::kFailed || s == StudyState::kCancelled;
+}
+
+}  // namespace
+
+MemoryStudyStore::Study* MemoryStudyStore::Find(const std::string& id) {
+  auto it = studies_.find(id);
+  return it == studies_.end() ? nullptr : &it->second;
+}
+
+absl::Status MemoryStudyStore::CreateStudy(const StudyRecord& study) {
+  SPRUNG_RETURN_IF_ERROR(ValidateNewStudy(study));
+  if (!study.spec_json.empty()) SPRUNG_RETURN_IF_ERROR(CheckJson("spec_json", study.spec_json));
+  absl::MutexLock lock(&mu_);
+  if (studies_.contains(study.id)) {
+    return absl::AlreadyExistsError(absl::StrCat("study \"", study.id, "\" already exists"));
+  }
+  Study& stored = studies_[study.id];
+  stored.record = study;
+  // What the store fills in, whatever the caller passed (as in PostgreSQL).
+  stored.record.created_at_ms = NowMs();
+  stored.record.started_at_ms = 0;
+  stored.record.finished_at_ms = 0;
+  stored.record.evaluations_done = 0;
+  stored.record.evaluations_failed = 0;
+  stored.record.generation = -1;
+  stored.seq = next_seq_++;
+  return absl::OkStatus();
+}
+
+absl::StatusOr<StudyRecord> MemoryStudyStore::GetStudy(const std::string& id) {
+  absl::MutexLock lock(&mu_);
+  Study* study = Find(id);
+  if (study == nullptr) return NotFound(id);
+  return study->record;
+}
+
+std::vector<StudyRecord> MemoryStudyStore::SortedBySeq(bool newest_first, bool unfinished_only,
+                                                       const std::string& owner) const {
+  std::vector<const Study*> picked;
+  for (const auto& [id, study] : studies_) {
+    if (!owner.empty() && study.record.owner != owner) continue;
+    if (unfinished_only && IsTerminal(study.record.state)) continue;
+    picked.push_back(&study);
+  }
+  std::sort(picked.begin(), picked.end(), [&](const Study* a, const Study* b) {
+    return newest_first ? a->seq > b->seq : a->seq < b->seq;
+  });
+  std::vector<StudyRecord> out;
+  for (const Study* study : picked) out.push_back(study->record);
+  return out;
+}
+
+absl::StatusOr<std::vector<StudyRecord>> MemoryStudyStore::ListStudies(const std::string& owner) {
+  absl::MutexLock lock(&mu_);
+  return SortedBySeq(/*newest_first=*/true, /*unfinished_only=*/false, owner);
+}
+
+absl::StatusOr<std::vector<StudyRecord>> MemoryStudyStore::ListUnfinishedStudies() {
+  absl::MutexLock lock(&mu_);
+  return SortedBySeq(/*newest_first=*/false, /*unfinished_only=*/true, "");
+}
+
+absl::Status MemoryStudyStore::UpdateStudyState(const std::string& id, StudyState state,
+                                                const std::string& message) {
+  absl::MutexLock lock(&mu_);
+  Study* study = Find(id);
+  if (study == nullptr) return NotFound(id);
+  StudyRecord& r = study->record;
+  // The same rules as kUpdateStudyState (storage/postgres/queries.h).
+  if (state == StudyState::kRunning && r.started_at_ms == 0) r.started_at_ms = NowMs();
+  if (IsTerminal(state)) {
+    if (r.finished_at_ms == 0) r.finished_at_ms = NowMs();
+  } else {
+    r.finished_at_ms = 0;
+  }
+  r.state = state;
+  r.message = message;
+  return absl::OkStatus();
+}
+
+absl::Status MemoryStudyStore::CommitGeneration(const GenerationCommit& commit) {
+  SPRUNG_RETURN_IF_ERROR(ValidateGenerationCommit(commit));
+  absl::MutexLock lock(&mu_);
+  Study* study = Find(commit.study_id);
+  if (study == nullptr) return NotFound(commit.study_id);
+  // Validation above is the only way to fail, so from here on everything is applied: all or
+  // nothing, as in one transaction.
+  const int64_t now = NowMs();
+  for (const EvaluationRecord& e : commit.evaluations) {
+    auto [it, inserted] = study->evaluations.try_emplace(e.eval_id, e);
+    if (!inserted) continue;  // stored by an earlier attempt: keep the first
+    it->second.created_at_ms = now;
+    ++study->record.evaluations_done;
+    if (e.status != "ok") ++study->record.evaluations_failed;
+  }
+  if (commit.front.has_value()) study->fronts[commit.generation] = *commit.front;
+  study->checkpoints[commit.generation] = commit.checkpoint;
+  study->record.generation = std::max(study->record.generation, commit.generation);
+  return absl::OkStatus();
+}
+
+absl::StatusOr<std::optional<CheckpointRecord>> MemoryStudyStore::LatestCheckpoint(
+    const std::string& study_id) {
+  absl::MutexLock lock(&mu_);
+  Study* study = Find(study_id);
+  if (study == nullptr) return NotFound(study_id);
+  if (study->checkpoints.empty()) return std::optional<CheckpointRecord>();
+  return std::optional<CheckpointRecord>(study->checkpoints.rbegin()->second);
+}
+
+absl::StatusOr<std::vector<EvaluationRecord>> MemoryStudyStore::ListEvaluations(
+    const std::string& study_id, const EvaluationFilter& filter) {
+  if (filter.limit < 0) return absl::InvalidArgumentError("EvaluationFilter.limit must be >= 0");
+  absl::MutexLock lock(&mu_);
+  Study* study = Find(study_id);
+  if (study == nullptr) return NotFound(study_id);
+  std::vector<EvaluationRecord> out;
+  for (auto it = study->evaluations.upper_bound(filter.after_eval_id);
+       it != study->evaluations.end(); ++it) {
+    if (filter.limit > 0 && static_cast<int64_t>(out.size()) >= filter.limit) break;
+    const EvaluationRecord& e = it->second;
+    if (filter.generation.has_value() && e.generation != *filter.generation) continue;
+    if (filter.status.has_value() && e.status != *filter.status) continue;
+    out.push_back(e);
+  }
+  return out;
+}
+
+absl::StatusOr<std::optional<FrontRecord>> MemoryStudyStore::GetFront(
+    const std::string& study_id, std::optional<int> generation) {
+  absl::MutexLock lock(&mu_);
+  Study* study = Find(study_id);
+  if (study == nullptr) return NotFound(study_id);
+  if (generation.has_value()) {
+    auto it = study->fronts.find(*generation);
+    if (it == study->fronts.end()) return std::optional<FrontRecord>();
+    return std::optional<FrontRecord>(it->second);
+  }
+  if (study->fronts.empty()) return std::optional<FrontRecord>();
+  return std::optional<FrontRecord>(study->fronts.rbegin()->second);
+}
+
+absl::Status MemoryStudyStore::SaveDecision(const std::string& study_id, const std::string& method,
+                                            const std::string& spec_json,
+                                            const std::string& ranking_json) {
+  SPRUNG_RETURN_IF_ERROR(CheckJson("decision spec", spec_json));
+  SPRUNG_RETURN_IF_ERROR(CheckJson("decision ranking", ranking_json));
+  absl::MutexLock lock(&mu_);
+  Study* study = Find(study_id);
+  if (study == nullptr) return NotFound(study_id);
+  ++study->decisions;  // the interface has no reader for decisions yet
+  return absl::OkStatus();
+}
+
+absl::Status MemoryStudyStore::SaveAnalysis(const std::string& study_id, const std::string& kind,
+                                            const std::string& result_json) {
+  SPRUNG_RETURN_IF_ERROR(CheckJson("analysis result", result_json));
+  absl::MutexLock lock(&mu_);
+  Study* study = Find(study_id);
+  if (study == nullptr) return NotFound(study_id);
+  study->analyses.emplace_back(kind, result_json);
+  return absl::OkStatus();
+}
+
+absl::StatusOr<std::vector<std::pair<std::string, std::string>>> MemoryStudyStore::ListAnalyses(
+    const std::string& study_id) {
+  absl::MutexLock lock(&mu_);
+  Study* study = Find(study_id);
+  if (study == nullptr) return NotFound(study_id);
+  return study->analyses;
+}
+
+}  // namespace sprung::storage

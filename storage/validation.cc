@@ -1,0 +1,44 @@
+#include "storage/validation.h"
+
+#include <algorithm>
+#include <vector>
+
+#include "absl/strings/str_cat.h"
+
+namespace sprung::storage {
+
+absl::Status ValidateNewStudy(const StudyRecord& study) {
+  if (study.id.empty()) return absl::InvalidArgumentError("study id must not be empty");
+  return absl::OkStatus();
+}
+
+absl::Status ValidateGenerationCommit(const GenerationCommit& commit) {
+  if (commit.study_id.empty()) {
+    return absl::InvalidArgumentError("GenerationCommit.study_id must not be empty");
+  }
+  if (commit.generation < 0) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("GenerationCommit.generation must be >= 0, is ", commit.generation));
+  }
+  if (commit.front.has_value() && commit.front->generation != commit.generation) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("GenerationCommit.front.generation (", commit.front->generation,
+                     ") differs from GenerationCommit.generation (", commit.generation, ")"));
+  }
+  if (commit.checkpoint.generation != commit.generation) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("GenerationCommit.checkpoint.generation (", commit.checkpoint.generation,
+                     ") differs from GenerationCommit.generation (", commit.generation, ")"));
+  }
+  std::vector<int64_t> ids;
+  ids.reserve(commit.evaluations.size());
+  for (const EvaluationRecord& e : commit.evaluations) ids.push_back(e.eval_id);
+  std::sort(ids.begin(), ids.end());
+  if (auto dup = std::adjacent_find(ids.begin(), ids.end()); dup != ids.end()) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("GenerationCommit.evaluations has eval_id ", *dup, " more than once"));
+  }
+  return absl::OkStatus();
+}
+
+}  // namespace sprung::storage

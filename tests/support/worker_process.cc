@@ -1,0 +1,34 @@
+#include "tests/support/worker_process.h"
+
+#include "absl/strings/numbers.h"
+#include "absl/strings/str_cat.h"
+#include "tests/support/binaries.h"
+
+namespace sprung::testing {
+
+absl::StatusOr<std::unique_ptr<WorkerProcess>> WorkerProcess::Start(
+    const WorkerProcessOptions& options) {
+  std::string binary = options.binary;
+  if (binary.empty()) {
+    absl::StatusOr<std::string> built = WorkerBinary();
+    if (!built.ok()) return built.status();
+    binary = *built;
+  }
+  ChildProcessOptions child;
+  child.binary = binary;
+  child.args = {"--listen", "127.0.0.1:0", "--threads", absl::StrCat(options.threads)};
+  child.args.insert(child.args.end(), options.extra_args.begin(), options.extra_args.end());
+  absl::StatusOr<std::unique_ptr<ChildProcess>> process = ChildProcess::Start(child);
+  if (!process.ok()) return process.status();
+  absl::StatusOr<std::vector<std::string>> line = (*process)->WaitForLine(
+      R"(^sprung-worker listening on (\S+):([0-9]+)$)", options.startup_timeout);
+  if (!line.ok()) return line.status();
+  int port = 0;
+  if (!absl::SimpleAtoi((*line)[2], &port) || port <= 0) {
+    return absl::InternalError(absl::StrCat("bad port in '", (*line)[0], "'"));
+  }
+  return std::unique_ptr<WorkerProcess>(
+      new WorkerProcess(*std::move(process), absl::StrCat("127.0.0.1:", port), port));
+}
+
+}  // namespace sprung::testing

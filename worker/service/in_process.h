@@ -1,0 +1,32 @@
+// Synchronous evaluation of a whole EvaluateRequest in the calling thread: what the Simulator
+// service does, minus gRPC and the thread pool. The CLI's `simulate` verb and in-process
+// evaluators use it so that local and remote results come from the same code.
+// Pure functions; thread-safe.
+#ifndef SPRUNG_WORKER_SERVICE_IN_PROCESS_H_
+#define SPRUNG_WORKER_SERVICE_IN_PROCESS_H_
+
+#include <memory>
+
+#include "absl/status/statusor.h"
+#include "sprung/v1/simulator.pb.h"
+#include "worker/sim/evaluate.h"
+
+namespace sprung::worker {
+
+// sim::Prepare behind a guard: a malformed request is INVALID_ARGUMENT naming the field;
+// an exception escaping the sim library (a bug, or bad_alloc) becomes INTERNAL instead of
+// taking the process down.
+absl::StatusOr<std::unique_ptr<sim::PreparedRequest>> PrepareRequest(
+    const v1::EvaluateRequest& request, const sim::Limits& limits);
+
+// One candidate, with the same guard: an exception becomes a FAILED evaluation.
+v1::Evaluation EvaluateCandidate(const sim::PreparedRequest& prepared,
+                                 const v1::Candidate& candidate);
+
+// Prepares `request` and evaluates its candidates in order. `response.worker` is left empty.
+absl::StatusOr<v1::EvaluateResponse> EvaluateInProcess(const v1::EvaluateRequest& request,
+                                                       const sim::Limits& limits = {});
+
+}  // namespace sprung::worker
+
+#endif  // SPRUNG_WORKER_SERVICE_IN_PROCESS_H_

@@ -1,0 +1,95 @@
+#include "worker/sim/excitation/random_road.h"
+
+#include <cmath>
+#include <complex>
+#include <numbers>
+#include <utility>
+
+#include "absl/strings/str_cat.h"
+#include "common/status_macros.h"
+#include "unsupported/Eigen/FFT"
+#include "worker/sim/excitation/prng.h"
+
+namespace sprung::sim {
+namespace {
+
+constexpr double kN0 = 0.1;  // cycles/m, ISO 8608 reference spatial frequency
+
+}  // namespace
+
+absl::StatusOr<RandomRoad> RandomRoad::Synthesise(const RoadSpectrum& spectrum, double min_length) {
+  SPRUNG_CHECK(spectrum.n_min > 0.0 && spectrum.n_max > spectrum.n_min);
+  SPRUNG_CHECK(spectrum.gd_n0 > 0.0);
+  const double dx = 1.0 / (8.0 * spectrum.n_max);
+  // At least ten components in the lowest octave [n_min, 2 n_min].
+  const double length = std::max(min_length, 10.0 / spectrum.n_min);
+  std::size_t m = 16;
+  int log2 = 4;
+  while (static_cast<double>(m) * dx < length) {
+    if (++log2 > kMaxLog2Points) {
+      return absl::InvalidArgumentError(
+          absl::StrCat("a random road of ", length, " m at ", dx, " m spacing needs more than 2^",
+                       kMaxLog2Points, " grid points: shorten the duration or lower n_max"));
+    }
+    m *= 2;
+  }
+  const double period = static_cast<double>(m) * dx;
+  const double two_pi = 2.0 * std::numbers::pi;
+
+  // Hermitian pair for k and M - k so that one IFFT yields z + i dz/dx (see the header):
+  // H_k = (a/2) e^{i phi} (1 - 2 pi n),  H_{M-k} = (a/2) e^{-i phi} (1 + 2 pi n).
+  std::vector<std::complex<double>> spectrum_bins(m, 0.0);
+  Xoshiro256StarStar rng(spectrum.seed);
+  for (std::size_t k = 1; k < m / 2; ++k) {
+    const double n = static_cast<double>(k) / period;
+    if (n < spectrum.n_min || n > spectrum.n_max) continue;
+    const double gd = spectrum.gd_n0 * std::pow(n / kN0, -spectrum.waviness);
+    const double half_a = 0.5 * std::sqrt(2.0 * gd / period);
+    const std::complex<double> e = std::polar(1.0, two_pi * rng.Uniform());
+    spectrum_bins[k] = half_a * e * (1.0 - two_pi * n);
+    spectrum_bins[m - k] = half_a * std::conj(e) * (1.0 + two_pi * n);
+  }
+  Eigen::FFT<double> fft;
+  fft.SetFlag(Eigen::FFT<double>::Unscaled);
+  std::vector<std::complex<double>> road(m);
+  fft.inv(road, spectrum_bins);  // sum_k H_k e^{+i 2 pi j k / M}
+
+  std::vector<double> z(m), dz(m);
+  for (std::size_t j = 0; j < m; ++j) {
+    z[j] = road[j].real();
+    dz[j] = road[j].imag();
+  }
+  return RandomRoad(dx, std::move(z), std::move(dz));
+}
+
+void RandomRoad::Locate(double x, std::size_t* j, double* s) const {
+  const double u = x / dx_;
+  const double cell = std::floor(u);
+  *s = u - cell;
+  const auto m = static_cast<long long>(z_.size());
+  long long i = static_cast<long long>(cell) % m;
+  if (i < 0) i += m;
+  *j = static_cast<std::size_t>(i);
+}
+
+double RandomRoad::Height(double x) const {
+  std::size_t j;
+  double s;
+  Locate(x, &j, &s);
+  const std::size_t k = (j + 1) % z_.size();
+  const double s2 = s * s, s3 = s2 * s;
+  return (2 * s3 - 3 * s2 + 1) * z_[j] + (s3 - 2 * s2 + s) * dx_ * dz_[j] +
+         (-2 * s3 + 3 * s2) * z_[k] + (s3 - s2) * dx_ * dz_[k];
+}
+
+double RandomRoad::Slope(double x) const {
+  std::size_t j;
+  double s;
+  Locate(x, &j, &s);
+  const std::size_t k = (j + 1) % z_.size();
+  const double s2 = s * s;
+  return (6 * s2 - 6 * s) * (z_[j] - z_[k]) / dx_ + (3 * s2 - 4 * s + 1) * dz_[j] +
+         (3 * s2 - 2 * s) * dz_[k];
+}
+
+}  // namespace sprung::sim

@@ -1,0 +1,109 @@
+#include "worker/sim/models/compiled_model.h"
+
+#include "gtest/gtest.h"
+
+namespace sprung::sim {
+namespace {
+
+ModelSpec Spec(const std::string& topology) {
+  ModelSpec spec;
+  spec.topology = topology;
+  return spec;
+}
+
+std::unique_ptr<CompiledModel> MustCompile(const ModelSpec& spec) {
+  absl::StatusOr<std::unique_ptr<CompiledModel>> m = CompiledModel::Compile(spec);
+  EXPECT_TRUE(m.ok()) << m.status();
+  return m.ok() ? std::move(*m) : nullptr;
+}
+
+std::vector<std::string> Names(const CompiledModel& m) {
+  std::vector<std::string> names;
+  for (const ParameterInfo& p : m.parameters()) names.push_back(p.name);
+  return names;
+}
+
+TEST(CompiledModel, UserElementRolesAreAddressedAsElementDotRoleAfterModelParameters) {
+  ModelSpec spec = Spec("quarter_car");
+  spec.connections = {{"suspension", false, {{"linear_spring", "helper", {{"k", 5000.0}}}}}};
+  std::unique_ptr<CompiledModel> m = MustCompile(spec);
+  ASSERT_NE(m, nullptr);
+  EXPECT_EQ(Names(*m), (std::vector<std::string>{"ms", "mu", "ks", "cs", "kt", "ct", "helper.k"}));
+  EXPECT_EQ(m->parameters()[6].unit, "N/m");
+  absl::StatusOr<std::vector<double>> v = m->Resolve({{"helper.k", 7000.0}});
+  ASSERT_TRUE(v.ok()) << v.status();
+  EXPECT_EQ((*v)[6], 7000.0);
+  EXPECT_EQ((*m->Resolve({}))[6], 5000.0);  // the ElementSpec value is the base value
+}
+
+TEST(CompiledModel, BuiltInsActInParallelWithUserElementsUnlessReplaced) {
+  ModelSpec spec = Spec("quarter_car");
+  spec.connections = {{"suspension", false, {{"linear_spring", "helper", {{"k", 5000.0}}}}}};
+  std::unique_ptr<CompiledModel> m = MustCompile(spec);
+  ASSERT_NE(m, nullptr);
+  std::unique_ptr<DynamicModel> model = m->Instantiate(*m->Resolve({}));
+  const Connection& suspension = model->connections()[0].forces;
+  EXPECT_EQ(suspension.num_elements(), 3);
+  EXPECT_DOUBLE_EQ(suspension.Linearise().stiffness, 29300.0 + 5000.0);
+  EXPECT_DOUBLE_EQ(suspension.Linearise().damping, 3000.0);
+  spec.connections[0].replace_defaults = true;
+  m = MustCompile(spec);
+  model = m->Instantiate(*m->Resolve({}));
+  EXPECT_EQ(model->connections()[0].forces.num_elements(), 1);
+  EXPECT_DOUBLE_EQ(model->connections()[0].forces.Linearise().stiffness, 5000.0);
+  EXPECT_DOUBLE_EQ(model->connections()[1].forces.Linearise().stiffness, 290000.0);
+}
+
+TEST(CompiledModel, FixedValuesOverrideDefaultsAndCandidatesOverrideFixedValues) {
+  ModelSpec spec = Spec("quarter_car");
+  spec.parameters = {{"ms", 300.0}};
+  std::unique_ptr<CompiledModel> m = MustCompile(spec);
+  ASSERT_NE(m, nullptr);
+  EXPECT_EQ((*m->Resolve({}))[0], 300.0);
+  EXPECT_EQ((*m->Resolve({{"ms", 250.0}}))[0], 250.0);
+  EXPECT_EQ(m->Instantiate(*m->Resolve({}))->mass()(0, 0), 300.0);
+}
+
+TEST(CompiledModel, HalfCarGeometryFollowsTheWheelbaseOfTheCandidate) {
+  std::unique_ptr<CompiledModel> m = MustCompile(Spec("half_car"));
+  ASSERT_NE(m, nullptr);
+  std::unique_ptr<DynamicModel> model = m->Instantiate(*m->Resolve({{"l2", 1.5}}));
+  ASSERT_EQ(model->num_inputs(), 2);
+  EXPECT_EQ(model->inputs()[0].axle_offset, 0.0);
+  EXPECT_DOUBLE_EQ(model->inputs()[1].axle_offset, 2.5);
+  EXPECT_EQ(model->connections()[0].dof, (std::vector<double>{1.0, 1.0}));
+  EXPECT_EQ(model->connections()[1].dof, (std::vector<double>{1.0, -1.5}));
+  // K of the seed values: [k1 + k2, k1 l1 - k2 l2; ., k1 l1^2 + k2 l2^2].
+  const Eigen::MatrixXd k = model->Stiffness();
+  EXPECT_DOUBLE_EQ(k(0, 0), 29350.0 + 24730.0);
+  EXPECT_DOUBLE_EQ(k(0, 1), 29350.0 - 24730.0 * 1.5);
+  EXPECT_DOUBLE_EQ(k(1, 1), 29350.0 + 24730.0 * 2.25);
+}
+
+TEST(CompiledModel, StaticModelDimensionDecidesItsVariables) {
+  ModelSpec spec = Spec("zdt1");
+  spec.parameters = {{"n", 3.0}};
+  std::unique_ptr<CompiledModel> m = MustCompile(spec);
+  ASSERT_NE(m, nullptr);
+  EXPECT_FALSE(m->dynamic());
+  EXPECT_EQ(Names(*m), (std::vector<std::string>{"n", "x1", "x2", "x3"}));
+  std::vector<double> out(2);
+  m->EvaluateStatic(*m->Resolve({{"x1", 0.25}, {"x2", 0.0}, {"x3", 0.0}}), out);
+  EXPECT_DOUBLE_EQ(out[0], 0.25);
+  EXPECT_DOUBLE_EQ(out[1], 0.5);  // 1 - sqrt(0.25)
+  EXPECT_EQ(m->Resolve({{"n", 4.0}}).status().message(),
+            "parameter n is fixed by the model (n = 3) and cannot change per candidate");
+}
+
+TEST(CompiledModel, ElementParametersOutsideTheirRangeAreRefusedPerCandidate) {
+  ModelSpec spec = Spec("quarter_car");
+  spec.connections = {{"tyre", false, {{"linear_damper", "extra", {{"c", -1.0}}}}}};
+  std::unique_ptr<CompiledModel> m = MustCompile(spec);
+  ASSERT_NE(m, nullptr);
+  EXPECT_EQ(m->Resolve({}).status().message(),
+            "parameter extra.c = -1 is outside [0, 1e+07] N s/m");
+  EXPECT_TRUE(m->Resolve({{"extra.c", 10.0}}).ok());
+}
+
+}  // namespace
+}  // namespace sprung::sim

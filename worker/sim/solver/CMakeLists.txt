@@ -1,0 +1,1 @@
+sprung_folder_library(sprung_sim_solver LIBS sprung_sim_models sprung_sim_elements sprung_common Eigen3::Eigen)

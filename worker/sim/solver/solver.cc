@@ -1,0 +1,259 @@
+#include "worker/sim/solver/solver.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "Eigen/Eigenvalues"
+#include "absl/strings/str_format.h"
+#include "common/status_macros.h"
+
+namespace sprung::sim {
+namespace {
+
+constexpr double kTwoPi = 6.283185307179586;
+
+// Working state of one run. Every array is sized in the constructor so that the step loop
+// never allocates.
+class Integrator {
+ public:
+  Integrator(const DynamicModel& model, std::span<const ChannelDrive> drives)
+      : model_(model),
+        drives_(drives),
+        n_(model.num_dofs()),
+        ni_(model.num_inputs()),
+        nc_(static_cast<int>(model.connections().size())),
+        size_(2 * n_ + model.num_element_states()),
+        minv_(model.inverse_mass()),
+        y_(size_, 0.0),
+        tmp_(size_),
+        k1_(size_),
+        k2_(size_),
+        k3_(size_),
+        k4_(size_),
+        q_force_(n_),
+        deflection_(nc_),
+        rate_(nc_),
+        force_(nc_),
+        u0_(ni_),
+        ud0_(ni_),
+        um_(ni_),
+        udm_(ni_),
+        u1_(ni_),
+        ud1_(ni_),
+        outputs_(model.num_outputs()) {
+    for (int c = 0; c < nc_; ++c) {
+      model.connections()[c].forces.InitialState(ElementState(y_.data(), c));
+    }
+  }
+
+  // The derivative at time t of state y under inputs (u, ud), into dy; leaves the connection
+  // kinematics and forces of that evaluation in deflection_, rate_, force_.
+  void Derivative(const double* y, const double* u, const double* ud, double* dy) {
+    const double* q = y;
+    const double* qd = y + n_;
+    std::fill(q_force_.begin(), q_force_.end(), 0.0);
+    for (int c = 0; c < nc_; ++c) {
+      const ModelConnection& conn = model_.connections()[c];
+      double x = 0.0, v = 0.0;
+      for (int i = 0; i < n_; ++i) {
+        x += conn.dof[i] * q[i];
+        v += conn.dof[i] * qd[i];
+      }
+      for (int j = 0; j < ni_; ++j) {
+        x += conn.input[j] * u[j];
+        v += conn.input[j] * ud[j];
+      }
+      const double* s = ElementState(y, c);
+      const double f = conn.forces.Force(x, v, s);
+      if (conn.forces.StateSize() > 0) {
+        conn.forces.StateDerivative(x, v, s, dy + 2 * n_ + model_.state_offset(c));
+      }
+      deflection_[c] = x;
+      rate_[c] = v;
+      force_[c] = f;
+      for (int i = 0; i < n_; ++i) q_force_[i] -= conn.dof[i] * f;
+    }
+    for (int i = 0; i < n_; ++i) {
+      dy[i] = qd[i];
+      double acc = 0.0;
+      for (int k = 0; k < n_; ++k) acc += minv_(i, k) * q_force_[k];
+      dy[n_ + i] = acc;
+    }
+  }
+
+  void Inputs(double t, double* u, double* ud) const {
+    for (int j = 0; j < ni_; ++j) {
+      const Excitation* e = drives_[j].excitation;
+      u[j] = e != nullptr ? e->Displacement(t - drives_[j].delay) : 0.0;
+      ud[j] = e != nullptr ? e->Velocity(t - drives_[j].delay) : 0.0;
+    }
+  }
+
+  void Start() { Inputs(0.0, u0_.data(), ud0_.data()); }
+
+  // One RK4 step from t to t + h. The inputs at t + h become those at t of the next step, so
+  // each step evaluates the excitations twice (mid and end) instead of four times.
+  void Step(double t, double h) {
+    Inputs(t + 0.5 * h, um_.data(), udm_.data());
+    Inputs(t + h, u1_.data(), ud1_.data());
+    Derivative(y_.data(), u0_.data(), ud0_.data(), k1_.data());
+    for (int i = 0; i < size_; ++i) tmp_[i] = y_[i] + 0.5 * h * k1_[i];
+    Derivative(tmp_.data(), um_.data(), udm_.data(), k2_.data());
+    for (int i = 0; i < size_; ++i) tmp_[i] = y_[i] + 0.5 * h * k2_[i];
+    Derivative(tmp_.data(), um_.data(), udm_.data(), k3_.data());
+    for (int i = 0; i < size_; ++i) tmp_[i] = y_[i] + h * k3_[i];
+    Derivative(tmp_.data(), u1_.data(), ud1_.data(), k4_.data());
+    for (int i = 0; i < size_; ++i) {
+      y_[i] += h / 6.0 * (k1_[i] + 2.0 * k2_[i] + 2.0 * k3_[i] + k4_[i]);
+    }
+    std::swap(u0_, u1_);
+    std::swap(ud0_, ud1_);
+    if (model_.num_element_states() > 0) AfterStep();
+  }
+
+  // True, with the reason in *why, when the state is non-finite or beyond the limit.
+  bool Diverged(double limit, std::string* why) const {
+    for (int i = 0; i < size_; ++i) {
+      if (!std::isfinite(y_[i])) {
+        *why = absl::StrFormat("non-finite state %s", StateName(i));
+        return true;
+      }
+    }
+    for (int i = 0; i < n_; ++i) {
+      if (std::abs(y_[i]) > limit) {
+        *why = absl::StrFormat("|%s| = %g exceeds %g", model_.dofs()[i], std::abs(y_[i]), limit);
+        return true;
+      }
+    }
+    return false;
+  }
+
+  // Evaluates all outputs at the current state and time t into outputs_.
+  const std::vector<double>& Sample(double t) {
+    Derivative(y_.data(), u0_.data(), ud0_.data(), k1_.data());
+    Snapshot s;
+    s.t = t;
+    s.q = y_.data();
+    s.qd = y_.data() + n_;
+    s.qdd = k1_.data() + n_;
+    s.u = u0_.data();
+    s.ud = ud0_.data();
+    s.deflection = deflection_.data();
+    s.rate = rate_.data();
+    s.force = force_.data();
+    model_.Outputs(s, outputs_.data());
+    return outputs_;
+  }
+
+ private:
+  double* ElementState(double* y, int c) const { return y + 2 * n_ + model_.state_offset(c); }
+  const double* ElementState(const double* y, int c) const {
+    return y + 2 * n_ + model_.state_offset(c);
+  }
+
+  void AfterStep() {
+    // The hooks see the kinematics at the end of the step.
+    Derivative(y_.data(), u0_.data(), ud0_.data(), k1_.data());
+    for (int c = 0; c < nc_; ++c) {
+      const Connection& forces = model_.connections()[c].forces;
+      if (forces.StateSize() > 0)
+        forces.AfterStep(deflection_[c], rate_[c], ElementState(y_.data(), c));
+    }
+  }
+
+  std::string StateName(int i) const {
+    if (i < n_) return "q(" + model_.dofs()[i] + ")";
+    if (i < 2 * n_) return "q'(" + model_.dofs()[i - n_] + ")";
+    return absl::StrFormat("element state %d", i - 2 * n_);
+  }
+
+  const DynamicModel& model_;
+  std::span<const ChannelDrive> drives_;
+  const int n_, ni_, nc_, size_;
+  const Eigen::MatrixXd& minv_;
+  std::vector<double> y_, tmp_, k1_, k2_, k3_, k4_;
+  std::vector<double> q_force_, deflection_, rate_, force_;
+  std::vector<double> u0_, ud0_, um_, udm_, u1_, ud1_;
+  std::vector<double> outputs_;
+};
+
+}  // namespace
+
+std::int64_t NumSamples(double duration, double sample_rate) {
+  // The relative nudge keeps 0.3 s * 10 Hz at 3 samples despite binary rounding.
+  const double n = std::floor(duration * sample_rate * (1.0 + 1e-12));
+  return std::max<std::int64_t>(1, static_cast<std::int64_t>(n));
+}
+
+double MaxStableStep(const DynamicModel& model, const SolverOptions& options) {
+  const int n = model.num_dofs();
+  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(2 * n, 2 * n);
+  a.topRightCorner(n, n).setIdentity();
+  a.bottomLeftCorner(n, n) = -model.inverse_mass() * model.Stiffness();
+  a.bottomRightCorner(n, n) = -model.inverse_mass() * model.Damping();
+  double rate = Eigen::EigenSolver<Eigen::MatrixXd>(a, false).eigenvalues().cwiseAbs().maxCoeff();
+  for (const ModelConnection& c : model.connections()) {
+    rate = std::max(rate, c.forces.InternalRate());
+  }
+  double step = options.max_step;
+  if (rate > 0.0 && std::isfinite(rate)) {
+    step = std::min(step, kTwoPi / (options.steps_per_period * rate));
+  }
+  return step;
+}
+
+SimulationSummary Simulate(const DynamicModel& model, std::span<const ChannelDrive> drives,
+                           double duration, double sample_rate, std::span<const int> outputs,
+                           std::vector<std::vector<double>>* records,
+                           const SolverOptions& options) {
+  SPRUNG_CHECK(static_cast<int>(drives.size()) == model.num_inputs());
+  SPRUNG_CHECK(duration > 0.0 && sample_rate > 0.0);
+  SimulationSummary summary;
+  const std::int64_t samples = NumSamples(duration, sample_rate);
+  const double interval = 1.0 / sample_rate;
+  const double max_step = MaxStableStep(model, options);
+  const double substeps = std::max(1.0, std::ceil(interval / max_step * (1.0 - 1e-12)));
+  summary.substeps = static_cast<int>(std::min(substeps, 2.0e9));
+  summary.step = interval / summary.substeps;
+  const double total = substeps * static_cast<double>(samples - 1);
+  records->assign(outputs.size(), {});
+  if (total > options.max_steps) {
+    summary.termination = SimulationSummary::Termination::kTooManySteps;
+    summary.message = absl::StrFormat(
+        "the model needs %.3g internal steps of %.3g s (its fastest mode is too fast for the "
+        "duration; the limit is %.3g)",
+        total, summary.step, options.max_steps);
+    return summary;
+  }
+  for (std::vector<double>& r : *records) r.reserve(samples);
+
+  Integrator integrator(model, drives);
+  integrator.Start();
+  auto record = [&](double t) {
+    const std::vector<double>& all = integrator.Sample(t);
+    for (size_t k = 0; k < outputs.size(); ++k) (*records)[k].push_back(all[outputs[k]]);
+  };
+  record(0.0);
+  std::string why;
+  const double h = summary.step;
+  const std::int64_t per_sample = summary.substeps;
+  for (std::int64_t k = 1; k < samples; ++k) {
+    for (std::int64_t s = 0; s < per_sample; ++s) {
+      // Time from the integer step count, so that sample times do not drift.
+      const std::int64_t i = (k - 1) * per_sample + s;
+      integrator.Step(static_cast<double>(i) * h, h);
+      ++summary.steps;
+      if (integrator.Diverged(options.max_displacement, &why)) {
+        summary.termination = SimulationSummary::Termination::kDiverged;
+        summary.failure_time = static_cast<double>(i + 1) * h;
+        summary.message =
+            absl::StrFormat("simulation diverged at t = %.6g s: %s", summary.failure_time, why);
+        return summary;
+      }
+    }
+    record(static_cast<double>(k) * interval);
+  }
+  return summary;
+}
+
+}  // namespace sprung::sim

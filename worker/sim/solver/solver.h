@@ -1,0 +1,79 @@
+// The time-domain solver: integrates a DynamicModel driven by its input channels with classic
+// fourth-order Runge-Kutta at a fixed internal step, and samples chosen outputs at a fixed
+// rate. Deterministic: the same model, inputs and options give bit-identical samples.
+//
+// Start: static equilibrium at zero input (q = q' = 0, element states at their initial value).
+// Step: h = (1 / sample_rate) / m for the smallest integer m such that h <= max_step and
+// h <= 2 pi / (steps_per_period * |lambda|max), lambda the eigenvalues of the linearised state
+// matrix [0 I; -M^-1 K, -M^-1 C] and the elements' internal rates. Samples land exactly on
+// step boundaries. Any non-finite state or |q_i| > max_displacement ends the run as diverged.
+//
+// Simulate allocates its working arrays once before the loop, never inside it. It is a pure
+// function of its arguments and safe to call from several threads at once.
+#ifndef SPRUNG_WORKER_SIM_SOLVER_SOLVER_H_
+#define SPRUNG_WORKER_SIM_SOLVER_SOLVER_H_
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "worker/sim/excitation/excitation.h"
+#include "worker/sim/models/dynamic_model.h"
+
+namespace sprung::sim {
+
+struct SolverOptions {
+  // Upper bound on the internal step (s). 1e-4 s keeps RK4's error on a 30 Hz input below
+  // 1e-8 relative; smaller costs time linearly.
+  double max_step = 1e-4;
+  // Internal steps per period of the fastest linearised mode. 20 keeps RK4 (stable to
+  // h |lambda| < 2.8) far inside its stability region with about 1e-5 amplitude error per
+  // period; nonlinear elements that stiffen far beyond their linearisation need more.
+  int steps_per_period = 20;
+  // |q| beyond this (m or rad) counts as divergence: no vehicle model is valid there.
+  double max_displacement = 1.0e3;
+  // Refuse runs that would need more internal steps than this (a stiff model with a long
+  // duration); they end as kTooManySteps before any work.
+  double max_steps = 2.0e9;
+};
+
+// What drives one input channel: u(t) = excitation(t - delay), or 0 when excitation is null.
+// The delay lets one excitation, built for a nominal axle offset, serve a candidate whose
+// wheelbase differs.
+struct ChannelDrive {
+  const Excitation* excitation = nullptr;
+  double delay = 0.0;  // s
+};
+
+struct SimulationSummary {
+  enum class Termination { kCompleted, kDiverged, kTooManySteps };
+  Termination termination = Termination::kCompleted;
+  std::string message;        // empty when completed
+  double failure_time = 0.0;  // s, when diverged
+  double step = 0.0;          // internal step used (s)
+  int substeps = 0;           // internal steps per output interval
+  std::int64_t steps = 0;     // internal steps taken
+  bool ok() const { return termination == Termination::kCompleted; }
+};
+
+// Number of samples of a record of `duration` s at `sample_rate` Hz: samples at k / sample_rate
+// for k = 0 .. n-1 with n = floor(duration * sample_rate) (at least 1).
+std::int64_t NumSamples(double duration, double sample_rate);
+
+// The largest step the solver accepts for `model` under `options` (before fitting it to the
+// output interval).
+double MaxStableStep(const DynamicModel& model, const SolverOptions& options);
+
+// Simulates `duration` s and records outputs[k] (indices into the model's outputs) into
+// (*records)[k], NumSamples(duration, sample_rate) values each (fewer when it diverges).
+// REQUIRES: drives.size() == model.num_inputs(), duration > 0, sample_rate > 0, every output
+// index valid.
+SimulationSummary Simulate(const DynamicModel& model, std::span<const ChannelDrive> drives,
+                           double duration, double sample_rate, std::span<const int> outputs,
+                           std::vector<std::vector<double>>* records,
+                           const SolverOptions& options = {});
+
+}  // namespace sprung::sim
+
+#endif  // SPRUNG_WORKER_SIM_SOLVER_SOLVER_H_

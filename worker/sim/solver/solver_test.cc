@@ -1,0 +1,107 @@
+#include "worker/sim/solver/solver.h"
+
+#include <cmath>
+#include <numbers>
+
+#include "gtest/gtest.h"
+#include "worker/sim/solver/test_util.h"
+
+namespace sprung::sim {
+namespace {
+
+using testing::BuildModel;
+
+TEST(NumSamples, IsFloorOfDurationTimesRateAtLeastOne) {
+  EXPECT_EQ(NumSamples(10.0, 100.0), 1000);
+  EXPECT_EQ(NumSamples(0.3, 10.0), 3);  // 0.3 * 10 is 2.9999999999999996 in binary
+  EXPECT_EQ(NumSamples(0.001, 10.0), 1);
+}
+
+TEST(MaxStableStep, IsTheMaxStepForTheSeedQuarterCar) {
+  // Fastest seed-004 mode: wheel hop near 92 rad/s, a twentieth of its period is 3.4 ms.
+  std::unique_ptr<DynamicModel> model = BuildModel(testing::Spec("quarter_car"));
+  EXPECT_DOUBLE_EQ(MaxStableStep(*model, {}), 1e-4);
+}
+
+TEST(MaxStableStep, IsATwentiethOfTheFastestPeriodForAStiffLightWheel) {
+  // kt = 1e8 N/m on mu = 0.1 kg: about 3.2e4 rad/s, period 2e-4 s, so h about 1e-5 s.
+  std::unique_ptr<DynamicModel> model =
+      BuildModel(testing::Spec("quarter_car"), {{"kt", 1e8}, {"mu", 0.1}, {"ct", 0.0}});
+  const double h = MaxStableStep(*model, {});
+  const double omega = std::sqrt((1e8 + 29300.0) / 0.1);  // wheel on both springs
+  EXPECT_NEAR(h, 2.0 * std::numbers::pi / (20.0 * omega), 2e-3 * h);
+}
+
+TEST(Simulate, SubstepsDivideTheOutputIntervalExactly) {
+  std::unique_ptr<DynamicModel> model = BuildModel(testing::Spec("quarter_car"));
+  const ChannelDrive none{};
+  const int outputs[] = {0};
+  std::vector<std::vector<double>> r;
+  SimulationSummary s = Simulate(*model, {&none, 1}, 1.0, 300.0, outputs, &r);
+  ASSERT_TRUE(s.ok());
+  EXPECT_EQ(s.substeps, 34);  // ceil((1/300) / 1e-4)
+  EXPECT_DOUBLE_EQ(s.step * s.substeps, 1.0 / 300.0);
+  EXPECT_EQ(s.steps, 34 * 299);
+  EXPECT_EQ(r[0].size(), 300u);
+}
+
+TEST(Simulate, IsBitIdenticalWhenRepeated) {
+  std::unique_ptr<DynamicModel> model = BuildModel(testing::Spec("quarter_car"));
+  testing::TestSine road(0.02, 9.0);
+  const ChannelDrive drive{&road, 0.0};
+  const int outputs[] = {2, 5};
+  std::vector<std::vector<double>> a, b;
+  ASSERT_TRUE(Simulate(*model, {&drive, 1}, 2.0, 500.0, outputs, &a).ok());
+  ASSERT_TRUE(Simulate(*model, {&drive, 1}, 2.0, 500.0, outputs, &b).ok());
+  EXPECT_EQ(a, b);
+}
+
+TEST(Simulate, NegativeStiffnessMakingTheCarStaticallyUnstableIsReportedAsDivergence) {
+  // A -100 kN/m spring in parallel with ks = 29.3 kN/m, in series with the tyre: the body
+  // sits on about -93.5 kN/m net and any disturbance grows like exp(15 t).
+  ModelSpec spec = testing::Spec("quarter_car");
+  spec.connections = {{"suspension", false, {{"linear_spring", "qzs", {{"k", -1e5}}}}}};
+  std::unique_ptr<DynamicModel> model = BuildModel(spec);
+  testing::TestStep road(0.05);
+  const ChannelDrive drive{&road, 0.0};
+  const int outputs[] = {0};
+  std::vector<std::vector<double>> r;
+  SimulationSummary s = Simulate(*model, {&drive, 1}, 10.0, 100.0, outputs, &r);
+  ASSERT_EQ(s.termination, SimulationSummary::Termination::kDiverged);
+  // |q| reaches 1000 m from about 0.05 m at a rate of ~15/s: ln(2e4)/15 is about 0.66 s.
+  EXPECT_GT(s.failure_time, 0.3);
+  EXPECT_LT(s.failure_time, 2.0);
+  EXPECT_NE(s.message.find("diverged at t = "), std::string::npos) << s.message;
+  EXPECT_LT(r[0].size(), 1000u);
+}
+
+TEST(Simulate, TooManyStepsIsRefusedBeforeAnyWork) {
+  std::unique_ptr<DynamicModel> model = BuildModel(testing::Spec("quarter_car"));
+  const ChannelDrive none{};
+  const int outputs[] = {0};
+  std::vector<std::vector<double>> r;
+  SolverOptions options;
+  options.max_steps = 1000;
+  SimulationSummary s = Simulate(*model, {&none, 1}, 1.0, 100.0, outputs, &r, options);
+  EXPECT_EQ(s.termination, SimulationSummary::Termination::kTooManySteps);
+  EXPECT_EQ(s.steps, 0);
+}
+
+TEST(Simulate, ChannelDelayShiftsTheInputInTime) {
+  // Half car with only the rear driven, delayed by 0.5 s: nothing moves before 0.5 s.
+  std::unique_ptr<DynamicModel> model = BuildModel(testing::Spec("half_car"));
+  testing::TestStep road(0.05);
+  const ChannelDrive drives[] = {{nullptr, 0.0}, {&road, 0.5}};
+  const int outputs[] = {15, 11};  // rear_road, rear_travel
+  std::vector<std::vector<double>> r;
+  ASSERT_TRUE(Simulate(*model, drives, 2.0, 100.0, outputs, &r).ok());
+  for (int k = 0; k < 50; ++k) {
+    EXPECT_EQ(r[0][k], 0.0) << k;
+    EXPECT_EQ(r[1][k], 0.0) << k;
+  }
+  EXPECT_EQ(r[0][50], 0.05);
+  EXPECT_NEAR(r[1][50], -0.05, 1e-12);  // body still, road up 50 mm: compression
+}
+
+}  // namespace
+}  // namespace sprung::sim

@@ -1,0 +1,17 @@
+// Holds the definitions of test_util.h; a *_test.cc so that it only links into the test binary.
+#include "worker/sim/solver/test_util.h"
+
+#include "common/status_macros.h"
+
+namespace sprung::sim::testing {
+
+std::unique_ptr<DynamicModel> BuildModel(const ModelSpec& spec,
+                                         const std::map<std::string, double>& overrides) {
+  absl::StatusOr<std::unique_ptr<CompiledModel>> compiled = CompiledModel::Compile(spec);
+  SPRUNG_CHECK(compiled.ok());
+  absl::StatusOr<std::vector<double>> values = (*compiled)->Resolve(overrides);
+  SPRUNG_CHECK(values.ok());
+  return (*compiled)->Instantiate(*values);
+}
+
+}  // namespace sprung::sim::testing
