@@ -3,6 +3,8 @@
 #include <signal.h>
 
 #include <algorithm>
+#include <fstream>
+#include <sstream>
 #include <map>
 #include <memory>
 #include <set>
@@ -16,7 +18,9 @@
 #include "gtest/gtest.h"
 #include "storage/postgres/postgres_study_store.h"
 #include "storage/postgres/testing/local_postgres.h"
+#include "nlohmann/json.hpp"
 #include "tests/support/binaries.h"
+#include "tests/support/child_process.h"
 #include "tests/support/coordinator_process.h"
 #include "tests/support/worker_process.h"
 
@@ -334,6 +338,82 @@ TEST(StudyIntegration, BadSpecsAreRefusedNamingTheFieldAndStoreNothing) {
   auto list = client.List();
   ASSERT_TRUE(list.ok());
   EXPECT_TRUE(list->empty()) << "a refused spec was stored";
+}
+
+// Runs the real `sprung` binary with `args`.
+testing::CommandResult Sprung(const std::vector<std::string>& args) {
+  auto cli = testing::CliBinary();
+  EXPECT_TRUE(cli.ok()) << cli.status();
+  testing::ChildProcessOptions options;
+  options.binary = cli.ok() ? *cli : "";
+  options.args = args;
+  auto result = testing::RunCommand(options, absl::Minutes(5));
+  EXPECT_TRUE(result.ok()) << result.status();
+  return result.ok() ? *result : testing::CommandResult{};
+}
+
+std::string WriteTempFile(const std::string& name, const std::string& text) {
+  auto build = testing::BuildDir();
+  const std::string path = (build.ok() ? *build : "/tmp") + "/" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+TEST(StudyIntegration, TheCliSubmitsWatchesAndFetchesAStudyAsJsonAndCsv) {
+  auto coordinator = StartCoordinator(FreshDatabase());
+  ASSERT_NE(coordinator, nullptr);
+  const std::string at = coordinator->address();
+  const std::string spec = WriteTempFile("cli-zdt1.json", R"({
+    "name": "cli zdt1", "model": {"topology": "zdt1", "parameters": {"n": 3}},
+    "variables": [{"name": "x1", "lower": 0, "upper": 1}, {"name": "x2", "lower": 0, "upper": 1},
+                  {"name": "x3", "lower": 0, "upper": 1}],
+    "objectives": [{"name": "f1", "metric": {"output": "f1", "kind": "value"}},
+                   {"name": "f2", "metric": {"output": "f2", "kind": "value"}}],
+    "algorithm": {"nsga2": {"population_size": 8, "generations": 4}}, "seed": 3})");
+  auto submit = Sprung({"submit", spec, "--watch", "--json", "--coordinator", at});
+  ASSERT_EQ(submit.exit.code, 0) << submit.stderr_text;
+  std::istringstream lines(submit.stdout_text);
+  std::string line;
+  std::vector<nlohmann::json> events;
+  while (std::getline(lines, line)) events.push_back(nlohmann::json::parse(line));
+  ASSERT_GE(events.size(), 2u);
+  const std::string id = events[0]["id"];
+  EXPECT_EQ(events.back()["state"], "completed");
+  EXPECT_EQ(events.back()["evaluations_done"], 32);
+
+  auto front = Sprung({"front", id, "--json", "--coordinator", at});
+  ASSERT_EQ(front.exit.code, 0) << front.stderr_text;
+  const auto f = nlohmann::json::parse(front.stdout_text);
+  EXPECT_EQ(f["generation"], 3);
+  EXPECT_GE(f["points"].size(), 1u);
+  EXPECT_TRUE(f["points"][0]["objectives"][0].is_number());
+
+  auto csv = Sprung({"evaluations", id, "--csv", "--coordinator", at});
+  ASSERT_EQ(csv.exit.code, 0) << csv.stderr_text;
+  EXPECT_EQ(std::count(csv.stdout_text.begin(), csv.stdout_text.end(), '\n'), 33);
+
+  auto studies = Sprung({"studies", "--json", "--coordinator", at});
+  ASSERT_EQ(studies.exit.code, 0);
+  EXPECT_EQ(nlohmann::json::parse(studies.stdout_text)[0]["id"], id);
+}
+
+TEST(StudyIntegration, TheCliNamesTheFieldOfABadSpecAndFailsOnAnUnknownStudy) {
+  auto coordinator = StartCoordinator(FreshDatabase());
+  ASSERT_NE(coordinator, nullptr);
+  const std::string at = coordinator->address();
+  const std::string bad = WriteTempFile("cli-bad.yaml", "model: {topology: zdt1, parameters: {n: 2}}\n"
+                                                        "variables: [{name: x1, lower: 0.5, upper: 0.1}]\n"
+                                                        "objectives: [{name: a, metric: {output: f1, kind: value}}]\n");
+  auto refused = Sprung({"submit", bad, "--coordinator", at});
+  EXPECT_EQ(refused.exit.code, 2);
+  EXPECT_THAT(refused.stderr_text, HasSubstr("variables[0].lower"));
+  const std::string typo = WriteTempFile("cli-typo.yaml", "modle: {topology: quarter_car}\n");
+  auto typo_run = Sprung({"submit", typo, "--coordinator", at});
+  EXPECT_EQ(typo_run.exit.code, 2);
+  EXPECT_THAT(typo_run.stderr_text, HasSubstr("modle"));
+  auto unknown = Sprung({"show", "st-0000000000000000", "--coordinator", at});
+  EXPECT_EQ(unknown.exit.code, 1);
+  EXPECT_THAT(unknown.stderr_text, HasSubstr("st-0000000000000000"));
 }
 
 }  // namespace
