@@ -20,6 +20,9 @@ int main(int argc, char** argv) {
       AddFrontVerb(app),
       AddEvaluationsVerb(app),
       AddCancelVerb(app),
+      AddTopsisVerb(app),
+      AddDoeVerb(app),
+      AddSweepVerb(app),
   };
   try {
     app.parse(argc, argv);

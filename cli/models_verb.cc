@@ -10,7 +10,7 @@
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_join.h"
 #include "absl/time/time.h"
-#include "cli/proto_file.h"
+#include "cli/client/proto_file.h"
 #include "cli/verbs.h"
 #include "cli/worker_client.h"
 #include "worker/service/convert.h"

@@ -5,7 +5,7 @@
 #include "absl/strings/numbers.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_split.h"
-#include "cli/proto_file.h"
+#include "cli/client/proto_file.h"
 
 namespace sprung::cli {
 namespace {
@@ -129,7 +129,8 @@ void AddRequestFlags(CLI::App* command, RequestFlags* flags) {
   for (CLI::Option* option : scenario_flags) option->excludes(file);
   command
       ->add_option("--metric", flags->metrics,
-                   "OUTPUT:KIND[:F_LOW:F_HIGH] (repeatable; default rms of every output)")
+                   "OUTPUT:KIND[:WEIGHTING] or OUTPUT:KIND:F_LOW:F_HIGH (repeatable; default "
+                   "rms of every output)")
       ->allow_extra_args(false);
   command
       ->add_option("--series", flags->series,
@@ -158,13 +159,20 @@ absl::StatusOr<std::pair<std::string, double>> ParseAssignment(const std::string
 
 absl::StatusOr<v1::Metric> ParseMetricFlag(const std::string& text) {
   const std::vector<std::string> parts = absl::StrSplit(text, ':');
-  if ((parts.size() != 2 && parts.size() != 4) || parts[0].empty() || parts[1].empty()) {
-    return absl::InvalidArgumentError(
-        absl::StrCat("--metric '", text, "': expected OUTPUT:KIND or OUTPUT:KIND:F_LOW:F_HIGH"));
+  if (parts.size() < 2 || parts.size() > 4 || parts[0].empty() || parts[1].empty()) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "--metric '", text,
+        "': expected OUTPUT:KIND, OUTPUT:KIND:WEIGHTING or OUTPUT:KIND:F_LOW:F_HIGH"));
   }
   v1::Metric metric;
   metric.set_output(parts[0]);
   metric.set_kind(parts[1]);
+  if (parts.size() == 3) {
+    // ISO 2631-1 kinds take a weighting: body_acc:weighted_rms:wk. The sim checks the name.
+    metric.set_weighting(parts[2]);
+    metric.set_name(absl::StrCat(parts[0], "/", parts[1], "_", parts[2]));
+    return metric;
+  }
   if (parts.size() == 4) {
     double f_low = 0.0, f_high = 0.0;
     if (!absl::SimpleAtod(parts[2], &f_low) || !absl::SimpleAtod(parts[3], &f_high)) {

@@ -32,7 +32,7 @@ struct RequestFlags {
   double duration = 10.0;            // s
   double rate = 1000.0;              // Hz
   double speed = 20.0;               // m/s (72 km/h)
-  std::vector<std::string> metrics;  // "output:kind[:f_low:f_high]"
+  std::vector<std::string> metrics;  // "output:kind[:weighting]" or "output:kind:f_low:f_high"
   std::vector<std::string> series;   // "[scenario/]output" to record
   std::string output_csv;
   bool json = false;

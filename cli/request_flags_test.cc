@@ -37,7 +37,15 @@ TEST(RequestFlags, BandMetricsGetDistinctNames) {
   EXPECT_EQ(high->f_high(), 8.0);
   EXPECT_NE(low->name(), high->name());
   EXPECT_FALSE(ParseMetricFlag("body_acc").ok());
-  EXPECT_FALSE(ParseMetricFlag("body_acc:psd_band:4").ok());
+  EXPECT_FALSE(ParseMetricFlag("body_acc:psd_band:4:8:9").ok());
+}
+
+TEST(RequestFlags, AThirdFieldIsTheIso2631Weighting) {
+  auto wk = ParseMetricFlag("body_acc:weighted_rms:wk");
+  ASSERT_TRUE(wk.ok()) << wk.status();
+  EXPECT_EQ(wk->kind(), "weighted_rms");
+  EXPECT_EQ(wk->weighting(), "wk");
+  EXPECT_EQ(wk->name(), "body_acc/weighted_rms_wk");
 }
 
 TEST(RequestFlags, FlagsBuildOneCandidateWithDefaultRmsMetrics) {

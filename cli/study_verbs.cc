@@ -6,8 +6,8 @@
 #include <memory>
 #include <string>
 
-#include "cli/proto_file.h"
-#include "cli/studies_client.h"
+#include "cli/client/proto_file.h"
+#include "cli/client/studies_client.h"
 #include "cli/study_output.h"
 #include "cli/verbs.h"
 

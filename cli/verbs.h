@@ -18,6 +18,10 @@ Verb AddShowVerb(CLI::App& app);
 Verb AddFrontVerb(CLI::App& app);
 Verb AddEvaluationsVerb(CLI::App& app);
 Verb AddCancelVerb(CLI::App& app);
+// Offline analyses (coordinator/analysis): no server.
+Verb AddTopsisVerb(CLI::App& app);  // cli/topsis_verb.cc: rank a CSV decision matrix
+Verb AddDoeVerb(CLI::App& app);     // cli/doe_verb.cc: design and analyze experiments
+Verb AddSweepVerb(CLI::App& app);   // cli/sweep_verb.cc: one-at-a-time sweeps, in-process
 
 }  // namespace sprung::cli
 

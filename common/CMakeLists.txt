@@ -1,3 +1,2 @@
-# Header-only helpers shared by every library.
-add_library(sprung_common INTERFACE)
-target_link_libraries(sprung_common INTERFACE absl::status absl::statusor absl::strings)
+# Helpers shared by every library: status macros, the specified PRNG.
+sprung_folder_library(sprung_common LIBS absl::status absl::statusor absl::strings)

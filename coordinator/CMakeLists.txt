@@ -1,4 +1,5 @@
 add_subdirectory(algorithms)
+add_subdirectory(analysis)
 add_subdirectory(dispatch)
 add_subdirectory(study)
 add_subdirectory(service)

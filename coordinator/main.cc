@@ -9,8 +9,10 @@
 #include <pthread.h>
 #include <signal.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -32,6 +34,18 @@ std::string Env(const char* name) {
   return v == nullptr ? "" : v;
 }
 
+// The database password from a file (a Docker or Kubernetes secret), handed to libpq through
+// PGPASSWORD so it never appears in the URL, the process list or a log. False when unreadable.
+bool LoadPasswordFile(const std::string& path) {
+  std::ifstream in(path);
+  std::string password;
+  if (!in || !std::getline(in, password)) return false;
+  while (!password.empty() && (password.back() == '\r' || password.back() == ' ')) {
+    password.pop_back();
+  }
+  return setenv("PGPASSWORD", password.c_str(), 1) == 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -40,6 +54,11 @@ int main(int argc, char** argv) {
   std::string workers = Env("SPRUNG_WORKERS");
   int batch_in_flight = 2;
   double call_timeout_s = 60.0;
+  // Defaults are GrpcEvaluatorOptions' and RunnerOptions'; the flags exist so fault tests
+  // (tests/reliability_*_test.cc) and impatient operators can shorten them.
+  double worker_backoff_max_s = 5.0;
+  double waiting_after_s = 2.0;
+  double store_retry_max_s = 5.0;
   CLI::App app{"sprung-coordinator: runs Sprung studies on sprung-worker processes"};
   app.add_option("--listen", listen, "HOST:PORT to listen on; port 0 picks a free port");
   app.add_option("--db", db, "PostgreSQL URL or conninfo (env SPRUNG_DB)");
@@ -50,6 +69,16 @@ int main(int argc, char** argv) {
   app.add_option("--call-timeout", call_timeout_s,
                  "deadline of one worker call in seconds (default 60)")
       ->check(CLI::PositiveNumber);
+  app.add_option("--worker-backoff-max", worker_backoff_max_s,
+                 "longest pause, in seconds, before a failing worker is tried again (default 5)")
+      ->check(CLI::Range(0.1, 3600.0));
+  app.add_option("--waiting-after", waiting_after_s,
+                 "seconds without a reachable worker before a study shows WAITING (default 2)")
+      ->check(CLI::Range(0.1, 3600.0));
+  app.add_option("--store-retry-max", store_retry_max_s,
+                 "longest pause, in seconds, between commits while PostgreSQL is away "
+                 "(default 5)")
+      ->check(CLI::Range(0.2, 3600.0));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -72,6 +101,12 @@ int main(int argc, char** argv) {
   sigaddset(&shutdown_signals, SIGINT);
   pthread_sigmask(SIG_BLOCK, &shutdown_signals, nullptr);
 
+  if (const std::string file = Env("SPRUNG_DB_PASSWORD_FILE"); !file.empty()) {
+    if (!LoadPasswordFile(file)) {
+      std::cerr << "sprung-coordinator: SPRUNG_DB_PASSWORD_FILE: cannot read " << file << "\n";
+      return 2;
+    }
+  }
   auto store = sprung::storage::PostgresStudyStore::Connect(db, {});
   if (!store.ok()) {
     std::cerr << "sprung-coordinator: --db: " << store.status().message() << "\n";
@@ -82,12 +117,21 @@ int main(int argc, char** argv) {
   eval_options.max_in_flight_per_target = batch_in_flight;
   eval_options.call_deadline =
       std::chrono::milliseconds(static_cast<long>(call_timeout_s * 1000));
+  eval_options.backoff_max =
+      std::chrono::milliseconds(static_cast<long>(worker_backoff_max_s * 1000));
+  eval_options.backoff_initial = std::min(eval_options.backoff_initial, eval_options.backoff_max);
+  eval_options.waiting_after = std::chrono::milliseconds(static_cast<long>(waiting_after_s * 1000));
   auto evaluator = sprung::coordinator::GrpcEvaluator::Create(eval_options);
   if (!evaluator.ok()) {
     std::cerr << "sprung-coordinator: " << evaluator.status().message() << "\n";
     return 2;
   }
-  sprung::coordinator::StudyManager manager(store->get(), evaluator->get());
+  sprung::coordinator::RunnerOptions runner_options;
+  runner_options.store_retry_max =
+      std::chrono::milliseconds(static_cast<long>(store_retry_max_s * 1000));
+  runner_options.store_retry_initial =
+      std::min(runner_options.store_retry_initial, runner_options.store_retry_max);
+  sprung::coordinator::StudyManager manager(store->get(), evaluator->get(), runner_options);
   sprung::coordinator::StudiesService service(store->get(), &manager);
 
   grpc::EnableDefaultHealthCheckService(true);

@@ -39,3 +39,34 @@ add_dependencies(sprung_cli_process_test sprung sprung-worker)
 sprung_test(sprung_study_integration_test SOURCES study_integration_test.cc
   LIBS sprung_test_support sprung_cli sprung_algorithms sprung_storage_postgres sprung_pg_testing)
 add_dependencies(sprung_study_integration_test sprung-coordinator sprung-worker)
+
+# Fault injection (docs/reliability.md): each test starts its own PostgreSQL, workers and
+# coordinator through tests/support/reliability, and hurts them.
+add_library(sprung_reliability_support STATIC
+  support/reliability/study_cluster.cc support/reliability/study_checks.cc)
+target_link_libraries(sprung_reliability_support PUBLIC sprung_test_support sprung_cli_client
+  sprung_proto sprung_storage_postgres sprung_pg_testing)
+
+sprung_test(sprung_reliability_worker_faults_test SOURCES reliability_worker_faults_test.cc
+  LIBS sprung_reliability_support)
+add_dependencies(sprung_reliability_worker_faults_test sprung-coordinator sprung-worker)
+
+sprung_test(sprung_reliability_database_faults_test SOURCES reliability_database_faults_test.cc
+  LIBS sprung_reliability_support)
+add_dependencies(sprung_reliability_database_faults_test sprung-coordinator sprung-worker)
+
+sprung_test(sprung_reliability_coordinator_faults_test
+  SOURCES reliability_coordinator_faults_test.cc LIBS sprung_reliability_support)
+add_dependencies(sprung_reliability_coordinator_faults_test sprung-coordinator sprung-worker)
+
+sprung_test(sprung_reliability_bad_input_test SOURCES reliability_bad_input_test.cc
+  LIBS sprung_reliability_support)
+add_dependencies(sprung_reliability_bad_input_test sprung-coordinator sprung-worker)
+
+# deploy/: compose file, Kubernetes manifests and Dockerfile checked for consistency.
+sprung_test(sprung_deploy_test SOURCES deploy_manifests_test.cc LIBS sprung_test_support yaml-cpp)
+
+# Offline analyses through the real binary: doe design/analyze, topsis, sweep.
+sprung_test(sprung_cli_analysis_test SOURCES cli_analysis_test.cc
+  LIBS sprung_test_support nlohmann_json::nlohmann_json)
+add_dependencies(sprung_cli_analysis_test sprung)

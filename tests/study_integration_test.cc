@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "cli/proto_file.h"
-#include "cli/studies_client.h"
+#include "cli/client/proto_file.h"
+#include "cli/client/studies_client.h"
 #include "coordinator/algorithms/hypervolume.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
@@ -357,6 +357,29 @@ std::string WriteTempFile(const std::string& name, const std::string& text) {
   const std::string path = (build.ok() ? *build : "/tmp") + "/" + name;
   std::ofstream(path) << text;
   return path;
+}
+
+TEST(StudyIntegration, APoolTargetBalancedByRoundRobinSpreadsBatchesOverBothWorkers) {
+  // The path dns:/// takes under Kubernetes or docker compose, with gRPC's ipv4: resolver
+  // standing in for DNS: one channel, two addresses, round_robin.
+  testing::CoordinatorProcessOptions options;
+  options.db = FreshDatabase();
+  options.workers = {"ipv4:" + WorkerAddresses()[0] + "," + WorkerAddresses()[1]};
+  auto coordinator = CoordinatorProcess::Start(options);
+  ASSERT_TRUE(coordinator.ok()) << coordinator.status();
+  StudiesClient client((*coordinator)->address());
+  v1::StudySpec spec = Zdt1Spec(5, 40, 5, 4);
+  spec.set_batch_size(4);
+  auto study = client.Create(spec);
+  ASSERT_TRUE(study.ok()) << study.status();
+  auto events = client.Watch(study->id(), absl::Minutes(5));
+  ASSERT_TRUE(events.ok());
+  EXPECT_EQ(events->back().state(), v1::COMPLETED) << events->back().message();
+  auto evals = client.Evaluations(study->id());
+  ASSERT_TRUE(evals.ok());
+  std::set<std::string> workers;
+  for (const auto& e : *evals) workers.insert(e.worker());
+  EXPECT_EQ(workers.size(), 2u) << "all batches went to one worker";
 }
 
 TEST(StudyIntegration, TheCliSubmitsWatchesAndFetchesAStudyAsJsonAndCsv) {

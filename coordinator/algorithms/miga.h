@@ -25,7 +25,7 @@
 #include "coordinator/algorithms/algorithm.h"
 #include "coordinator/algorithms/binary_coding.h"
 #include "coordinator/algorithms/pareto.h"
-#include "coordinator/algorithms/random.h"
+#include "common/random.h"
 #include "nlohmann/json.hpp"
 
 namespace sprung::coordinator {

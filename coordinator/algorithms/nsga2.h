@@ -24,7 +24,7 @@
 #include "absl/status/statusor.h"
 #include "coordinator/algorithms/algorithm.h"
 #include "coordinator/algorithms/pareto.h"
-#include "coordinator/algorithms/random.h"
+#include "common/random.h"
 #include "nlohmann/json.hpp"
 
 namespace sprung::coordinator {

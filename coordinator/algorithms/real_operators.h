@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "coordinator/algorithms/algorithm.h"
-#include "coordinator/algorithms/random.h"
+#include "common/random.h"
 
 namespace sprung::coordinator {
 

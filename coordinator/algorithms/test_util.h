@@ -10,7 +10,7 @@
 
 #include "coordinator/algorithms/algorithm.h"
 #include "coordinator/algorithms/hypervolume.h"
-#include "coordinator/algorithms/random.h"
+#include "common/random.h"
 #include "gtest/gtest.h"
 #include "worker/sim/benchmarks/problems.h"
 

@@ -8,7 +8,7 @@
 
 #include "absl/status/status.h"
 #include "coordinator/algorithms/algorithm.h"
-#include "coordinator/algorithms/random.h"
+#include "common/random.h"
 
 namespace sprung::coordinator {
 

@@ -18,7 +18,14 @@ namespace sprung::coordinator {
 
 using Clock = std::chrono::steady_clock;
 
+bool IsPoolTarget(const std::string& target) {
+  return absl::StartsWith(target, "dns:") || absl::StartsWith(target, "ipv4:") ||
+         absl::StartsWith(target, "ipv6:");
+}
+
 std::vector<std::string> ParseTargets(const std::string& list) {
+  const std::string whole(absl::StripAsciiWhitespace(list));
+  if (IsPoolTarget(whole)) return {whole};
   std::vector<std::string> out;
   for (absl::string_view part : absl::StrSplit(list, ',')) {
     absl::string_view t = absl::StripAsciiWhitespace(part);
@@ -30,9 +37,9 @@ std::vector<std::string> ParseTargets(const std::string& list) {
 absl::Status GrpcEvaluatorOptions::Validate() const {
   if (targets.empty()) return absl::InvalidArgumentError("workers: no worker target given");
   for (const auto& t : targets) {
-    if (absl::StartsWith(t, "dns:") && targets.size() > 1) {
-      return absl::InvalidArgumentError(
-          "workers: a dns:/// target stands for the whole pool and cannot be mixed with others");
+    if (IsPoolTarget(t) && targets.size() > 1) {
+      return absl::InvalidArgumentError(absl::StrCat(
+          "workers: '", t, "' stands for the whole pool and cannot be mixed with others"));
     }
     if (t.find(':') == std::string::npos) {
       return absl::InvalidArgumentError(absl::StrCat("workers: '", t, "' is not host:port"));
@@ -77,16 +84,25 @@ class GrpcEvaluator::Impl {
     grpc::ChannelArguments args;
     args.SetMaxReceiveMessageSize(options_.max_message_bytes);
     args.SetMaxSendMessageSize(options_.max_message_bytes);
+    // gRPC's own reconnect back-off grows to 120 s by default, and while it runs every call
+    // on the channel fails at once with UNAVAILABLE: a worker that came back after a long
+    // outage would sit unused for up to two minutes although our back-off (backoff_max)
+    // tries it again much sooner. Bound the channel's back-off by ours. (Not
+    // GRPC_ARG_MIN_RECONNECT_BACKOFF_MS: despite its name it is the connect timeout.)
+    args.SetInt(GRPC_ARG_INITIAL_RECONNECT_BACKOFF_MS,
+                static_cast<int>(options_.backoff_initial.count()));
+    args.SetInt(GRPC_ARG_MAX_RECONNECT_BACKOFF_MS, static_cast<int>(options_.backoff_max.count()));
     auto creds = options_.credentials ? options_.credentials : grpc::InsecureChannelCredentials();
     for (const auto& t : options_.targets) {
       grpc::ChannelArguments a = args;
-      const bool dns = absl::StartsWith(t, "dns:");
-      if (dns) a.SetLoadBalancingPolicyName("round_robin");
+      const bool pool = IsPoolTarget(t);
+      if (pool) a.SetLoadBalancingPolicyName("round_robin");
       auto target = std::make_unique<Target>();
       target->name = t;
       target->channel = grpc::CreateCustomChannel(t, creds, a);
       target->stub = v1::Simulator::NewStub(target->channel);
-      target->max_in_flight = dns ? options_.max_in_flight_dns : options_.max_in_flight_per_target;
+      target->max_in_flight =
+          pool ? options_.max_in_flight_dns : options_.max_in_flight_per_target;
       targets_.push_back(std::move(target));
     }
     ticker_ = std::thread([this] { Tick(); });

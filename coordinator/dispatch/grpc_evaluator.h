@@ -1,8 +1,9 @@
 // GrpcEvaluator: evaluates candidates on a pool of sprung-worker processes over gRPC.
 //
-// Targets are a static list ("host:port,host:port") or one DNS name ("dns:///workers:7070",
-// resolved by gRPC with the round_robin policy, so a Kubernetes headless Service or
-// `docker compose --scale worker=N` spreads calls over every address). Work is split into
+// Targets are a static list ("host:port,host:port", one channel each) or one pool target that
+// gRPC resolves to many addresses and balances with the round_robin policy: a DNS name
+// ("dns:///workers:7070", so a Kubernetes headless Service or `docker compose --scale
+// worker=N` spreads calls over every address) or an address list ("ipv4:10.0.0.1:7070,..."). Work is split into
 // batches; each target has a bound on the batches in flight; every call has a deadline; a batch
 // that fails with UNAVAILABLE or DEADLINE_EXCEEDED is sent again (to the least loaded healthy
 // target) and the failing target backs off exponentially. Several studies share the pool: their
@@ -71,7 +72,11 @@ class GrpcEvaluator : public Evaluator {
   std::unique_ptr<Impl> impl_;
 };
 
-// Splits "a:1,b:2" into targets (trimming blanks, dropping empty entries).
+// True for "dns:", "ipv4:" and "ipv6:" targets, which stand for a balanced pool.
+bool IsPoolTarget(const std::string& target);
+
+// Splits "a:1,b:2" into targets (trimming blanks, dropping empty entries). A pool target
+// ("dns:...", "ipv4:a:1,b:2") is kept whole.
 std::vector<std::string> ParseTargets(const std::string& list);
 
 }  // namespace sprung::coordinator

@@ -244,8 +244,15 @@ absl::Status StudyRunner::RunLoop() {
   control.on_waiting = [&](bool waiting, const std::string& why) {
     PublishProgress(waiting ? StudyState::kWaiting : StudyState::kRunning, why);
     // The stored state follows, so `sprung show` tells why the study is not moving.
-    (void)store_->UpdateStudyState(plan_.study_id,
-                                   waiting ? StudyState::kWaiting : StudyState::kRunning, why);
+    // PostgreSQL may be away as well (the store then gives up after its own retries): the
+    // stored state is stale until the next successful commit writes it again, below.
+    // Without that, a study whose workers returned during a database outage went on
+    // running while GetStudy kept saying WAITING until it finished.
+    state_stale_ = !store_
+                        ->UpdateStudyState(plan_.study_id,
+                                           waiting ? StudyState::kWaiting : StudyState::kRunning,
+                                           why)
+                        .ok();
   };
   const EvaluationJob job{plan_.study_id, plan_.input};
 
@@ -359,6 +366,12 @@ absl::Status StudyRunner::RunLoop() {
     if (!cs.ok()) {
       if (Stopping()) break;
       return cs;
+    }
+    // A generation was evaluated and stored, so the study is running, whatever the store
+    // last managed to record.
+    if (state_stale_ && store_->UpdateStudyState(plan_.study_id, StudyState::kRunning,
+                                                 "running").ok()) {
+      state_stale_ = false;
     }
     done_ += static_cast<int64_t>(points.size());
     failed_ += generation_failed;

@@ -70,6 +70,8 @@ class StudyRunner {
   std::optional<double> best_;
   int front_size_ = 0;
   double hypervolume_ = 0.0;
+  // The last state change could not be stored (the database was away); see RunLoop.
+  bool state_stale_ = false;
 
   std::atomic<bool> cancelled_{false};
   std::atomic<bool> abandoned_{false};

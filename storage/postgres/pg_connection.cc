@@ -87,6 +87,9 @@ absl::StatusOr<std::unique_ptr<PgConnection>> PgConnection::Connect(
   PGconn* conn = PQconnectdbParams(keys, values, /*expand_dbname=*/1);
   if (conn == nullptr) return absl::ResourceExhaustedError("libpq: out of memory");
   std::unique_ptr<PgConnection> connection(new PgConnection(conn));
+  // NOTICEs ("relation ... already exists, skipping" from idempotent migrations) are chatter,
+  // not errors: libpq would print them on stderr of every process using the store.
+  PQsetNoticeProcessor(conn, [](void*, const char*) {}, nullptr);
   if (PQstatus(conn) != CONNECTION_OK) {
     std::string message = PQerrorMessage(conn);
     while (!message.empty() && message.back() == '\n') message.pop_back();

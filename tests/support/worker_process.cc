@@ -16,7 +16,7 @@ absl::StatusOr<std::unique_ptr<WorkerProcess>> WorkerProcess::Start(
   }
   ChildProcessOptions child;
   child.binary = binary;
-  child.args = {"--listen", "127.0.0.1:0", "--threads", absl::StrCat(options.threads)};
+  child.args = {"--listen", absl::StrCat("127.0.0.1:", options.port), "--threads", absl::StrCat(options.threads)};
   child.args.insert(child.args.end(), options.extra_args.begin(), options.extra_args.end());
   absl::StatusOr<std::unique_ptr<ChildProcess>> process = ChildProcess::Start(child);
   if (!process.ok()) return process.status();

@@ -4,7 +4,7 @@
 //   ASSERT_TRUE(worker.ok()) << worker.status();
 //   auto channel = grpc::CreateChannel((*worker)->address(), ...);
 //
-// The worker listens on 127.0.0.1:0 and Start returns once it has printed its
+// The worker listens on 127.0.0.1:0 (or options.port) and Start returns once it has printed its
 // "sprung-worker listening on HOST:PORT" line, so there is no port race and no polling.
 // Destroying a WorkerProcess SIGKILLs a worker still running. Not thread-safe.
 #ifndef SPRUNG_TESTS_SUPPORT_WORKER_PROCESS_H_
@@ -22,6 +22,9 @@ namespace sprung::testing {
 
 struct WorkerProcessOptions {
   int threads = 1;                      // --threads; 1 keeps tests light on shared machines
+  // --listen 127.0.0.1:PORT. 0 (the default) lets the worker pick a free port, which has no
+  // race; a fixed port is for bringing a worker back where a coordinator expects it.
+  int port = 0;
   std::vector<std::string> extra_args;  // appended to the command line
   std::string binary;                   // default: WorkerBinary()
   absl::Duration startup_timeout = absl::Seconds(30);

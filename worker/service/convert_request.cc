@@ -68,6 +68,7 @@ sim::MetricSpec ToSim(const v1::Metric& metric) {
   out.f_high = metric.f_high();
   out.t_start = metric.t_start();
   out.t_end = metric.t_end();
+  out.weighting = metric.weighting();
   return out;
 }
 
@@ -146,6 +147,7 @@ v1::Metric ToProto(const sim::MetricSpec& metric) {
   out.set_f_high(metric.f_high);
   out.set_t_start(metric.t_start);
   out.set_t_end(metric.t_end);
+  out.set_weighting(metric.weighting);
   return out;
 }
 

@@ -103,7 +103,10 @@ TEST(Catalogue, ListsElementExcitationAndMetricTypes) {
   for (const TypeInfo& t : c.element_types) elements.insert(t.name);
   for (const TypeInfo& t : c.excitation_types) excitations.insert(t.name);
   for (const TypeInfo& t : c.metric_kinds) metrics.insert(t.name);
-  EXPECT_EQ(elements, (std::set<std::string>{"linear_spring", "linear_damper"}));
+  for (const char* e : {"linear_spring", "linear_damper", "polynomial_spring", "piecewise_spring",
+                        "power_law_damper", "digressive_damper"}) {
+    EXPECT_EQ(elements.count(e), 1u) << e;
+  }
   for (const char* e : {"step", "bump", "sine", "iso8608", "series"}) {
     EXPECT_EQ(excitations.count(e), 1u) << e;
   }

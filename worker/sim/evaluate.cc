@@ -34,23 +34,26 @@ int RecordIndex(PreparedScenario& s, int output) {
   return static_cast<int>(s.outputs.size()) - 1;
 }
 
-// Axle offsets at the request's base parameter values (falling back to the catalogue defaults
-// when a fixed value is out of range: every candidate then fails on that value anyway).
-std::vector<double> NominalOffsets(const CompiledModel& model) {
+// Input channels (and their axle offsets) at the request's base parameter values (falling back
+// to the catalogue defaults when a fixed value is out of range: every candidate then fails on
+// that value anyway).
+std::vector<InputChannel> NominalInputs(const CompiledModel& model) {
   absl::StatusOr<std::vector<double>> values = model.Resolve({});
   if (!values.ok()) {
     values = std::vector<double>();
     for (const ParameterInfo& p : model.parameters()) values->push_back(p.default_value);
   }
+  return model.Instantiate(*values)->inputs();
+}
+
+std::vector<double> Offsets(const std::vector<InputChannel>& inputs) {
   std::vector<double> offsets;
-  for (const InputChannel& in : model.Instantiate(*values)->inputs()) {
-    offsets.push_back(in.axle_offset);
-  }
+  for (const InputChannel& in : inputs) offsets.push_back(in.axle_offset);
   return offsets;
 }
 
 absl::Status PrepareScenario(const ScenarioSpec& spec, int index, const CompiledModel& model,
-                             const std::vector<double>& offsets, const Limits& limits,
+                             const std::vector<InputChannel>& inputs, const Limits& limits,
                              PreparedScenario* out) {
   const std::string field = absl::StrCat("scenarios[", index, "]");
   if (!PositiveFinite(spec.duration)) {
@@ -74,6 +77,7 @@ absl::Status PrepareScenario(const ScenarioSpec& spec, int index, const Compiled
   }
   out->spec = spec;
   out->samples = NumSamples(spec.duration, spec.sample_rate);
+  const std::vector<double> offsets = Offsets(inputs);
   out->nominal_offsets = offsets;
   const double samples = spec.duration * spec.sample_rate;
   if (spec.duration > limits.max_duration) {
@@ -93,7 +97,10 @@ absl::Status PrepareScenario(const ScenarioSpec& spec, int index, const Compiled
   for (size_t j = 0; j < channels.size(); ++j) {
     auto it = spec.channels.find(channels[j]);
     const bool own = it != spec.channels.end();
-    const ExcitationSpec& excitation = own ? it->second : spec.excitation;
+    // A channel the common road excitation does not drive stays at rest unless given its own.
+    static const ExcitationSpec kAtRest{"step", {{"height", 0.0}}, "", {}, {}};
+    const ExcitationSpec& excitation =
+        own ? it->second : (inputs[j].takes_common_excitation ? spec.excitation : kAtRest);
     const std::string efield =
         own ? absl::StrCat(field, ".channels.", channels[j]) : field + ".excitation";
     if (excitation.type.empty()) {
@@ -178,7 +185,7 @@ absl::Status PrepareDynamic(const EvaluateInput& input, const Limits& limits, Pl
     return FieldError("scenarios",
                       absl::StrCat("dynamic model ", model.name(), " needs at least one scenario"));
   }
-  const std::vector<double> offsets = NominalOffsets(model);
+  const std::vector<InputChannel> inputs = NominalInputs(model);
   std::set<std::string> scenario_names;
   for (size_t i = 0; i < input.scenarios.size(); ++i) {
     const std::string& name = input.scenarios[i].name;
@@ -189,7 +196,7 @@ absl::Status PrepareDynamic(const EvaluateInput& input, const Limits& limits, Pl
     }
     PreparedScenario s;
     SPRUNG_RETURN_IF_ERROR(
-        PrepareScenario(input.scenarios[i], static_cast<int>(i), model, offsets, limits, &s));
+        PrepareScenario(input.scenarios[i], static_cast<int>(i), model, inputs, limits, &s));
     plan->scenarios.push_back(std::move(s));
   }
   std::set<std::string> metric_names;
@@ -197,7 +204,13 @@ absl::Status PrepareDynamic(const EvaluateInput& input, const Limits& limits, Pl
     const std::string field = absl::StrCat("metrics[", i, "]");
     PreparedMetric m{input.metrics[i]};
     SPRUNG_ASSIGN_OR_RETURN(m.scenario, ScenarioIndex(m.spec.scenario, *plan, field + ".scenario"));
-    SPRUNG_ASSIGN_OR_RETURN(m.output, OutputIndex(m.spec.output, model, field + ".output"));
+    // Most kinds read one output; total_value reads three ("x,y,z").
+    std::vector<int> outputs;
+    for (const std::string& name : MetricOutputs(m.spec)) {
+      SPRUNG_ASSIGN_OR_RETURN(const int o, OutputIndex(name, model, field + ".output"));
+      outputs.push_back(o);
+    }
+    m.output = outputs[0];
     PreparedScenario& s = plan->scenarios[m.scenario];
     m.spec.scenario = s.spec.name;
     SPRUNG_RETURN_IF_ERROR(ValidateMetric(m.spec, s.spec.sample_rate, s.spec.duration, field));
@@ -207,7 +220,8 @@ absl::Status PrepareDynamic(const EvaluateInput& input, const Limits& limits, Pl
     if (!metric_names.insert(m.spec.name).second) {
       return FieldError(field + ".name", absl::StrCat("duplicate metric name '", m.spec.name, "'"));
     }
-    m.record = RecordIndex(s, m.output);
+    for (const int o : outputs) m.records.push_back(RecordIndex(s, o));
+    m.record = m.records[0];
     s.needed = true;
     plan->metrics.push_back(std::move(m));
   }

@@ -77,8 +77,9 @@ void PreparedRequestImpl::EvaluateDynamic(std::span<const double> values,
   }
   for (const PreparedMetric& m : plan_.metrics) {
     const PreparedScenario& s = plan_.scenarios[m.scenario];
-    absl::StatusOr<double> v =
-        ComputeMetric(m.spec, records[m.scenario][m.record], s.spec.sample_rate);
+    std::vector<std::span<const double>> inputs;
+    for (int r : m.records) inputs.push_back(records[m.scenario][r]);
+    absl::StatusOr<double> v = ComputeMetric(m.spec, inputs, s.spec.sample_rate);
     if (!v.ok() || !std::isfinite(*v)) {
       std::string why =
           v.ok() ? absl::StrCat("value ", *v, " is not finite") : std::string(v.status().message());

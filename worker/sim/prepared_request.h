@@ -35,6 +35,9 @@ struct PreparedMetric {
   int scenario = -1;  // index into scenarios (dynamic models)
   int output = -1;    // index into the model's outputs
   int record = -1;    // index into that scenario's `outputs`
+  // Dynamic models: one index into the scenario's `outputs` per MetricOutputs(spec) (several
+  // for total_value); records[0] == record.
+  std::vector<int> records = {};
 };
 
 struct PreparedSeries {

@@ -70,6 +70,9 @@ struct MetricSpec {
   double f_high = 0.0;
   double t_start = 0.0;
   double t_end = 0.0;
+  // ISO 2631-1 kinds: "wk", "wd", "wf" or "none"; total_value: "health" (default), "comfort"
+  // or "kx,ky,kz" (worker/sim/metrics/metric.h).
+  std::string weighting;
 };
 
 struct SeriesSpec {

@@ -25,6 +25,10 @@ class Connection {
   int num_elements() const { return static_cast<int>(elements_.size()); }
   // Total internal states of all elements.
   int StateSize() const { return state_size_; }
+  // Element i (in the order added) and the offset of its states in this connection's slice,
+  // for models that read one element's state. REQUIRES: 0 <= i < num_elements().
+  const ForceElement& element(int i) const { return *elements_[i]; }
+  int element_state_offset(int i) const { return offsets_[i]; }
 
   // The methods below take this connection's state slice (StateSize() entries; may be nullptr
   // when StateSize() == 0) and dispatch each element its own part.

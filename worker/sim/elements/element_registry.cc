@@ -5,8 +5,10 @@
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
+#include "worker/sim/elements/air_spring_damper_types.h"
 #include "worker/sim/elements/linear_damper.h"
 #include "worker/sim/elements/linear_spring.h"
+#include "worker/sim/elements/nonlinear_element_types.h"
 
 namespace sprung::sim {
 namespace {
@@ -24,6 +26,8 @@ std::vector<ElementType> BuildTypes() {
                     "Linear viscous damper F = c v (v: extension rate of the connection).",
                     {{"c", "N s/m", "damping coefficient", 1000.0, 0.0, 1.0e7}}},
                    [](std::span<const double> v) { return std::make_unique<LinearDamper>(v[0]); }});
+  AppendAirSpringDamperTypes(&types);  // seed 002 air spring-damper laws
+  AddNonlinearElementTypes(&types);    // seed 000 top mount, friction, hysteresis
   return types;
 }
 

@@ -83,7 +83,10 @@ TEST(ElementRegistry, ListsLinearSpringAndDamperWithUnitsDefaultsAndRanges) {
   EXPECT_EQ(damper->info.parameters[0].unit, "N s/m");
   EXPECT_EQ(damper->info.parameters[0].min, 0.0);
   EXPECT_EQ(FindElementType("no_such_element"), nullptr);
-  EXPECT_EQ(ElementTypes().size(), 2u);
+  // Other types follow (air spring-damper laws, friction, ...); the linear pair leads.
+  ASSERT_GE(ElementTypes().size(), 2u);
+  EXPECT_EQ(ElementTypes()[0].info.name, "linear_spring");
+  EXPECT_EQ(ElementTypes()[1].info.name, "linear_damper");
 }
 
 TEST(ElementRegistry, MakeElementAppliesSpecValuesAndTypeDefaults) {

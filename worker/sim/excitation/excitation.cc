@@ -24,6 +24,8 @@ constexpr Kind kKinds[] = {
     {excitation_internal::SineType, excitation_internal::MakeSine},
     {excitation_internal::Iso8608Type, excitation_internal::MakeIso8608},
     {excitation_internal::SeriesType, excitation_internal::MakeSeries},
+    {excitation_internal::CleatType, excitation_internal::MakeCleat},
+    {excitation_internal::WhiteNoiseType, excitation_internal::MakeWhiteNoise},
 };
 
 }  // namespace

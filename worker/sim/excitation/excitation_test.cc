@@ -48,7 +48,8 @@ TEST(ExcitationTypes, ListsEveryTypeWithSaneParameterInfo) {
       EXPECT_LE(p.default_value, p.max) << t.name << "." << p.name;
     }
   }
-  EXPECT_EQ(names, (std::set<std::string>{"step", "bump", "sine", "iso8608", "series"}));
+  EXPECT_EQ(names, (std::set<std::string>{"step", "bump", "sine", "iso8608", "series", "cleat",
+                                          "white_noise"}));
 }
 
 TEST(MakeExcitation, UnknownTypeNamesTheTypeField) {

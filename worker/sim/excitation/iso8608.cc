@@ -5,6 +5,12 @@
 // tail unless fade_in is set, in which case the road is flat before x = 0 and rises into full
 // roughness over fade_in metres by a raised cosine (so a model starting at rest on flat ground
 // sees no initial jump).
+//
+// Left and right wheel tracks: `track` = 0 (default) is the reference road above, `track` = 1
+// the right-hand track of the same road (random_road.h, TrackCoherence): same PSD, coherent
+// with the left track by gamma(n) = exp(-coherence_decay n track_width). A model's channels get
+// their track through their per-channel excitation spec (scenario.channels), e.g. fl and rl
+// with track 0, fr and rr with the same parameters and track 1.
 #include <cmath>
 #include <numbers>
 #include <utility>
@@ -51,22 +57,30 @@ class Iso8608Road final : public Excitation {
 }  // namespace
 
 TypeInfo Iso8608Type() {
-  return {"iso8608",
-          "ISO 8608 random road Gd(n) = gd_n0 (n / 0.1)^-waviness on [n_min, n_max]; class "
-          "from road_class A..H or parameters.gd_n0 (default class C); road profile, needs "
-          "speed > 0; same seed, same road",
-          {Param("gd_n0", "m^3",
-                 "Gd at n0 = 0.1 cycles/m; excludes road_class (class means A 16e-6 .. H "
-                 "262144e-6)",
-                 256e-6, 1e-12, 1.0),
-           Param("waviness", "1", "spectral slope w (ISO 8608: 2)", 2.0, 0.5, 5.0),
-           Param("n_min", "cycles/m", "lowest spatial frequency (ISO 8608 range 0.011)", 0.011,
-                 1e-4, 10.0),
-           Param("n_max", "cycles/m", "highest spatial frequency (ISO 8608 range 2.83)", 2.83, 1e-3,
-                 20.0),
-           Param("seed", "1", "integer seed of the random phases", 1.0, 0.0, 0x1.0p53),
-           Param("fade_in", "m", "raised-cosine run-in from flat road at x = 0 (0: none)", 0.0, 0.0,
-                 kNoLimit)}};
+  return {
+      "iso8608",
+      "ISO 8608 random road Gd(n) = gd_n0 (n / 0.1)^-waviness on [n_min, n_max]; class "
+      "from road_class A..H or parameters.gd_n0 (default class C); road profile, needs "
+      "speed > 0; same seed, same road",
+      {Param("gd_n0", "m^3",
+             "Gd at n0 = 0.1 cycles/m; excludes road_class (class means A 16e-6 .. H "
+             "262144e-6)",
+             256e-6, 1e-12, 1.0),
+       Param("waviness", "1", "spectral slope w (ISO 8608: 2)", 2.0, 0.5, 5.0),
+       Param("n_min", "cycles/m", "lowest spatial frequency (ISO 8608 range 0.011)", 0.011, 1e-4,
+             10.0),
+       Param("n_max", "cycles/m", "highest spatial frequency (ISO 8608 range 2.83)", 2.83, 1e-3,
+             20.0),
+       Param("seed", "1", "integer seed of the random phases", 1.0, 0.0, 0x1.0p53),
+       Param("fade_in", "m", "raised-cosine run-in from flat road at x = 0 (0: none)", 0.0, 0.0,
+             kNoLimit),
+       Param("track", "1",
+             "0: left (reference) wheel track; 1: right track, coherent with the left one by "
+             "gamma(n) = exp(-coherence_decay n track_width)",
+             0.0, 0.0, 1.0),
+       Param("track_width", "m", "distance between the wheel tracks (track = 1)", 1.5, 0.0, 100.0),
+       Param("coherence_decay", "1", "a in gamma(n) = exp(-a n track_width) (track = 1)", 2.0, 0.0,
+             1000.0)}};
 }
 
 Result MakeIso8608(const ExcitationSpec& spec, const Context& context) {
@@ -101,8 +115,15 @@ Result MakeIso8608(const ExcitationSpec& spec, const Context& context) {
     return FieldError(p.Path("seed"), absl::StrCat("must be an integer (got ", seed, ")"));
   }
   spectrum.seed = static_cast<std::uint64_t>(seed);
-  absl::StatusOr<RandomRoad> road =
-      RandomRoad::Synthesise(spectrum, context.speed * context.duration);
+  const double track = p.Get("track");
+  if (track != 0.0 && track != 1.0) {
+    return FieldError(p.Path("track"), absl::StrCat("must be 0 (left) or 1 (right), got ", track));
+  }
+  // track_width and coherence_decay are accepted on the left track too (and ignored there), so
+  // both channels can carry the same parameters but for `track`.
+  const TrackCoherence coherence{p.Get("track_width"), p.Get("coherence_decay")};
+  absl::StatusOr<RandomRoad> road = RandomRoad::Synthesise(
+      spectrum, context.speed * context.duration, track == 1.0 ? &coherence : nullptr);
   if (!road.ok()) return FieldError(context.field, road.status().message());
   return std::make_unique<Iso8608Road>(*std::move(road), context.speed, context.axle_offset,
                                        p.Get("fade_in"));

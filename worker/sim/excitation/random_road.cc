@@ -6,9 +6,9 @@
 #include <utility>
 
 #include "absl/strings/str_cat.h"
+#include "common/random.h"
 #include "common/status_macros.h"
 #include "unsupported/Eigen/FFT"
-#include "worker/sim/excitation/prng.h"
 
 namespace sprung::sim {
 namespace {
@@ -17,7 +17,8 @@ constexpr double kN0 = 0.1;  // cycles/m, ISO 8608 reference spatial frequency
 
 }  // namespace
 
-absl::StatusOr<RandomRoad> RandomRoad::Synthesise(const RoadSpectrum& spectrum, double min_length) {
+absl::StatusOr<RandomRoad> RandomRoad::Synthesise(const RoadSpectrum& spectrum, double min_length,
+                                                  const TrackCoherence* right) {
   SPRUNG_CHECK(spectrum.n_min > 0.0 && spectrum.n_max > spectrum.n_min);
   SPRUNG_CHECK(spectrum.gd_n0 > 0.0);
   const double dx = 1.0 / (8.0 * spectrum.n_max);
@@ -39,13 +40,19 @@ absl::StatusOr<RandomRoad> RandomRoad::Synthesise(const RoadSpectrum& spectrum, 
   // Hermitian pair for k and M - k so that one IFFT yields z + i dz/dx (see the header):
   // H_k = (a/2) e^{i phi} (1 - 2 pi n),  H_{M-k} = (a/2) e^{-i phi} (1 + 2 pi n).
   std::vector<std::complex<double>> spectrum_bins(m, 0.0);
-  Xoshiro256StarStar rng(spectrum.seed);
+  Random rng(spectrum.seed);
+  Random turns(~spectrum.seed);  // only drawn from for the right-hand track
   for (std::size_t k = 1; k < m / 2; ++k) {
     const double n = static_cast<double>(k) / period;
     if (n < spectrum.n_min || n > spectrum.n_max) continue;
     const double gd = spectrum.gd_n0 * std::pow(n / kN0, -spectrum.waviness);
     const double half_a = 0.5 * std::sqrt(2.0 * gd / period);
-    const std::complex<double> e = std::polar(1.0, two_pi * rng.Uniform());
+    double phase = two_pi * rng.UniformReal();
+    if (right != nullptr) {
+      const double gamma = std::exp(-right->decay * n * right->track_width);
+      phase += (turns.Next() >> 63 ? 1.0 : -1.0) * std::acos(gamma);
+    }
+    const std::complex<double> e = std::polar(1.0, phase);
     spectrum_bins[k] = half_a * e * (1.0 - two_pi * n);
     spectrum_bins[m - k] = half_a * std::conj(e) * (1.0 + two_pi * n);
   }

@@ -45,6 +45,12 @@ Result MakeIso8608(const ExcitationSpec& spec, const Context& context);
 TypeInfo SeriesType();
 Result MakeSeries(const ExcitationSpec& spec, const Context& context);
 
+TypeInfo CleatType();
+Result MakeCleat(const ExcitationSpec& spec, const Context& context);
+
+TypeInfo WhiteNoiseType();
+Result MakeWhiteNoise(const ExcitationSpec& spec, const Context& context);
+
 }  // namespace sprung::sim::excitation_internal
 
 #endif  // SPRUNG_WORKER_SIM_EXCITATION_SHAPES_H_

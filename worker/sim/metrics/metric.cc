@@ -4,9 +4,14 @@
 #include <cmath>
 #include <string>
 
+#include "absl/strings/ascii.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
+#include "absl/strings/str_split.h"
 #include "common/status_macros.h"
+#include "worker/sim/metrics/iso2631.h"
+#include "worker/sim/metrics/vibration.h"
+#include "worker/sim/metrics/weighting_filter.h"
 #include "worker/sim/metrics/welch.h"
 #include "worker/sim/metrics/window.h"
 
@@ -35,7 +40,104 @@ std::string Label(const MetricSpec& spec) {
                            : absl::StrCat("metric '", spec.name, "'");
 }
 
+// The kinds that weight one output with `weighting` and reduce it.
+bool IsWeightedKind(const std::string& kind) {
+  return kind == "weighted_rms" || kind == "mtvv" || kind == "vdv" || kind == "crest_factor";
+}
+
+bool IsIsoKind(const std::string& kind) { return IsWeightedKind(kind) || kind == "total_value"; }
+
+// The `weighting` and `output` settings of the ISO 2631-1 kinds, and `weighting` being unset
+// everywhere else.
+absl::Status ValidateIsoSettings(const MetricSpec& spec, double sample_rate,
+                                 const std::string& field) {
+  if (!IsIsoKind(spec.kind)) {
+    if (spec.weighting.empty()) return absl::OkStatus();
+    return FieldError(field, "weighting",
+                      "applies only to kinds weighted_rms, mtvv, vdv, crest_factor and "
+                      "total_value");
+  }
+  if (!std::isfinite(sample_rate) || !(sample_rate > 0.0)) {
+    return FieldError(field, "kind",
+                      absl::StrCat(spec.kind, " needs a sampled output (sample rate > 0)"));
+  }
+  if (IsWeightedKind(spec.kind)) {
+    if (spec.weighting.empty()) {
+      return FieldError(field, "weighting",
+                        absl::StrCat("required for kind ", spec.kind, " (wk, wd, wf or none)"));
+    }
+    absl::StatusOr<Weighting> w = ParseWeighting(spec.weighting);
+    if (!w.ok()) return FieldError(field, "weighting", w.status().message());
+    return absl::OkStatus();
+  }
+  absl::StatusOr<TotalValueFactors> factors = ParseTotalValueFactors(spec.weighting);
+  if (!factors.ok()) return FieldError(field, "weighting", factors.status().message());
+  const std::vector<std::string> outputs = MetricOutputs(spec);
+  const bool three =
+      outputs.size() == 3 &&
+      std::none_of(outputs.begin(), outputs.end(), [](const std::string& o) { return o.empty(); });
+  if (!three) {
+    return FieldError(
+        field, "output",
+        absl::StrCat("total_value needs three outputs 'x,y,z' (got '", spec.output, "')"));
+  }
+  return absl::OkStatus();
+}
+
+// Every sample of every record must be finite: the weighting filter runs over the whole record,
+// so a NaN outside the window would still reach it.
+absl::Status CheckFinite(const MetricSpec& spec, std::span<const double> x, std::size_t offset,
+                         std::string_view output) {
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    if (!std::isfinite(x[i])) {
+      const std::string which =
+          output.empty() ? "output" : absl::StrCat("output '", std::string(output), "'");
+      return absl::FailedPreconditionError(
+          absl::StrCat(Label(spec), ": ", which, " sample ", offset + i, " is not finite"));
+    }
+  }
+  return absl::OkStatus();
+}
+
+// The ISO 2631-1 kinds. REQUIRES: ValidateMetric passed, records.size() == MetricOutputs().size()
+// and every record holds `range`.
+absl::StatusOr<double> ComputeIsoMetric(const MetricSpec& spec,
+                                        std::span<const std::span<const double>> records,
+                                        double sample_rate, const SampleRange& range) {
+  const std::vector<std::string> outputs = MetricOutputs(spec);
+  for (std::size_t i = 0; i < records.size(); ++i) {
+    SPRUNG_RETURN_IF_ERROR(CheckFinite(spec, records[i], 0, outputs[i]));
+  }
+  // The weighted record cut to the window.
+  auto weighted = [&](Weighting w, std::span<const double> record) {
+    std::vector<double> a = ApplyWeighting(w, record, sample_rate);
+    return std::vector<double>(a.begin() + static_cast<std::ptrdiff_t>(range.begin),
+                               a.begin() + static_cast<std::ptrdiff_t>(range.end));
+  };
+  if (spec.kind == "total_value") {
+    // ISO 2631-1 7.2.3 / 8.2.3: Wd on the horizontal axes, Wk on the vertical one.
+    SPRUNG_ASSIGN_OR_RETURN(TotalValueFactors k, ParseTotalValueFactors(spec.weighting));
+    const double x = k.kx * Rms(weighted(Weighting::kWd, records[0]));
+    const double y = k.ky * Rms(weighted(Weighting::kWd, records[1]));
+    const double z = k.kz * Rms(weighted(Weighting::kWk, records[2]));
+    return std::sqrt(x * x + y * y + z * z);
+  }
+  SPRUNG_ASSIGN_OR_RETURN(Weighting w, ParseWeighting(spec.weighting));
+  const std::vector<double> a = weighted(w, records[0]);
+  if (spec.kind == "weighted_rms") return Rms(a);
+  if (spec.kind == "mtvv") return Mtvv(a, sample_rate);
+  if (spec.kind == "vdv") return Vdv(a, sample_rate);
+  return CrestFactor(a);  // crest_factor, the last weighted kind
+}
+
 }  // namespace
+
+std::vector<std::string> MetricOutputs(const MetricSpec& spec) {
+  if (spec.kind != "total_value") return {spec.output};
+  std::vector<std::string> out = absl::StrSplit(spec.output, ',');
+  for (std::string& name : out) absl::StripAsciiWhitespace(&name);
+  return out;
+}
 
 absl::Status ValidateMetric(const MetricSpec& spec, double sample_rate, double duration,
                             std::string_view field_view) {
@@ -74,6 +176,7 @@ absl::Status ValidateMetric(const MetricSpec& spec, double sample_rate, double d
           absl::StrCat("exceeds the scenario duration (", duration, " s): ", spec.t_end, " s"));
     }
   }
+  SPRUNG_RETURN_IF_ERROR(ValidateIsoSettings(spec, sample_rate, field));
   if (spec.kind != "psd_band") {
     if (spec.f_low != 0.0) return FieldError(field, "f_low", "applies only to kind psd_band");
     if (spec.f_high != 0.0) return FieldError(field, "f_high", "applies only to kind psd_band");
@@ -112,20 +215,40 @@ absl::Status ValidateMetric(const MetricSpec& spec, double sample_rate, double d
 
 absl::StatusOr<double> ComputeMetric(const MetricSpec& spec, std::span<const double> samples,
                                      double sample_rate) {
+  if (spec.kind == "total_value") {
+    return absl::InvalidArgumentError(
+        absl::StrCat(Label(spec), ": total_value needs the records of its three outputs"));
+  }
+  const std::span<const double> records[] = {samples};
+  return ComputeMetric(spec, records, sample_rate);
+}
+
+absl::StatusOr<double> ComputeMetric(const MetricSpec& spec,
+                                     std::span<const std::span<const double>> records,
+                                     double sample_rate) {
   SPRUNG_RETURN_IF_ERROR(ValidateMetric(spec, sample_rate, 0.0, Label(spec)));
+  const std::size_t outputs = MetricOutputs(spec).size();
+  if (records.size() != outputs) {
+    return absl::InvalidArgumentError(
+        absl::StrCat(Label(spec), ": needs ", outputs, " records, got ", records.size()));
+  }
+  for (std::span<const double> r : records) {
+    if (r.size() != records[0].size()) {
+      return absl::InvalidArgumentError(
+          absl::StrCat(Label(spec), ": records of different lengths (", records[0].size(), " and ",
+                       r.size(), " samples)"));
+    }
+  }
+  const std::span<const double> samples = records[0];
   const SampleRange range = WindowSamples(samples.size(), sample_rate, spec.t_start, spec.t_end);
   if (range.size() == 0) {
     return absl::InvalidArgumentError(absl::StrCat(Label(spec), ": window [", spec.t_start, ", ",
                                                    spec.t_end, ") s holds no samples of the ",
                                                    samples.size(), "-sample record"));
   }
+  if (IsIsoKind(spec.kind)) return ComputeIsoMetric(spec, records, sample_rate, range);
   const std::span<const double> x = samples.subspan(range.begin, range.size());
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    if (!std::isfinite(x[i])) {
-      return absl::FailedPreconditionError(
-          absl::StrCat(Label(spec), ": output sample ", range.begin + i, " is not finite"));
-    }
-  }
+  SPRUNG_RETURN_IF_ERROR(CheckFinite(spec, x, range.begin, ""));
   const auto n = static_cast<double>(x.size());
   const std::string& kind = spec.kind;
   if (kind == "rms" || kind == "mean") {

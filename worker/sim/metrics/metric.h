@@ -1,9 +1,11 @@
-// Metrics: numbers computed from one sampled output (RMS, max |x|, peak-to-peak, Welch PSD
-// band integral, ...). Pure functions; thread-safe.
+// Metrics: numbers computed from sampled outputs (RMS, max |x|, peak-to-peak, Welch PSD band
+// integral, ISO 2631-1 weighted RMS, MTVV, VDV, crest factor, total value, ...). Pure
+// functions; thread-safe.
 #ifndef SPRUNG_WORKER_SIM_METRICS_METRIC_H_
 #define SPRUNG_WORKER_SIM_METRICS_METRIC_H_
 
 #include <span>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -20,8 +22,21 @@ absl::Status ValidateMetric(const MetricSpec& spec, double sample_rate, double d
                             std::string_view field);
 
 // Computes the metric over `samples` taken at `sample_rate` Hz (sample k at k / sample_rate),
-// restricted to [t_start, t_end) when a window is set.
+// restricted to [t_start, t_end) when a window is set. The ISO 2631-1 kinds weight the whole
+// record (the filter starts from rest at sample 0) and then take the window, so t_start can
+// leave the filter's start-up transient out. Kind total_value needs three records: use the
+// overload below (this one returns INVALID_ARGUMENT for it).
 absl::StatusOr<double> ComputeMetric(const MetricSpec& spec, std::span<const double> samples,
+                                     double sample_rate);
+
+// The outputs a metric reads, in order: a total_value's `output` "x,y,z" split at the commas
+// (whitespace around names dropped), else {output}.
+std::vector<std::string> MetricOutputs(const MetricSpec& spec);
+
+// As above with records[i] the samples of MetricOutputs(spec)[i], all of one length.
+// INVALID_ARGUMENT when the count or the lengths do not match.
+absl::StatusOr<double> ComputeMetric(const MetricSpec& spec,
+                                     std::span<const std::span<const double>> records,
                                      double sample_rate);
 
 // Every metric kind with its settings (for the catalogue).

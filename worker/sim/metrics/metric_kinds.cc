@@ -1,5 +1,6 @@
 // The catalogue entries of every metric kind. The window settings are common to all kinds;
-// f_low and f_high belong to psd_band alone.
+// f_low and f_high belong to psd_band alone. `weighting` is a string setting, so it appears in
+// the descriptions of the ISO 2631-1 kinds rather than as a (numeric) ParameterInfo.
 #include <limits>
 
 #include "worker/sim/metrics/metric.h"
@@ -39,11 +40,25 @@ std::vector<TypeInfo> MetricKinds() {
        "segment, segment = largest power of two <= n/4): the band's mean square, units^2",
        window},
       {"value", "the last sample in the window (a static model records exactly one)", window},
+      {"weighted_rms", "ISO 2631-1 weighted RMS a_w of the output (weighting wk, wd, wf, none)",
+       window},
+      {"mtvv",
+       "ISO 2631-1 maximum transient vibration value: max of the exponential running RMS of a_w, "
+       "tau = 1 s, started at the window's start",
+       window},
+      {"vdv", "ISO 2631-1 vibration dose value (integral a_w^4 dt)^(1/4), m/s^1.75", window},
+      {"crest_factor", "max |a_w| / a_w RMS (ISO 2631-1: above 9, report VDV too)", window},
+      {"total_value",
+       "ISO 2631-1 total value sqrt((kx a_xw)^2 + (ky a_yw)^2 + (kz a_zw)^2) of output 'x,y,z' "
+       "(Wd on x, y; Wk on z); weighting 'health' (1.4, 1.4, 1; default), 'comfort' or "
+       "'kx,ky,kz'",
+       window},
   };
   for (TypeInfo& kind : kinds) {
-    if (kind.name != "psd_band") continue;
-    kind.parameters.push_back(Setting("f_low", "Hz", "band start, > 0"));
-    kind.parameters.push_back(Setting("f_high", "Hz", "band end, > f_low, <= Nyquist"));
+    if (kind.name == "psd_band") {
+      kind.parameters.push_back(Setting("f_low", "Hz", "band start, > 0"));
+      kind.parameters.push_back(Setting("f_high", "Hz", "band end, > f_low, <= Nyquist"));
+    }
   }
   return kinds;
 }

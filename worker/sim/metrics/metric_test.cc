@@ -51,7 +51,8 @@ TEST(MetricKinds, ListsEveryKindAndOnlyPsdBandHasABand) {
     EXPECT_EQ(has_band, kind.name == "psd_band") << kind.name;
   }
   EXPECT_EQ(names, (std::set<std::string>{"rms", "mean", "min", "max", "max_abs", "peak_to_peak",
-                                          "psd_band", "value"}));
+                                          "psd_band", "value", "weighted_rms", "mtvv", "vdv",
+                                          "crest_factor", "total_value"}));
 }
 
 TEST(ComputeMetric, RmsOfASineIsAmplitudeOverRootTwo) {
@@ -143,7 +144,7 @@ TEST(ValidateMetric, AcceptsGoodSpecs) {
 }
 
 TEST(ValidateMetric, UnknownKindNamesTheKindField) {
-  ExpectInvalid(Kind("vdv"), "metrics[2].kind: unknown metric kind 'vdv'");
+  ExpectInvalid(Kind("iso_rms"), "metrics[2].kind: unknown metric kind 'iso_rms'");
 }
 
 TEST(ValidateMetric, BandAboveNyquistNamesFHigh) {

@@ -26,6 +26,9 @@ namespace sprung::sim {
 struct InputChannel {
   std::string name;
   double axle_offset = 0.0;  // m behind the front axle; delays road inputs by offset / speed
+  // Whether the scenario's common excitation (a road profile) drives this channel. Lateral and
+  // longitudinal frame inputs do not: they move only with their own per-channel excitation.
+  bool takes_common_excitation = true;
 };
 
 struct ModelConnection {
@@ -46,6 +49,10 @@ struct Snapshot {
   const double* deflection = nullptr;
   const double* rate = nullptr;
   const double* force = nullptr;
+  // The element-state block (connection c's slice starts at DynamicModel::state_offset(c)), for
+  // models that report an element's internal quantity (the top-mount deformation). May be
+  // nullptr when the model has no element states.
+  const double* states = nullptr;
 };
 
 class DynamicModel {

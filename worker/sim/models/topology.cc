@@ -4,8 +4,11 @@
 
 #include "common/status_macros.h"
 #include "worker/sim/models/benchmark_model.h"
+#include "worker/sim/models/cab_3dof.h"
+#include "worker/sim/models/cab_6dof.h"
 #include "worker/sim/models/half_car.h"
 #include "worker/sim/models/quarter_car.h"
+#include "worker/sim/models/quarter_car_top_mount.h"
 
 namespace sprung::sim {
 
@@ -18,6 +21,9 @@ double GetParameter(const ParameterValues& values, std::string_view name) {
 const std::vector<const Topology*>& Topologies() {
   static const std::vector<const Topology*>* const all = [] {
     auto* list = new std::vector<const Topology*>{&QuarterCarTopology(), &HalfCarTopology()};
+    list->push_back(&Cab3DofTopology());  // truck cabs (seeds 001, 002)
+    list->push_back(&Cab6DofTopology());
+    list->push_back(&QuarterCarTopMountTopology());  // seed 000 damper top mount
     // The benchmark topologies live as long as the process, like the list itself.
     for (std::unique_ptr<StaticTopology>& t : MakeBenchmarkTopologies()) {
       list->push_back(t.release());

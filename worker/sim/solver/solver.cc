@@ -141,6 +141,7 @@ class Integrator {
     s.deflection = deflection_.data();
     s.rate = rate_.data();
     s.force = force_.data();
+    s.states = y_.data() + 2 * n_;
     model_.Outputs(s, outputs_.data());
     return outputs_;
   }

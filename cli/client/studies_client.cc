@@ -1,0 +1,117 @@
+#include "cli/client/studies_client.h"
+
+#include <chrono>
+
+#include "grpcpp/grpcpp.h"
+
+namespace sprung::cli {
+namespace {
+
+absl::Status FromGrpc(const grpc::Status& s) {
+  if (s.ok()) return absl::OkStatus();
+  return absl::Status(static_cast<absl::StatusCode>(s.error_code()), s.error_message());
+}
+
+void SetDeadline(grpc::ClientContext& ctx, absl::Duration d) {
+  ctx.set_deadline(std::chrono::system_clock::now() + absl::ToChronoMilliseconds(d));
+}
+
+constexpr absl::Duration kUnaryDeadline = absl::Seconds(60);
+
+}  // namespace
+
+StudiesClient::StudiesClient(const std::string& address)
+    : stub_(v1::Studies::NewStub(grpc::CreateChannel(address, grpc::InsecureChannelCredentials()))) {}
+
+absl::StatusOr<v1::Study> StudiesClient::Create(const v1::StudySpec& spec) {
+  grpc::ClientContext ctx;
+  SetDeadline(ctx, kUnaryDeadline);
+  v1::CreateStudyRequest req;
+  *req.mutable_spec() = spec;
+  v1::Study out;
+  absl::Status s = FromGrpc(stub_->CreateStudy(&ctx, req, &out));
+  if (!s.ok()) return s;
+  return out;
+}
+
+absl::StatusOr<v1::Study> StudiesClient::Get(const std::string& id) {
+  grpc::ClientContext ctx;
+  SetDeadline(ctx, kUnaryDeadline);
+  v1::GetStudyRequest req;
+  req.set_id(id);
+  v1::Study out;
+  absl::Status s = FromGrpc(stub_->GetStudy(&ctx, req, &out));
+  if (!s.ok()) return s;
+  return out;
+}
+
+absl::StatusOr<std::vector<v1::Study>> StudiesClient::List() {
+  grpc::ClientContext ctx;
+  SetDeadline(ctx, kUnaryDeadline);
+  v1::ListStudiesResponse out;
+  absl::Status s = FromGrpc(stub_->ListStudies(&ctx, v1::ListStudiesRequest(), &out));
+  if (!s.ok()) return s;
+  return std::vector<v1::Study>(out.studies().begin(), out.studies().end());
+}
+
+absl::StatusOr<v1::Study> StudiesClient::Cancel(const std::string& id) {
+  grpc::ClientContext ctx;
+  SetDeadline(ctx, kUnaryDeadline);
+  v1::CancelStudyRequest req;
+  req.set_id(id);
+  v1::Study out;
+  absl::Status s = FromGrpc(stub_->CancelStudy(&ctx, req, &out));
+  if (!s.ok()) return s;
+  return out;
+}
+
+absl::Status StudiesClient::Watch(const std::string& id, absl::Duration timeout,
+                                  const std::function<void(const v1::ProgressEvent&)>& on_event) {
+  grpc::ClientContext ctx;
+  SetDeadline(ctx, timeout);
+  v1::WatchStudyRequest req;
+  req.set_id(id);
+  auto reader = stub_->WatchStudy(&ctx, req);
+  v1::ProgressEvent e;
+  while (reader->Read(&e)) on_event(e);
+  return FromGrpc(reader->Finish());
+}
+
+absl::StatusOr<std::vector<v1::ProgressEvent>> StudiesClient::Watch(const std::string& id,
+                                                                    absl::Duration timeout) {
+  std::vector<v1::ProgressEvent> events;
+  absl::Status s = Watch(id, timeout, [&](const v1::ProgressEvent& e) { events.push_back(e); });
+  if (!s.ok()) return s;
+  return events;
+}
+
+absl::StatusOr<v1::ParetoFront> StudiesClient::Front(const std::string& id, int generation) {
+  grpc::ClientContext ctx;
+  SetDeadline(ctx, kUnaryDeadline);
+  v1::GetParetoFrontRequest req;
+  req.set_id(id);
+  if (generation >= 0) req.set_generation(generation);
+  v1::ParetoFront out;
+  absl::Status s = FromGrpc(stub_->GetParetoFront(&ctx, req, &out));
+  if (!s.ok()) return s;
+  return out;
+}
+
+absl::StatusOr<std::vector<v1::StoredEvaluation>> StudiesClient::Evaluations(
+    const std::string& id, int generation, const std::string& status) {
+  grpc::ClientContext ctx;
+  SetDeadline(ctx, absl::Minutes(5));
+  v1::ListEvaluationsRequest req;
+  req.set_id(id);
+  if (generation >= 0) req.set_generation(generation);
+  req.set_status(status);
+  auto reader = stub_->ListEvaluations(&ctx, req);
+  std::vector<v1::StoredEvaluation> out;
+  v1::StoredEvaluation e;
+  while (reader->Read(&e)) out.push_back(e);
+  absl::Status s = FromGrpc(reader->Finish());
+  if (!s.ok()) return s;
+  return out;
+}
+
+}  // namespace sprung::cli

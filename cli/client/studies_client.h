@@ -1,0 +1,43 @@
+// A synchronous client of sprung.v1.Studies for the CLI and multi-process tests: every call has a
+// deadline and returns absl::Status with the server's code and message. Not thread-safe.
+#ifndef SPRUNG_CLI_CLIENT_STUDIES_CLIENT_H_
+#define SPRUNG_CLI_CLIENT_STUDIES_CLIENT_H_
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "absl/status/statusor.h"
+#include "absl/time/time.h"
+#include "sprung/v1/studies.grpc.pb.h"
+
+namespace sprung::cli {
+
+class StudiesClient {
+ public:
+  explicit StudiesClient(const std::string& address);
+
+  absl::StatusOr<v1::Study> Create(const v1::StudySpec& spec);
+  absl::StatusOr<v1::Study> Get(const std::string& id);
+  absl::StatusOr<std::vector<v1::Study>> List();
+  absl::StatusOr<v1::Study> Cancel(const std::string& id);
+  // Every event of WatchStudy until the stream ends (or `timeout`).
+  absl::StatusOr<std::vector<v1::ProgressEvent>> Watch(const std::string& id,
+                                                       absl::Duration timeout);
+  // The same, handing each event to `on_event` as it arrives.
+  absl::Status Watch(const std::string& id, absl::Duration timeout,
+                     const std::function<void(const v1::ProgressEvent&)>& on_event);
+  absl::StatusOr<v1::ParetoFront> Front(const std::string& id, int generation = -1);
+  // generation < 0: every generation; empty status: every status.
+  absl::StatusOr<std::vector<v1::StoredEvaluation>> Evaluations(const std::string& id,
+                                                               int generation = -1,
+                                                               const std::string& status = "");
+
+ private:
+  std::unique_ptr<v1::Studies::Stub> stub_;
+};
+
+}  // namespace sprung::cli
+
+#endif  // SPRUNG_CLI_CLIENT_STUDIES_CLIENT_H_

@@ -1,0 +1,207 @@
+// The real `sprung` binary's offline analyses: `doe analyze` on seed 003's Table 3,
+// `doe design`, `topsis` on a small matrix, and their usage errors. No server involved.
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "gmock/gmock.h"
+#include "gtest/gtest.h"
+#include "nlohmann/json.hpp"
+#include "tests/support/binaries.h"
+#include "tests/support/child_process.h"
+
+namespace sprung {
+namespace {
+
+using ::testing::HasSubstr;
+
+testing::CommandResult Sprung(const std::vector<std::string>& args) {
+  absl::StatusOr<std::string> cli = testing::CliBinary();
+  EXPECT_TRUE(cli.ok()) << cli.status();
+  if (!cli.ok()) return {};
+  testing::ChildProcessOptions options;
+  options.binary = *cli;
+  options.args = args;
+  options.unset_env = {"SPRUNG_WORKER"};
+  absl::StatusOr<testing::CommandResult> result = testing::RunCommand(options, absl::Seconds(60));
+  EXPECT_TRUE(result.ok()) << result.status();
+  return result.ok() ? *result : testing::CommandResult{};
+}
+
+nlohmann::json ParseJson(const testing::CommandResult& result) {
+  nlohmann::json json = nlohmann::json::parse(result.stdout_text, nullptr, false);
+  EXPECT_FALSE(json.is_discarded()) << "not JSON:\n" << result.stdout_text;
+  return json;
+}
+
+std::string Seed003Csv() {
+  return testing::SourceDir().value() + "/coordinator/analysis/testdata/seed003_table3.csv";
+}
+
+// A file in the test's temporary directory, removed by the destructor.
+class TempFile {
+ public:
+  TempFile(const std::string& name, const std::string& text)
+      : path_(std::filesystem::temp_directory_path() / (name + "-" + std::to_string(::getpid()))) {
+    std::ofstream(path_) << text;
+  }
+  ~TempFile() { std::filesystem::remove(path_); }
+  std::string path() const { return path_.string(); }
+
+ private:
+  std::filesystem::path path_;
+};
+
+const std::vector<std::string> kPaperModel = {"--terms", "K,C,M,K*M,C*M,K*C*M"};
+
+TEST(CliDoeAnalyze, Seed003JsonHasTheEffectsOfThePrintedRuns) {
+  std::vector<std::string> args = {"doe",       "analyze", Seed003Csv(), "--response", "RC",
+                                   "--factors", "K,C,M",   "--block",    "Block",      "--json"};
+  args.insert(args.end(), kPaperModel.begin(), kPaperModel.end());
+  const testing::CommandResult result = Sprung(args);
+  ASSERT_EQ(result.exit.code, 0) << result.exit.ToString() << "\n" << result.stderr_text;
+  const nlohmann::json json = ParseJson(result);
+  // Differences of means of the printed runs (coordinator/analysis/doe_seed003_test.cc has
+  // the derivation): the paper's Minitab prints K -0.10375, C 0.41250, M 0.13750, ...
+  const std::map<std::string, double> effects = {{"K", -0.10375},  {"C", 0.41375},
+                                                 {"M", 0.13625},   {"K*M", -0.15375},
+                                                 {"C*M", 0.14875}, {"K*C*M", -0.17625}};
+  ASSERT_EQ(json["coefficients"].size(), 8u) << json["coefficients"].dump(2);
+  EXPECT_EQ(json["coefficients"][0]["term"], "Constant");
+  EXPECT_TRUE(json["coefficients"][0]["effect"].is_null());
+  EXPECT_NEAR(json["coefficients"][1]["coef"].get<double>(), -0.064375, 1e-12);  // Block
+  for (const nlohmann::json& c : json["coefficients"]) {
+    auto it = effects.find(c["term"].get<std::string>());
+    if (it == effects.end()) continue;
+    ASSERT_TRUE(c["effect"].is_number()) << c.dump();
+    EXPECT_NEAR(c["effect"].get<double>(), it->second, 1e-12) << it->first;
+    EXPECT_TRUE(c["p"].is_number()) << c.dump();
+  }
+  EXPECT_EQ(json["summary"]["df_error"], 8);
+  EXPECT_NEAR(json["summary"]["r_squared"].get<double>(), 0.8742, 0.005);
+  EXPECT_EQ(json["pareto"]["terms"][0], "C");
+  EXPECT_EQ(json["anova"].back()["source"], "Total");
+  EXPECT_EQ(json["runs"].size(), 16u);
+}
+
+TEST(CliDoeAnalyze, TablePrintsMinitabStyleSections) {
+  std::vector<std::string> args = {"doe",   "analyze",    Seed003Csv(), "--response",
+                                   "RC",    "--factors",  "K,C,M",      "--block",
+                                   "Block", "--optimize", "min"};
+  args.insert(args.end(), kPaperModel.begin(), kPaperModel.end());
+  const testing::CommandResult result = Sprung(args);
+  ASSERT_EQ(result.exit.code, 0) << result.stderr_text;
+  EXPECT_THAT(result.stdout_text, HasSubstr("Estimated Effects and Coefficients for RC"));
+  EXPECT_THAT(result.stdout_text, HasSubstr("Analysis of Variance for RC"));
+  EXPECT_THAT(result.stdout_text, HasSubstr("R-Sq = 87.53%"));
+  EXPECT_THAT(result.stdout_text, HasSubstr("Response optimiser"));
+}
+
+TEST(CliDoeAnalyze, UnknownResponseIsAUsageErrorNamingTheFlag) {
+  const testing::CommandResult result =
+      Sprung({"doe", "analyze", Seed003Csv(), "--response", "rms"});
+  EXPECT_EQ(result.exit.code, 2) << result.exit.ToString();
+  EXPECT_THAT(result.stderr_text, HasSubstr("--response"));
+  EXPECT_THAT(result.stderr_text, HasSubstr("rms"));
+}
+
+TEST(CliDoeAnalyze, MissingFileIsAFailure) {
+  const testing::CommandResult result =
+      Sprung({"doe", "analyze", "/nonexistent/runs.csv", "--response", "RC"});
+  EXPECT_EQ(result.exit.code, 1) << result.exit.ToString();
+  EXPECT_THAT(result.stderr_text, HasSubstr("/nonexistent/runs.csv"));
+}
+
+TEST(CliDoeDesign, CsvHasOneRowPerRunOfTheReplicatedFactorial) {
+  const testing::CommandResult result =
+      Sprung({"doe", "design", "--factor", "K:18000:26000", "--factor", "C:418:673", "--factor",
+              "M:41:81", "--replicates", "2", "--blocks", "2", "--seed", "7", "--csv"});
+  ASSERT_EQ(result.exit.code, 0) << result.stderr_text;
+  std::vector<std::string> lines;
+  std::istringstream in(result.stdout_text);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  ASSERT_EQ(lines.size(), 17u) << result.stdout_text;
+  EXPECT_EQ(lines[0], "RunOrder,StdOrder,Replicate,Block,K,C,M");
+  EXPECT_THAT(lines[1], ::testing::StartsWith("1,"));
+  EXPECT_THAT(lines[16], ::testing::StartsWith("16,"));
+}
+
+TEST(CliDoeDesign, BadFactorIsAUsageErrorNamingIt) {
+  const testing::CommandResult result = Sprung({"doe", "design", "--factor", "K:low:26000"});
+  EXPECT_EQ(result.exit.code, 2);
+  EXPECT_THAT(result.stderr_text, HasSubstr("--factor K:low:26000"));
+}
+
+// The 3 x 3 of coordinator/analysis/topsis_test.cc: closeness 0.7924, 0.6287, 0.2774.
+const char kMatrix[] = "design,a,b,c\nx,3,1,2\ny,4,2,1\nz,0,2,2\n";
+
+TEST(CliTopsis, JsonRanksTheHandWorkedMatrix) {
+  TempFile matrix("topsis.csv", kMatrix);
+  const testing::CommandResult result =
+      Sprung({"topsis", matrix.path(), "--criteria", "a:benefit", "--criteria", "b:cost",
+              "--criteria", "c:benefit", "--json"});
+  ASSERT_EQ(result.exit.code, 0) << result.stderr_text;
+  const nlohmann::json json = ParseJson(result);
+  EXPECT_EQ(json["weighting"], "equal");
+  EXPECT_EQ(json["order"], nlohmann::json({"x", "y", "z"}));
+  const double d_plus = 0.2 / 3, d_minus = std::sqrt(0.36 + 2.0 / 9) / 3;
+  EXPECT_NEAR(json["alternatives"][0]["closeness"].get<double>(), d_minus / (d_plus + d_minus),
+              1e-15);
+  EXPECT_EQ(json["alternatives"][2]["rank"], 3);
+}
+
+TEST(CliTopsis, AhpWeightsFromAFileWithFractions) {
+  TempFile matrix("topsis-ahp.csv", kMatrix);
+  TempFile pairwise("ahp.csv", ",a,b,c\na,1,3,5\nb,1/3,1,3\nc,1/5,1/3,1\n");
+  const testing::CommandResult result =
+      Sprung({"topsis", matrix.path(), "--criteria", "a:benefit", "--criteria", "b:cost",
+              "--criteria", "c:benefit", "--weights", "ahp:" + pairwise.path(), "--json"});
+  ASSERT_EQ(result.exit.code, 0) << result.stderr_text;
+  const nlohmann::json json = ParseJson(result);
+  EXPECT_NEAR(json["ahp"]["consistency_ratio"].get<double>(), 0.0332, 5e-5);
+  EXPECT_NEAR(json["criteria"][0]["weight"].get<double>(), 0.6370, 5e-5);
+}
+
+TEST(CliTopsis, UnknownCriterionIsAUsageErrorNamingIt) {
+  TempFile matrix("topsis-bad.csv", kMatrix);
+  const testing::CommandResult result = Sprung({"topsis", matrix.path(), "--criteria", "d:cost"});
+  EXPECT_EQ(result.exit.code, 2);
+  EXPECT_THAT(result.stderr_text, HasSubstr("--criteria d"));
+}
+
+// A three-point stiffness sweep at a held damping, in-process; its CSV is a TOPSIS matrix.
+TEST(CliSweep, CsvHasOneRowPerCandidateAndFeedsTopsis) {
+  const testing::CommandResult result =
+      Sprung({"sweep", "--model", "quarter_car", "--excitation", "iso8608", "--road-class", "C",
+              "--duration", "1", "--rate", "200", "--metric", "body_acc:rms", "--vary",
+              "ks:20000:40000:10000,cs=1000", "--csv"});
+  ASSERT_EQ(result.exit.code, 0) << result.exit.ToString() << "\n" << result.stderr_text;
+  std::vector<std::string> lines;
+  std::istringstream in(result.stdout_text);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  ASSERT_EQ(lines.size(), 4u) << result.stdout_text;
+  EXPECT_THAT(lines[0], ::testing::StartsWith("candidate,parameter,value,"));
+  EXPECT_THAT(lines[1], ::testing::StartsWith("ks=20000,ks,20000,"));
+  const std::string metric = lines[0].substr(lines[0].rfind(',') + 1);
+  TempFile matrix("sweep.csv", result.stdout_text);
+  const testing::CommandResult ranked =
+      Sprung({"topsis", matrix.path(), "--criteria", metric + ":cost", "--json"});
+  ASSERT_EQ(ranked.exit.code, 0) << ranked.stderr_text;
+  EXPECT_EQ(ParseJson(ranked)["alternatives"].size(), 3u);
+}
+
+TEST(CliSweep, BadVaryIsAUsageErrorNamingIt) {
+  const testing::CommandResult result =
+      Sprung({"sweep", "--model", "quarter_car", "--vary", "ks:1:2"});
+  EXPECT_EQ(result.exit.code, 2);
+  EXPECT_THAT(result.stderr_text, HasSubstr("--vary ks:1:2"));
+}
+
+}  // namespace
+}  // namespace sprung

@@ -1,0 +1,132 @@
+#include "tests/support/reliability/study_checks.h"
+
+#include <algorithm>
+#include <memory>
+#include <thread>
+
+#include "absl/strings/str_cat.h"
+#include "cli/client/proto_file.h"
+#include "storage/postgres/postgres_study_store.h"
+#include "tests/support/binaries.h"
+
+namespace sprung::testing {
+
+absl::StatusOr<v1::StudySpec> QuarterCarStudy(int generations, double seconds) {
+  auto src = SourceDir();
+  if (!src.ok()) return src.status();
+  v1::StudySpec spec;
+  absl::Status s = cli::ReadMessageFile(*src + "/examples/quarter-car-miga.yaml", &spec);
+  if (!s.ok()) return s;
+  spec.mutable_algorithm()->mutable_miga()->set_generations(generations);
+  for (auto& scenario : *spec.mutable_scenarios()) scenario.set_duration(seconds);
+  return spec;
+}
+
+absl::StatusOr<v1::Study> WaitForStudy(cli::StudiesClient& client, const std::string& id,
+                                       const std::function<bool(const v1::Study&)>& done,
+                                       absl::Duration timeout) {
+  const absl::Time until = absl::Now() + timeout;
+  v1::Study last;
+  for (;;) {
+    auto study = client.Get(id);
+    if (!study.ok()) return study.status();
+    if (done(*study)) return study;
+    last = std::move(*study);
+    if (absl::Now() > until) break;
+    absl::SleepFor(absl::Milliseconds(20));
+  }
+  return absl::DeadlineExceededError(
+      absl::StrCat("study ", id, " still ", v1::StudyState_Name(last.state()), " (",
+                   last.message(), ") at generation ", last.generation(), " after ",
+                   absl::FormatDuration(timeout)));
+}
+
+absl::StatusOr<v1::Study> WaitUntilFinished(cli::StudiesClient& client, const std::string& id,
+                                            absl::Duration timeout) {
+  return WaitForStudy(
+      client, id,
+      [](const v1::Study& s) {
+        return s.state() == v1::COMPLETED || s.state() == v1::FAILED ||
+               s.state() == v1::CANCELLED;
+      },
+      timeout);
+}
+
+absl::StatusOr<v1::Study> WaitForGeneration(cli::StudiesClient& client, const std::string& id,
+                                            int generation, absl::Duration timeout) {
+  return WaitForStudy(
+      client, id, [generation](const v1::Study& s) { return s.generation() >= generation; },
+      timeout);
+}
+
+absl::StatusOr<StoredEvaluations> ReadStoredEvaluations(const std::string& db,
+                                                        const std::string& study_id) {
+  // A store of its own: the test reads what is committed, not what the coordinator says.
+  storage::PostgresStudyStore::Options options;
+  options.pool_size = 1;
+  auto store = storage::PostgresStudyStore::Connect(db, options);
+  if (!store.ok()) return store.status();
+  StoredEvaluations out;
+  storage::EvaluationFilter filter;
+  filter.limit = 5000;
+  for (;;) {
+    auto page = (*store)->ListEvaluations(study_id, filter);
+    if (!page.ok()) return page.status();
+    for (const auto& e : *page) {
+      ++out.rows;
+      out.ids.insert(e.eval_id);
+      ++out.per_generation[e.generation];
+      out.workers_per_generation[e.generation].insert(e.worker);
+      out.workers.insert(e.worker);
+      if (e.status != "ok") ++out.failed;
+    }
+    if (static_cast<int64_t>(page->size()) < filter.limit) break;
+    filter.after_eval_id = page->back().eval_id;
+  }
+  return out;
+}
+
+absl::StatusOr<Front> FinalFront(cli::StudiesClient& client, const std::string& id) {
+  auto front = client.Front(id);
+  if (!front.ok()) return front.status();
+  Front out;
+  for (const auto& p : front->points()) {
+    out.emplace_back(p.eval_id(),
+                     std::vector<double>(p.objectives().begin(), p.objectives().end()));
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+absl::StatusOr<Front> UninterruptedFront(cli::StudiesClient& client, const v1::StudySpec& spec,
+                                         absl::Duration timeout) {
+  auto study = client.Create(spec);
+  if (!study.ok()) return study.status();
+  auto done = WaitUntilFinished(client, study->id(), timeout);
+  if (!done.ok()) return done.status();
+  if (done->state() != v1::COMPLETED) {
+    return absl::InternalError(absl::StrCat("the reference run ended ",
+                                            v1::StudyState_Name(done->state()), ": ",
+                                            done->message()));
+  }
+  return FinalFront(client, study->id());
+}
+
+WatchRecorder::WatchRecorder(const std::string& coordinator, const std::string& id,
+                             absl::Duration timeout)
+    : coordinator_(coordinator), id_(id), timeout_(timeout) {
+  thread_ = std::make_unique<std::thread>([this] {
+    cli::StudiesClient client(coordinator_);
+    status_ = client.Watch(id_, timeout_,
+                           [this](const v1::ProgressEvent& e) { events_.push_back(e); });
+  });
+}
+
+WatchRecorder::~WatchRecorder() { (void)Join(); }
+
+absl::Status WatchRecorder::Join() {
+  if (thread_ != nullptr && thread_->joinable()) thread_->join();
+  return status_;
+}
+
+}  // namespace sprung::testing

@@ -1,0 +1,79 @@
+#include "tests/support/reliability/study_cluster.h"
+
+#include <signal.h>
+
+#include <utility>
+
+#include "absl/strings/str_cat.h"
+
+namespace sprung::testing {
+namespace {
+
+// SIGKILL and reap, so the port is free and the process gone when this returns.
+absl::Status KillAndReap(ChildProcess& process) {
+  absl::Status s = process.Signal(SIGKILL);
+  if (!s.ok()) return s;
+  return process.Wait(absl::Seconds(10)).status();
+}
+
+}  // namespace
+
+absl::StatusOr<std::unique_ptr<StudyCluster>> StudyCluster::Start(
+    const StudyClusterOptions& options) {
+  std::unique_ptr<StudyCluster> c(new StudyCluster);
+  c->options_ = options;
+  auto pg = pgtest::LocalPostgres::Start();
+  if (!pg.ok()) return pg.status();
+  c->postgres_ = std::move(*pg);
+  c->db_ = c->postgres_->ConnectionString();
+  for (int i = 0; i < options.workers; ++i) {
+    auto w = WorkerProcess::Start({});
+    if (!w.ok()) return absl::Status(w.status().code(), absl::StrCat("worker ", i, ": ",
+                                                                     w.status().message()));
+    c->addresses_.push_back((*w)->address());
+    c->workers_.push_back(std::move(*w));
+  }
+  absl::Status s = c->StartCoordinator();
+  if (!s.ok()) return s;
+  return c;
+}
+
+absl::Status StudyCluster::KillWorker(int i) {
+  if (workers_[i] == nullptr) return absl::FailedPreconditionError("worker is not running");
+  absl::Status s = KillAndReap(workers_[i]->process());
+  workers_[i].reset();
+  return s;
+}
+
+absl::Status StudyCluster::StartWorker(int i) {
+  if (workers_[i] != nullptr) return absl::FailedPreconditionError("worker is running");
+  WorkerProcessOptions options;
+  options.port = std::stoi(addresses_[i].substr(addresses_[i].rfind(':') + 1));
+  auto w = WorkerProcess::Start(options);
+  if (!w.ok()) return w.status();
+  workers_[i] = std::move(*w);
+  return absl::OkStatus();
+}
+
+absl::Status StudyCluster::KillCoordinator() {
+  if (coordinator_ == nullptr) return absl::FailedPreconditionError("coordinator not running");
+  client_.reset();
+  absl::Status s = KillAndReap(coordinator_->process());
+  coordinator_.reset();
+  return s;
+}
+
+absl::Status StudyCluster::StartCoordinator() {
+  if (coordinator_ != nullptr) return absl::FailedPreconditionError("coordinator is running");
+  CoordinatorProcessOptions options;
+  options.db = db_;
+  options.workers = addresses_;
+  options.extra_args = options_.coordinator_args;
+  auto c = CoordinatorProcess::Start(options);
+  if (!c.ok()) return c.status();
+  coordinator_ = std::move(*c);
+  client_ = std::make_unique<cli::StudiesClient>(coordinator_->address());
+  return absl::OkStatus();
+}
+
+}  // namespace sprung::testing
