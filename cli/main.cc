@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
       AddSimulateVerb(app),
       AddEvaluateVerb(app),
       AddModalVerb(app),
+      AddMetricsVerb(app),
       AddSubmitVerb(app),
       AddWatchVerb(app),
       AddStudiesVerb(app),

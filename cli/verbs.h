@@ -10,6 +10,7 @@ Verb AddModelsVerb(CLI::App& app);    // cli/models_verb.cc: the catalogue
 Verb AddSimulateVerb(CLI::App& app);  // cli/simulate_verb.cc: one request, in-process
 Verb AddEvaluateVerb(CLI::App& app);  // cli/evaluate_verb.cc: one request, through a worker
 Verb AddModalVerb(CLI::App& app);     // cli/modal_verb.cc: natural frequencies and modes
+Verb AddMetricsVerb(CLI::App& app);   // cli/metrics_verb.cc: ISO 2631-1 figures of a CSV record
 // cli/study_verbs.cc: studies on a coordinator.
 Verb AddSubmitVerb(CLI::App& app);
 Verb AddWatchVerb(CLI::App& app);

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "gmock/gmock.h"
+#include "absl/strings/str_format.h"
 #include "gtest/gtest.h"
 #include "nlohmann/json.hpp"
 #include "tests/support/binaries.h"
@@ -201,6 +202,58 @@ TEST(CliSweep, BadVaryIsAUsageErrorNamingIt) {
       Sprung({"sweep", "--model", "quarter_car", "--vary", "ks:1:2"});
   EXPECT_EQ(result.exit.code, 2);
   EXPECT_THAT(result.stderr_text, HasSubstr("--vary ks:1:2"));
+}
+
+// A 10 s record at 1 kHz: az a 4 Hz sine of amplitude 1 m/s^2, ax a 2 Hz sine of 0.5.
+std::string SineRecord() {
+  std::string text = "t,az,ax\n";
+  for (int k = 0; k < 10000; ++k) {
+    const double t = k / 1000.0;
+    text += absl::StrFormat("%.3f,%.12f,%.12f\n", t, std::sin(2 * M_PI * 4 * t),
+                            0.5 * std::sin(2 * M_PI * 2 * t));
+  }
+  return text;
+}
+
+TEST(CliMetrics, AMeasuredSineGivesTheIso2631ClosedFormsThroughWk) {
+  TempFile csv("metrics_sine.csv", SineRecord());
+  const testing::CommandResult result =
+      Sprung({"metrics", csv.path(), "--column", "az", "--weighting", "wk", "--json"});
+  ASSERT_EQ(result.exit.code, 0) << result.stderr_text;
+  const nlohmann::json az = ParseJson(result)["columns"]["az"];
+  // |Wk(4 Hz)| = 0.967 (ISO 2631-1 table): a_w = A |Wk| / sqrt(2), VDV = (3/8 (A|Wk|)^4 T)^(1/4)
+  // for a stationary sine; the filter's start-up costs a fraction of a percent.
+  const double gain = 0.967;
+  EXPECT_NEAR(az["rms"].get<double>(), 1 / std::sqrt(2.0), 1e-9);
+  EXPECT_NEAR(az["weighted_rms"].get<double>(), gain / std::sqrt(2.0), 0.01 * gain);
+  EXPECT_NEAR(az["vdv"].get<double>(), gain * std::pow(0.375 * 10.0, 0.25), 0.01 * gain);
+  EXPECT_NEAR(az["crest_factor"].get<double>(), std::sqrt(2.0), 0.05);
+  EXPECT_EQ(az["comfort"][0], "fairly uncomfortable");
+}
+
+TEST(CliMetrics, TotalValueCombinesTheAxesWithTheHealthFactors) {
+  TempFile csv("metrics_total.csv", SineRecord());
+  const testing::CommandResult x = Sprung({"metrics", csv.path(), "--column", "ax",
+                                           "--weighting", "wd", "--json"});
+  const testing::CommandResult z = Sprung({"metrics", csv.path(), "--column", "az",
+                                           "--weighting", "wk", "--json"});
+  const testing::CommandResult total =
+      Sprung({"metrics", csv.path(), "--total", "ax,ax,az", "--json"});
+  ASSERT_EQ(x.exit.code, 0) << x.stderr_text;
+  ASSERT_EQ(z.exit.code, 0) << z.stderr_text;
+  ASSERT_EQ(total.exit.code, 0) << total.stderr_text;
+  // a_v = sqrt((1.4 a_xw)^2 + (1.4 a_yw)^2 + a_zw^2), Wd on x and y, Wk on z (health factors).
+  const double axw = ParseJson(x)["columns"]["ax"]["weighted_rms"].get<double>();
+  const double azw = ParseJson(z)["columns"]["az"]["weighted_rms"].get<double>();
+  const double expected = std::sqrt(2 * (1.4 * axw) * (1.4 * axw) + azw * azw);
+  EXPECT_NEAR(ParseJson(total)["total_value"]["value"].get<double>(), expected, 1e-9 * expected);
+}
+
+TEST(CliMetrics, ANonUniformTimeColumnIsAUsageErrorAskingForRate) {
+  TempFile csv("metrics_ragged.csv", "t,az\n0,0\n0.001,1\n0.005,0\n0.006,1\n");
+  const testing::CommandResult result = Sprung({"metrics", csv.path()});
+  EXPECT_EQ(result.exit.code, 2);
+  EXPECT_NE(result.stderr_text.find("--rate"), std::string::npos) << result.stderr_text;
 }
 
 }  // namespace
