@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <string>
 
 #include "absl/strings/ascii.h"
@@ -258,10 +259,11 @@ absl::StatusOr<double> ComputeMetric(const MetricSpec& spec,
   }
   if (kind == "min") return *std::min_element(x.begin(), x.end());
   if (kind == "max") return *std::max_element(x.begin(), x.end());
-  if (kind == "max_abs") {
+  if (kind == "max_abs" || kind == "max_abs_deg") {
     double m = 0.0;
     for (double v : x) m = std::max(m, std::abs(v));
-    return m;
+    // Angles are outputs in rad; seed 002 states its roll and pitch limits in degrees.
+    return kind == "max_abs_deg" ? m * 180.0 / std::numbers::pi : m;
   }
   if (kind == "peak_to_peak") {
     const auto [lo, hi] = std::minmax_element(x.begin(), x.end());

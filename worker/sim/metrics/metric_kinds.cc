@@ -34,6 +34,7 @@ std::vector<TypeInfo> MetricKinds() {
       {"min", "smallest sample", window},
       {"max", "largest sample", window},
       {"max_abs", "largest |sample|", window},
+      {"max_abs_deg", "largest |sample| of an angle output (rad) in degrees", window},
       {"peak_to_peak", "max - min (a window isolates e.g. the first event)", window},
       {"psd_band",
        "integral over [f_low, f_high] of the Welch PSD (Hann, 50 % overlap, mean removed per "

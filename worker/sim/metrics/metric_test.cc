@@ -50,9 +50,9 @@ TEST(MetricKinds, ListsEveryKindAndOnlyPsdBandHasABand) {
     for (const ParameterInfo& p : kind.parameters) has_band |= p.name == "f_low";
     EXPECT_EQ(has_band, kind.name == "psd_band") << kind.name;
   }
-  EXPECT_EQ(names, (std::set<std::string>{"rms", "mean", "min", "max", "max_abs", "peak_to_peak",
-                                          "psd_band", "value", "weighted_rms", "mtvv", "vdv",
-                                          "crest_factor", "total_value"}));
+  EXPECT_EQ(names, (std::set<std::string>{"rms", "mean", "min", "max", "max_abs", "max_abs_deg",
+                                          "peak_to_peak", "psd_band", "value", "weighted_rms",
+                                          "mtvv", "vdv", "crest_factor", "total_value"}));
 }
 
 TEST(ComputeMetric, RmsOfASineIsAmplitudeOverRootTwo) {
@@ -68,6 +68,7 @@ TEST(ComputeMetric, ElementaryStatisticsOfAKnownRecord) {
   EXPECT_DOUBLE_EQ(Compute(Kind("min"), x, 1.0), -3.0);
   EXPECT_DOUBLE_EQ(Compute(Kind("max"), x, 1.0), 2.0);
   EXPECT_DOUBLE_EQ(Compute(Kind("max_abs"), x, 1.0), 3.0);
+  EXPECT_DOUBLE_EQ(Compute(Kind("max_abs_deg"), x, 1.0), 3.0 * 180.0 / std::numbers::pi);
   EXPECT_DOUBLE_EQ(Compute(Kind("peak_to_peak"), x, 1.0), 5.0);
   EXPECT_DOUBLE_EQ(Compute(Kind("rms"), x, 1.0), std::sqrt((1 + 9 + 4 + 0.25) / 4.0));
 }
