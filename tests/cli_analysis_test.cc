@@ -16,6 +16,7 @@
 #include "nlohmann/json.hpp"
 #include "tests/support/binaries.h"
 #include "tests/support/child_process.h"
+#include "tests/support/sprung_cli.h"
 
 namespace sprung {
 namespace {
@@ -23,14 +24,7 @@ namespace {
 using ::testing::HasSubstr;
 
 testing::CommandResult Sprung(const std::vector<std::string>& args) {
-  absl::StatusOr<std::string> cli = testing::CliBinary();
-  EXPECT_TRUE(cli.ok()) << cli.status();
-  if (!cli.ok()) return {};
-  testing::ChildProcessOptions options;
-  options.binary = *cli;
-  options.args = args;
-  options.unset_env = {"SPRUNG_WORKER"};
-  absl::StatusOr<testing::CommandResult> result = testing::RunCommand(options, absl::Seconds(60));
+  absl::StatusOr<testing::CommandResult> result = testing::RunSprung(args);
   EXPECT_TRUE(result.ok()) << result.status();
   return result.ok() ? *result : testing::CommandResult{};
 }

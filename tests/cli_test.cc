@@ -12,6 +12,7 @@
 #include "nlohmann/json.hpp"
 #include "tests/support/binaries.h"
 #include "tests/support/child_process.h"
+#include "tests/support/sprung_cli.h"
 #include "tests/support/worker_process.h"
 
 namespace sprung {
@@ -21,14 +22,7 @@ using ::testing::HasSubstr;
 
 // Runs `sprung args...` with SPRUNG_WORKER unset so the environment never picks a worker.
 testing::CommandResult Sprung(const std::vector<std::string>& args) {
-  absl::StatusOr<std::string> cli = testing::CliBinary();
-  EXPECT_TRUE(cli.ok()) << cli.status();
-  if (!cli.ok()) return {};
-  testing::ChildProcessOptions options;
-  options.binary = *cli;
-  options.args = args;
-  options.unset_env = {"SPRUNG_WORKER"};
-  absl::StatusOr<testing::CommandResult> result = testing::RunCommand(options, absl::Seconds(120));
+  absl::StatusOr<testing::CommandResult> result = testing::RunSprung(args);
   EXPECT_TRUE(result.ok()) << result.status();
   return result.ok() ? *result : testing::CommandResult{};
 }

@@ -21,6 +21,7 @@
 #include "nlohmann/json.hpp"
 #include "tests/support/binaries.h"
 #include "tests/support/child_process.h"
+#include "tests/support/sprung_cli.h"
 #include "tests/support/coordinator_process.h"
 #include "tests/support/worker_process.h"
 
@@ -342,12 +343,7 @@ TEST(StudyIntegration, BadSpecsAreRefusedNamingTheFieldAndStoreNothing) {
 
 // Runs the real `sprung` binary with `args`.
 testing::CommandResult Sprung(const std::vector<std::string>& args) {
-  auto cli = testing::CliBinary();
-  EXPECT_TRUE(cli.ok()) << cli.status();
-  testing::ChildProcessOptions options;
-  options.binary = cli.ok() ? *cli : "";
-  options.args = args;
-  auto result = testing::RunCommand(options, absl::Minutes(5));
+  absl::StatusOr<testing::CommandResult> result = testing::RunSprung(args);
   EXPECT_TRUE(result.ok()) << result.status();
   return result.ok() ? *result : testing::CommandResult{};
 }

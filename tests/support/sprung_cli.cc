@@ -1,0 +1,18 @@
+#include "tests/support/sprung_cli.h"
+
+#include "tests/support/binaries.h"
+
+namespace sprung::testing {
+
+absl::StatusOr<CommandResult> RunSprung(const std::vector<std::string>& args,
+                                        absl::Duration timeout) {
+  absl::StatusOr<std::string> cli = CliBinary();
+  if (!cli.ok()) return cli.status();
+  ChildProcessOptions options;
+  options.binary = *cli;
+  options.args = args;
+  options.unset_env = {"SPRUNG_WORKER", "SPRUNG_COORDINATOR"};
+  return RunCommand(options, timeout);
+}
+
+}  // namespace sprung::testing
