@@ -3,15 +3,13 @@
 #include <chrono>
 
 #include "absl/strings/str_cat.h"
+#include "common/security/bearer_tokens.h"
+#include "common/security/client_credentials.h"
 #include "grpcpp/grpcpp.h"
 #include "worker/service/grpc_status.h"
 
 namespace sprung::cli {
 namespace {
-
-void SetDeadline(grpc::ClientContext* context, absl::Duration deadline) {
-  context->set_deadline(std::chrono::system_clock::now() + absl::ToChronoMilliseconds(deadline));
-}
 
 absl::Status Annotate(const grpc::Status& status, const std::string& target) {
   absl::Status s = worker::FromGrpcStatus(status);
@@ -24,11 +22,20 @@ WorkerClient::WorkerClient(const std::string& target, int max_message_mb) : targ
   grpc::ChannelArguments arguments;
   arguments.SetMaxReceiveMessageSize(max_message_mb * 1024 * 1024);
   arguments.SetMaxSendMessageSize(max_message_mb * 1024 * 1024);
-  stub_ = v1::Simulator::NewStub(
-      grpc::CreateCustomChannel(target, grpc::InsecureChannelCredentials(), arguments));
+  security::ClientCredentials credentials =
+      security::ClientChannelFromEnvironment(target, arguments);
+  setup_ = credentials.setup;
+  token_ = credentials.token;
+  stub_ = v1::Simulator::NewStub(credentials.channel);
+}
+
+void WorkerClient::SetDeadline(grpc::ClientContext* context, absl::Duration deadline) const {
+  context->set_deadline(std::chrono::system_clock::now() + absl::ToChronoMilliseconds(deadline));
+  security::AttachToken(*context, token_);
 }
 
 absl::StatusOr<v1::ListModelsResponse> WorkerClient::ListModels(absl::Duration deadline) {
+  if (!setup_.ok()) return setup_;
   grpc::ClientContext context;
   SetDeadline(&context, deadline);
   v1::ListModelsResponse response;
@@ -39,6 +46,7 @@ absl::StatusOr<v1::ListModelsResponse> WorkerClient::ListModels(absl::Duration d
 
 absl::StatusOr<v1::EvaluateResponse> WorkerClient::Evaluate(const v1::EvaluateRequest& request,
                                                             absl::Duration deadline) {
+  if (!setup_.ok()) return setup_;
   grpc::ClientContext context;
   SetDeadline(&context, deadline);
   v1::EvaluateResponse response;

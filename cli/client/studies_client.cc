@@ -2,6 +2,8 @@
 
 #include <chrono>
 
+#include "common/security/bearer_tokens.h"
+#include "common/security/client_credentials.h"
 #include "grpcpp/grpcpp.h"
 
 namespace sprung::cli {
@@ -12,18 +14,24 @@ absl::Status FromGrpc(const grpc::Status& s) {
   return absl::Status(static_cast<absl::StatusCode>(s.error_code()), s.error_message());
 }
 
-void SetDeadline(grpc::ClientContext& ctx, absl::Duration d) {
-  ctx.set_deadline(std::chrono::system_clock::now() + absl::ToChronoMilliseconds(d));
-}
-
 constexpr absl::Duration kUnaryDeadline = absl::Seconds(60);
 
 }  // namespace
 
-StudiesClient::StudiesClient(const std::string& address)
-    : stub_(v1::Studies::NewStub(grpc::CreateChannel(address, grpc::InsecureChannelCredentials()))) {}
+StudiesClient::StudiesClient(const std::string& address) {
+  security::ClientCredentials credentials = security::ClientChannelFromEnvironment(address);
+  setup_ = credentials.setup;
+  token_ = credentials.token;
+  stub_ = v1::Studies::NewStub(credentials.channel);
+}
+
+void StudiesClient::SetDeadline(grpc::ClientContext& ctx, absl::Duration d) const {
+  ctx.set_deadline(std::chrono::system_clock::now() + absl::ToChronoMilliseconds(d));
+  security::AttachToken(ctx, token_);
+}
 
 absl::StatusOr<v1::Study> StudiesClient::Create(const v1::StudySpec& spec) {
+  if (!setup_.ok()) return setup_;
   grpc::ClientContext ctx;
   SetDeadline(ctx, kUnaryDeadline);
   v1::CreateStudyRequest req;
@@ -35,6 +43,7 @@ absl::StatusOr<v1::Study> StudiesClient::Create(const v1::StudySpec& spec) {
 }
 
 absl::StatusOr<v1::Study> StudiesClient::Get(const std::string& id) {
+  if (!setup_.ok()) return setup_;
   grpc::ClientContext ctx;
   SetDeadline(ctx, kUnaryDeadline);
   v1::GetStudyRequest req;
@@ -46,6 +55,7 @@ absl::StatusOr<v1::Study> StudiesClient::Get(const std::string& id) {
 }
 
 absl::StatusOr<std::vector<v1::Study>> StudiesClient::List() {
+  if (!setup_.ok()) return setup_;
   grpc::ClientContext ctx;
   SetDeadline(ctx, kUnaryDeadline);
   v1::ListStudiesResponse out;
@@ -55,6 +65,7 @@ absl::StatusOr<std::vector<v1::Study>> StudiesClient::List() {
 }
 
 absl::StatusOr<v1::Study> StudiesClient::Cancel(const std::string& id) {
+  if (!setup_.ok()) return setup_;
   grpc::ClientContext ctx;
   SetDeadline(ctx, kUnaryDeadline);
   v1::CancelStudyRequest req;
@@ -67,6 +78,7 @@ absl::StatusOr<v1::Study> StudiesClient::Cancel(const std::string& id) {
 
 absl::Status StudiesClient::Watch(const std::string& id, absl::Duration timeout,
                                   const std::function<void(const v1::ProgressEvent&)>& on_event) {
+  if (!setup_.ok()) return setup_;
   grpc::ClientContext ctx;
   SetDeadline(ctx, timeout);
   v1::WatchStudyRequest req;
@@ -86,6 +98,7 @@ absl::StatusOr<std::vector<v1::ProgressEvent>> StudiesClient::Watch(const std::s
 }
 
 absl::StatusOr<v1::ParetoFront> StudiesClient::Front(const std::string& id, int generation) {
+  if (!setup_.ok()) return setup_;
   grpc::ClientContext ctx;
   SetDeadline(ctx, kUnaryDeadline);
   v1::GetParetoFrontRequest req;
@@ -99,6 +112,7 @@ absl::StatusOr<v1::ParetoFront> StudiesClient::Front(const std::string& id, int 
 
 absl::StatusOr<std::vector<v1::StoredEvaluation>> StudiesClient::Evaluations(
     const std::string& id, int generation, const std::string& status) {
+  if (!setup_.ok()) return setup_;
   grpc::ClientContext ctx;
   SetDeadline(ctx, absl::Minutes(5));
   v1::ListEvaluationsRequest req;

@@ -16,6 +16,9 @@ namespace sprung::cli {
 
 class StudiesClient {
  public:
+  // Credentials come from the environment (common/security): SPRUNG_TLS_CA (and
+  // SPRUNG_TLS_CERT / SPRUNG_TLS_KEY / SPRUNG_TLS_SERVER_NAME) for TLS, SPRUNG_TOKEN_FILE or
+  // SPRUNG_TOKEN for the bearer token. A bad setting fails every call with its message.
   explicit StudiesClient(const std::string& address);
 
   absl::StatusOr<v1::Study> Create(const v1::StudySpec& spec);
@@ -35,6 +38,11 @@ class StudiesClient {
                                                                const std::string& status = "");
 
  private:
+  // Every call's deadline and credentials.
+  void SetDeadline(grpc::ClientContext& ctx, absl::Duration d) const;
+  // The setup error (unreadable CA or token file), checked by every call.
+  absl::Status setup_;
+  std::string token_;
   std::unique_ptr<v1::Studies::Stub> stub_;
 };
 
