@@ -1,6 +1,10 @@
 // sprung-worker: serves sprung.v1.Simulator (plus grpc.health.v1 and server reflection).
 //
 //   sprung-worker --listen HOST:PORT [--threads N] [--max-message-mb M] [--name NAME]
+//                 [--tls-cert F --tls-key F [--tls-client-ca F]] [--token-file F]
+//
+// With --tls-client-ca only callers holding a certificate that CA signed get through (the
+// coordinator's); with --token-file only callers sending one of its bearer tokens.
 //
 // Prints "sprung-worker listening on HOST:PORT" once it accepts calls (with the bound port
 // when PORT is 0), and exits 0 after a clean shutdown on SIGTERM or SIGINT.
@@ -16,6 +20,7 @@
 #include <thread>
 
 #include "CLI/CLI.hpp"
+#include "common/security/security_flags.h"
 #include "grpcpp/ext/proto_server_reflection_plugin.h"
 #include "grpcpp/grpcpp.h"
 #include "grpcpp/health_check_service_interface.h"
@@ -31,6 +36,7 @@ struct Flags {
   int max_message_mb = 64;
   std::string name;
   double shutdown_grace_s = 10.0;
+  sprung::security::ServerSecurityFlags security;
 };
 
 // "host:port" -> {host, port}; the port is whatever follows the last ':' so "[::1]:0" works.
@@ -68,6 +74,7 @@ int main(int argc, char** argv) {
   app.add_option("--shutdown-grace", flags.shutdown_grace_s,
                  "seconds in-flight calls get to finish on SIGTERM (default 10)")
       ->check(CLI::NonNegativeNumber);
+  flags.security.Register(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -96,11 +103,17 @@ int main(int argc, char** argv) {
     return 2;
   }
 
+  auto credentials = flags.security.Credentials();
+  if (!credentials.ok()) {
+    std::cerr << "sprung-worker: " << credentials.status().message() << "\n";
+    return 2;
+  }
+
   grpc::EnableDefaultHealthCheckService(true);
   grpc::reflection::InitProtoReflectionServerBuilderPlugin();
   grpc::ServerBuilder builder;
   int selected_port = 0;
-  builder.AddListeningPort(flags.listen, grpc::InsecureServerCredentials(), &selected_port);
+  builder.AddListeningPort(flags.listen, *credentials, &selected_port);
   builder.RegisterService(service->get());
   const int max_bytes = flags.max_message_mb * 1024 * 1024;
   builder.SetMaxReceiveMessageSize(max_bytes);

@@ -107,8 +107,4 @@ absl::StatusOr<std::string> ClientTokenFromEnvironment() {
   return std::string();
 }
 
-void AttachToken(grpc::ClientContext& context, const std::string& token) {
-  if (!token.empty()) context.AddMetadata(kAuthorizationKey, absl::StrCat("Bearer ", token));
-}
-
 }  // namespace sprung::security

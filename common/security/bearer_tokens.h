@@ -10,7 +10,6 @@
 #include <vector>
 
 #include "absl/status/statusor.h"
-#include "grpcpp/client_context.h"
 #include "grpcpp/support/string_ref.h"
 
 namespace sprung::security {
@@ -45,9 +44,6 @@ class TokenTable {
 // The client's token from SPRUNG_TOKEN_FILE (preferred) or SPRUNG_TOKEN; empty when neither is
 // set. INVALID_ARGUMENT when the file cannot be read.
 absl::StatusOr<std::string> ClientTokenFromEnvironment();
-
-// Adds the authorization header when `token` is not empty.
-void AttachToken(grpc::ClientContext& context, const std::string& token);
 
 }  // namespace sprung::security
 

@@ -1,20 +1,36 @@
 #include "common/security/client_credentials.h"
 
+#include "absl/strings/str_cat.h"
 #include "common/security/bearer_tokens.h"
 #include "grpcpp/create_channel.h"
 
 namespace sprung::security {
 
+absl::StatusOr<ClientTransport> MakeAuthenticatedClientTransport(
+    const ClientTlsFiles& files, const std::string& token, const std::string& token_setting,
+    const TlsSettingNames& names) {
+  absl::StatusOr<ClientTransport> transport = MakeClientTransport(files, names);
+  if (!transport.ok() || token.empty()) return transport;
+  if (!transport->tls) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        token_setting, ": a bearer token is sent only over TLS: give ", names.ca, " too"));
+  }
+  transport->credentials = grpc::CompositeChannelCredentials(
+      transport->credentials, grpc::AccessTokenCredentials(token));
+  return transport;
+}
+
 ClientCredentials ClientChannelFromEnvironment(const std::string& target,
                                                grpc::ChannelArguments arguments) {
   ClientCredentials out;
   const ClientTlsFiles files = ClientTlsFilesFromEnvironment();
-  auto transport = MakeClientTransport(files, EnvironmentSettingNames());
-  auto token = ClientTokenFromEnvironment();
-  if (!transport.ok()) out.setup = transport.status();
-  if (!token.ok() && out.setup.ok()) out.setup = token.status();
-  if (token.ok()) out.token = *token;
-  if (!out.setup.ok()) {
+  absl::StatusOr<std::string> token = ClientTokenFromEnvironment();
+  absl::StatusOr<ClientTransport> transport =
+      token.ok() ? MakeAuthenticatedClientTransport(files, *token, "SPRUNG_TOKEN",
+                                                   EnvironmentSettingNames())
+                 : absl::StatusOr<ClientTransport>(token.status());
+  if (!transport.ok()) {
+    out.setup = transport.status();
     // Calls return `setup` before using the channel; plaintext is never tried instead.
     out.channel = grpc::CreateChannel("unix:/nonexistent", grpc::InsecureChannelCredentials());
     return out;

@@ -14,9 +14,15 @@
 
 namespace sprung::security {
 
+// TLS from `files` plus, when `token` is not empty, "authorization: Bearer <token>" on every
+// call of the channel. INVALID_ARGUMENT naming `token_setting` for a token without TLS (gRPC
+// sends call credentials only over TLS; refusing here says why instead of failing later).
+absl::StatusOr<ClientTransport> MakeAuthenticatedClientTransport(
+    const ClientTlsFiles& files, const std::string& token, const std::string& token_setting,
+    const TlsSettingNames& names = {});
+
 struct ClientCredentials {
   absl::Status setup;
-  std::string token;
   std::shared_ptr<grpc::Channel> channel;
 };
 

@@ -3,7 +3,9 @@
 #include <string>
 
 #include "common/security/bearer_tokens.h"
+#include "common/security/client_credentials.h"
 #include "common/security/tls.h"
+#include "common/security/token_auth.h"
 #include "grpc/health/v1/health.grpc.pb.h"
 #include "grpcpp/grpcpp.h"
 #include "gmock/gmock.h"
@@ -95,12 +97,18 @@ TEST(TlsSettings, RefusesIncompletePairsAndUnreadableFilesNamingTheSetting) {
 }
 
 // Answers every health check SERVING: a real service for the handshake tests to reach.
+// Also records who called and whether the token was still visible to the handler.
 class AlwaysServing : public grpc::health::v1::Health::Service {
-  grpc::Status Check(grpc::ServerContext*, const grpc::health::v1::HealthCheckRequest*,
+ public:
+  grpc::Status Check(grpc::ServerContext* context, const grpc::health::v1::HealthCheckRequest*,
                      grpc::health::v1::HealthCheckResponse* response) override {
+    last_owner = AuthenticatedOwner(*context);
+    token_visible = context->client_metadata().count(kAuthorizationKey) > 0;
     response->set_status(grpc::health::v1::HealthCheckResponse::SERVING);
     return grpc::Status::OK;
   }
+  std::string last_owner;
+  bool token_visible = false;
 };
 
 // A real gRPC server on loopback with the credentials under test.
@@ -117,8 +125,8 @@ class TlsHandshake : public ::testing::Test {
     pki_ = nullptr;
   }
 
-  void Serve(const ServerTlsFiles& files) {
-    auto creds = MakeServerCredentials(files);
+  void Serve(const ServerTlsFiles& files, std::shared_ptr<const TokenTable> tokens = nullptr) {
+    auto creds = MakeAuthenticatedServerCredentials(files, std::move(tokens));
     ASSERT_TRUE(creds.ok()) << creds.status();
     grpc::ServerBuilder builder;
     builder.AddListeningPort("127.0.0.1:0", *creds, &port_);
@@ -128,8 +136,9 @@ class TlsHandshake : public ::testing::Test {
   }
 
   // OK when a health check completes over a channel built from `files`.
-  grpc::Status Check(const ClientTlsFiles& files, const std::string& host = "localhost") {
-    auto transport = MakeClientTransport(files);
+  grpc::Status Check(const ClientTlsFiles& files, const std::string& host = "localhost",
+                     const std::string& token = "") {
+    auto transport = MakeAuthenticatedClientTransport(files, token, "token");
     if (!transport.ok()) return grpc::Status(grpc::StatusCode::INTERNAL, "bad client files");
     auto channel = grpc::CreateCustomChannel(host + ":" + std::to_string(port_),
                                              transport->credentials, transport->arguments);
@@ -164,6 +173,34 @@ TEST_F(TlsHandshake, MutualTlsAcceptsOnlyClientCertificatesFromTheGivenCa) {
   EXPECT_EQ(Check(Client(pki_->ca_cert)).error_code(), grpc::StatusCode::UNAVAILABLE);
   EXPECT_EQ(Check(Client(pki_->ca_cert, pki_->stranger_cert, pki_->stranger_key)).error_code(),
             grpc::StatusCode::UNAVAILABLE);
+}
+
+TEST_F(TlsHandshake, TokenCheckedBeforeAnyHandlerNamesTheOwnerAndHidesTheToken) {
+  auto tokens = TokenTable::Parse("alice 0123456789abcdef0123\n", "t");
+  ASSERT_TRUE(tokens.ok());
+  Serve(Server(pki_->server_cert, pki_->server_key),
+        std::make_shared<const TokenTable>(*tokens));
+  EXPECT_TRUE(Check(Client(pki_->ca_cert), "localhost", "0123456789abcdef0123").ok());
+  EXPECT_EQ(service_.last_owner, "alice");
+  EXPECT_FALSE(service_.token_visible);
+  service_.last_owner = "";
+  EXPECT_EQ(Check(Client(pki_->ca_cert)).error_code(), grpc::StatusCode::UNAUTHENTICATED);
+  EXPECT_EQ(Check(Client(pki_->ca_cert), "localhost", "0123456789abcdef0124").error_code(),
+            grpc::StatusCode::UNAUTHENTICATED);
+  EXPECT_EQ(service_.last_owner, "") << "a refused call reached the handler";
+}
+
+TEST(TokenSettings, TokensWithoutTlsAreRefusedOnBothSides) {
+  auto tokens = TokenTable::Parse("alice 0123456789abcdef0123\n", "t");
+  ASSERT_TRUE(tokens.ok());
+  auto server = MakeAuthenticatedServerCredentials(
+      Server("", ""), std::make_shared<const TokenTable>(*tokens), "--token-file");
+  EXPECT_THAT(std::string(server.status().message()),
+              HasSubstr("--token-file: bearer tokens are accepted only over TLS"));
+  auto client = MakeAuthenticatedClientTransport(Client(""), "0123456789abcdef0123",
+                                                 "SPRUNG_TOKEN", EnvironmentSettingNames());
+  EXPECT_THAT(std::string(client.status().message()),
+              HasSubstr("SPRUNG_TOKEN: a bearer token is sent only over TLS: give SPRUNG_TLS_CA"));
 }
 
 }  // namespace
