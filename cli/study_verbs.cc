@@ -1,4 +1,5 @@
-// The study verbs: submit, watch, studies, show, front, evaluations, cancel. They talk to a
+// The study verbs: submit, watch, studies, show (with the stored analyses and decisions),
+// front, evaluations, cancel. They talk to a
 // coordinator (--coordinator HOST:PORT, or $SPRUNG_COORDINATOR, default 127.0.0.1:7070).
 #include <unistd.h>
 
@@ -9,6 +10,7 @@
 #include "cli/client/proto_file.h"
 #include "cli/client/studies_client.h"
 #include "cli/study_output.h"
+#include "cli/study_results_output.h"
 #include "cli/verbs.h"
 
 namespace sprung::cli {
@@ -108,14 +110,20 @@ int RunShow(const StudyFlags& f) {
   if (!study.ok()) return Fail("show", study.status(), kExitFailure);
   auto front = client.Front(f.id);
   if (!front.ok()) return Fail("show", front.status(), kExitFailure);
+  auto results = client.Results(f.id);
+  if (!results.ok()) return Fail("show", results.status(), kExitFailure);
   if (f.json) {
     nlohmann::json out = StudyToJson(*study);
     out["spec"] = nlohmann::json::parse(MessageToJson(study->spec()));
     out["front"] = FrontToJson(*front);
+    const nlohmann::json stored = ResultsToJson(*results);
+    out["analyses"] = stored["analyses"];
+    out["decisions"] = stored["decisions"];
     std::cout << out.dump(2) << std::endl;
   } else {
     PrintStudyDetails(*study, std::cout);
     PrintFrontTable(*front, std::cout);
+    PrintResults(*results, std::cout);
   }
   return kExitOk;
 }

@@ -77,6 +77,13 @@ struct GenerationCommit {
   CheckpointRecord checkpoint;
 };
 
+// A stored decision: the method ("topsis"), what was asked and the ranking, both JSON.
+struct DecisionRecord {
+  std::string method;
+  std::string spec_json;
+  std::string ranking_json;
+};
+
 struct EvaluationFilter {
   std::optional<int> generation;
   std::optional<std::string> status;
@@ -119,7 +126,11 @@ class StudyStore {
                                     const std::string& ranking_json) = 0;
   virtual absl::Status SaveAnalysis(const std::string& study_id, const std::string& kind,
                                     const std::string& result_json) = 0;
+  // (kind, result JSON) in the order saved. NOT_FOUND when the study is unknown.
   virtual absl::StatusOr<std::vector<std::pair<std::string, std::string>>> ListAnalyses(
+      const std::string& study_id) = 0;
+  // Decisions in the order saved. NOT_FOUND when the study is unknown.
+  virtual absl::StatusOr<std::vector<DecisionRecord>> ListDecisions(
       const std::string& study_id) = 0;
 };
 

@@ -2,7 +2,6 @@
 
 #include <chrono>
 
-#include "common/security/bearer_tokens.h"
 #include "common/security/client_credentials.h"
 #include "grpcpp/grpcpp.h"
 
@@ -21,13 +20,11 @@ constexpr absl::Duration kUnaryDeadline = absl::Seconds(60);
 StudiesClient::StudiesClient(const std::string& address) {
   security::ClientCredentials credentials = security::ClientChannelFromEnvironment(address);
   setup_ = credentials.setup;
-  token_ = credentials.token;
   stub_ = v1::Studies::NewStub(credentials.channel);
 }
 
 void StudiesClient::SetDeadline(grpc::ClientContext& ctx, absl::Duration d) const {
   ctx.set_deadline(std::chrono::system_clock::now() + absl::ToChronoMilliseconds(d));
-  security::AttachToken(ctx, token_);
 }
 
 absl::StatusOr<v1::Study> StudiesClient::Create(const v1::StudySpec& spec) {
@@ -50,6 +47,32 @@ absl::StatusOr<v1::Study> StudiesClient::Get(const std::string& id) {
   req.set_id(id);
   v1::Study out;
   absl::Status s = FromGrpc(stub_->GetStudy(&ctx, req, &out));
+  if (!s.ok()) return s;
+  return out;
+}
+
+absl::StatusOr<v1::Decision> StudiesClient::Decide(const std::string& id,
+                                                   const v1::DecisionSpec& decision) {
+  if (!setup_.ok()) return setup_;
+  grpc::ClientContext ctx;
+  SetDeadline(ctx, kUnaryDeadline);
+  v1::DecideRequest req;
+  req.set_id(id);
+  *req.mutable_decision() = decision;
+  v1::Decision out;
+  absl::Status s = FromGrpc(stub_->Decide(&ctx, req, &out));
+  if (!s.ok()) return s;
+  return out;
+}
+
+absl::StatusOr<v1::StudyResults> StudiesClient::Results(const std::string& id) {
+  if (!setup_.ok()) return setup_;
+  grpc::ClientContext ctx;
+  SetDeadline(ctx, kUnaryDeadline);
+  v1::GetStudyResultsRequest req;
+  req.set_id(id);
+  v1::StudyResults out;
+  absl::Status s = FromGrpc(stub_->GetStudyResults(&ctx, req, &out));
   if (!s.ok()) return s;
   return out;
 }

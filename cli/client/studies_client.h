@@ -33,16 +33,19 @@ class StudiesClient {
                      const std::function<void(const v1::ProgressEvent&)>& on_event);
   absl::StatusOr<v1::ParetoFront> Front(const std::string& id, int generation = -1);
   // generation < 0: every generation; empty status: every status.
+  // Runs a decision (TOPSIS) on the study and stores it (sprung decide).
+  absl::StatusOr<v1::Decision> Decide(const std::string& id, const v1::DecisionSpec& decision);
+  // The study's stored analyses and decisions.
+  absl::StatusOr<v1::StudyResults> Results(const std::string& id);
   absl::StatusOr<std::vector<v1::StoredEvaluation>> Evaluations(const std::string& id,
                                                                int generation = -1,
                                                                const std::string& status = "");
 
  private:
-  // Every call's deadline and credentials.
+  // Every call's deadline.
   void SetDeadline(grpc::ClientContext& ctx, absl::Duration d) const;
   // The setup error (unreadable CA or token file), checked by every call.
   absl::Status setup_;
-  std::string token_;
   std::unique_ptr<v1::Studies::Stub> stub_;
 };
 

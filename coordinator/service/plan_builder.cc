@@ -8,6 +8,7 @@
 #include "absl/strings/numbers.h"
 #include "absl/strings/str_cat.h"
 #include "coordinator/algorithms/factory.h"
+#include "coordinator/service/plan_kinds.h"
 #include "common/status_macros.h"
 #include "worker/service/convert.h"
 #include "worker/sim/evaluate.h"
@@ -15,14 +16,6 @@
 
 namespace sprung::coordinator {
 namespace {
-
-absl::Status Invalid(const std::string& field, const std::string& what) {
-  return absl::InvalidArgumentError(absl::StrCat(field, ": ", what));
-}
-
-absl::Status WithPrefix(const absl::Status& s, const std::string& prefix) {
-  return absl::Status(s.code(), absl::StrCat(prefix, s.message()));
-}
 
 bool Finite(double v) { return std::isfinite(v); }
 
@@ -173,6 +166,44 @@ absl::Status CheckGoals(const v1::StudySpec& spec, const SpecLimits& limits, Stu
   return absl::OkStatus();
 }
 
+}  // namespace
+
+absl::StatusOr<MigaOptions> MigaFromSpec(const v1::MigaOptions& o, const std::string& field,
+                                         const v1::StudySpec& spec, const StudyPlan& plan) {
+  MigaOptions opt;
+  if (o.has_islands()) opt.num_islands = o.islands();
+  if (o.has_subpopulation_size()) opt.subpopulation_size = o.subpopulation_size();
+  if (o.has_generations()) opt.generations = o.generations();
+  if (o.has_crossover_rate()) opt.crossover_rate = o.crossover_rate();
+  if (o.has_mutation_rate()) opt.mutation_rate = o.mutation_rate();
+  if (o.has_migration_rate()) opt.migration_rate = o.migration_rate();
+  if (o.has_migration_interval()) opt.migration_interval = o.migration_interval();
+  if (o.has_elite_size()) opt.elite_size = o.elite_size();
+  if (o.has_relative_tournament_size()) {
+    opt.relative_tournament_size = o.relative_tournament_size();
+  }
+  opt.constraint_handling = o.constraint_handling() == v1::MigaOptions::FEASIBILITY
+                                ? ConstraintHandling::kFeasibility
+                                : ConstraintHandling::kPenalty;
+  if (o.has_penalty_base()) opt.penalty_base = o.penalty_base();
+  if (o.has_penalty_multiplier()) opt.penalty_multiplier = o.penalty_multiplier();
+  if (o.has_penalty_exponent()) opt.penalty_exponent = o.penalty_exponent();
+  if (o.has_gene_size()) opt.gene_size = o.gene_size();
+  if (o.has_gray_code()) opt.gray_code = o.gray_code();
+  for (const auto& d : plan.objectives) opt.objective_weights.push_back(d.weight);
+  for (int i = 0; i < spec.constraints_size(); ++i) {
+    const auto& c = spec.constraints(i);
+    opt.constraint_weights.push_back(c.has_weight() ? c.weight() : 1.0);
+    opt.constraint_scales.push_back(c.has_scale() ? c.scale() : 1.0);
+  }
+  opt.seed = spec.seed();
+  absl::Status s = opt.Validate();
+  if (!s.ok()) return WithPrefix(s, field);
+  return opt;
+}
+
+namespace {
+
 int64_t WholeGenerations(int64_t total, int64_t per_generation, int64_t budget) {
   if (budget <= 0) return total;
   return std::min(total, budget / per_generation * per_generation);
@@ -208,36 +239,8 @@ absl::Status BuildAlgorithm(const v1::StudySpec& spec, const SpecLimits& limits,
     options.name = "nsga2";
     options.nsga2 = opt;
   } else {
-    const v1::MigaOptions& o = spec.algorithm().miga();
-    MigaOptions opt;
-    if (o.has_islands()) opt.num_islands = o.islands();
-    if (o.has_subpopulation_size()) opt.subpopulation_size = o.subpopulation_size();
-    if (o.has_generations()) opt.generations = o.generations();
-    if (o.has_crossover_rate()) opt.crossover_rate = o.crossover_rate();
-    if (o.has_mutation_rate()) opt.mutation_rate = o.mutation_rate();
-    if (o.has_migration_rate()) opt.migration_rate = o.migration_rate();
-    if (o.has_migration_interval()) opt.migration_interval = o.migration_interval();
-    if (o.has_elite_size()) opt.elite_size = o.elite_size();
-    if (o.has_relative_tournament_size()) {
-      opt.relative_tournament_size = o.relative_tournament_size();
-    }
-    opt.constraint_handling = o.constraint_handling() == v1::MigaOptions::FEASIBILITY
-                                  ? ConstraintHandling::kFeasibility
-                                  : ConstraintHandling::kPenalty;
-    if (o.has_penalty_base()) opt.penalty_base = o.penalty_base();
-    if (o.has_penalty_multiplier()) opt.penalty_multiplier = o.penalty_multiplier();
-    if (o.has_penalty_exponent()) opt.penalty_exponent = o.penalty_exponent();
-    if (o.has_gene_size()) opt.gene_size = o.gene_size();
-    if (o.has_gray_code()) opt.gray_code = o.gray_code();
-    for (const auto& d : plan->objectives) opt.objective_weights.push_back(d.weight);
-    for (int i = 0; i < spec.constraints_size(); ++i) {
-      const auto& c = spec.constraints(i);
-      opt.constraint_weights.push_back(c.has_weight() ? c.weight() : 1.0);
-      opt.constraint_scales.push_back(c.has_scale() ? c.scale() : 1.0);
-    }
-    opt.seed = seed;
-    absl::Status s = opt.Validate();
-    if (!s.ok()) return WithPrefix(s, "algorithm.miga.");
+    SPRUNG_ASSIGN_OR_RETURN(MigaOptions opt,
+                            MigaFromSpec(spec.algorithm().miga(), "algorithm.miga.", spec, *plan));
     const int64_t per_gen = int64_t{opt.subpopulation_size} * opt.num_islands;
     if (per_gen > limits.max_population) {
       return Invalid("algorithm.miga", "islands * subpopulation_size over the limit");
@@ -289,7 +292,15 @@ absl::StatusOr<std::unique_ptr<StudyPlan>> BuildStudyPlan(const v1::StudySpec& s
   if (!prepared.ok()) return RenameMetricField(prepared.status(), spec);
   auto compiled = sim::CompiledModel::Compile(input->model);
   if (!compiled.ok()) return compiled.status();
-  SPRUNG_RETURN_IF_ERROR(CheckVariables(spec, **compiled, limits, &plan->problem.variables));
+  if (spec.algorithm().has_sweep()) {
+    // A sweep's variables are its axes' and held parameters (BuildSweep).
+    if (spec.variables_size() > 0) {
+      return Invalid("variables", "a sweep study takes its variables from algorithm.sweep.axes; "
+                                  "leave variables empty");
+    }
+  } else {
+    SPRUNG_RETURN_IF_ERROR(CheckVariables(spec, **compiled, limits, &plan->problem.variables));
+  }
 
   // The nominal design must be valid: a refused fixed value (a negative mass in
   // model.parameters, a duration over the limits) fails here, not in every evaluation.
@@ -315,7 +326,17 @@ absl::StatusOr<std::unique_ptr<StudyPlan>> BuildStudyPlan(const v1::StudySpec& s
   }
   plan->input = std::move(input);
   plan->max_evaluations = spec.max_evaluations();
-  SPRUNG_RETURN_IF_ERROR(BuildAlgorithm(spec, limits, plan.get()));
+  const v1::AlgorithmSpec& algorithm = spec.algorithm();
+  if (algorithm.has_weighting()) {
+    SPRUNG_RETURN_IF_ERROR(BuildWeighting(spec, limits, **compiled, plan.get()));
+  } else if (algorithm.has_doe()) {
+    SPRUNG_RETURN_IF_ERROR(BuildDoe(spec, limits, plan.get()));
+  } else if (algorithm.has_sweep()) {
+    SPRUNG_RETURN_IF_ERROR(BuildSweep(spec, limits, **compiled, plan.get()));
+  } else {
+    SPRUNG_RETURN_IF_ERROR(BuildAlgorithm(spec, limits, plan.get()));
+  }
+  SPRUNG_RETURN_IF_ERROR(BuildValidation(spec, plan.get()));
   return plan;
 }
 

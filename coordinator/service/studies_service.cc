@@ -8,7 +8,10 @@
 #include "absl/strings/str_format.h"
 #include "boost/asio/post.hpp"
 #include "common/status_macros.h"
+#include "coordinator/service/plan_kinds.h"
 #include "coordinator/service/study_convert.h"
+#include "coordinator/study/decision.h"
+#include "coordinator/study/study_finish.h"
 #include "coordinator/service/watch_reactors.h"
 #include "google/protobuf/util/json_util.h"
 #include "worker/service/grpc_status.h"
@@ -74,11 +77,72 @@ absl::StatusOr<v1::Study> StudiesService::DoCreate(const v1::StudySpec& spec,
   return DoGet(id);
 }
 
-absl::StatusOr<v1::Study> StudiesService::DoGet(const std::string& id) {
+absl::StatusOr<storage::StudyRecord> StudiesService::LookupStudy(const std::string& id) {
   if (id.empty()) return absl::InvalidArgumentError("id: a study id is required");
-  auto record = store_->GetStudy(id);
-  if (!record.ok()) return record.status();
-  return ToProto(*record);
+  return store_->GetStudy(id);
+}
+
+absl::StatusOr<v1::Study> StudiesService::DoGet(const std::string& id) {
+  SPRUNG_ASSIGN_OR_RETURN(storage::StudyRecord record, LookupStudy(id));
+  return ToProto(record);
+}
+
+absl::StatusOr<v1::Decision> StudiesService::DoDecide(const v1::DecideRequest& request) {
+  SPRUNG_ASSIGN_OR_RETURN(storage::StudyRecord record, LookupStudy(request.id()));
+  v1::StudySpec spec;
+  if (!spec.ParseFromString(record.spec)) return absl::DataLossError("stored spec cannot be parsed");
+  auto plan = BuildStudyPlan(spec, record.id, options_.limits);
+  if (!plan.ok()) {
+    return absl::FailedPreconditionError(
+        absl::StrCat("the stored spec no longer validates: ", plan.status().message()));
+  }
+  SPRUNG_ASSIGN_OR_RETURN(DecisionDef def,
+                          BuildDecision(request.decision(), "decision", spec, **plan));
+  SPRUNG_ASSIGN_OR_RETURN(auto candidates, def.from_front ? LoadFront(store_, record.id)
+                                                          : LoadEvaluations(store_, record.id));
+  SPRUNG_ASSIGN_OR_RETURN(DecisionOutcome outcome, RunDecision(def, candidates));
+  const std::string json = outcome.json.dump();
+  SPRUNG_RETURN_IF_ERROR(store_->SaveDecision(record.id, "topsis", def.spec_json, json));
+
+  v1::Decision out;
+  out.set_study_id(record.id);
+  out.set_method("topsis");
+  for (const auto& c : def.criteria) out.add_criteria(c.name);
+  for (double w : outcome.result.weights) out.add_weights(w);
+  for (const auto& w : outcome.result.warnings) out.add_warnings(w);
+  for (int row : outcome.result.order) {
+    const storage::EvaluationRecord& e = *outcome.designs[row];
+    v1::RankedDesign* r = out.add_ranking();
+    r->set_eval_id(e.eval_id);
+    r->set_rank(outcome.result.rank[row]);
+    r->set_closeness(outcome.result.closeness[row]);
+    r->set_distance_to_ideal(outcome.result.distance_to_ideal[row]);
+    r->set_distance_to_anti_ideal(outcome.result.distance_to_anti_ideal[row]);
+    for (const auto& [k, v] : e.params) (*r->mutable_params())[k] = v;
+    for (double v : outcome.matrix[row]) r->add_criteria(v);
+  }
+  out.set_json(json);
+  return out;
+}
+
+absl::StatusOr<v1::StudyResults> StudiesService::DoResults(const std::string& id) {
+  SPRUNG_ASSIGN_OR_RETURN(storage::StudyRecord record, LookupStudy(id));
+  SPRUNG_ASSIGN_OR_RETURN(auto analyses, store_->ListAnalyses(record.id));
+  SPRUNG_ASSIGN_OR_RETURN(auto decisions, store_->ListDecisions(record.id));
+  v1::StudyResults out;
+  out.set_study_id(record.id);
+  for (const auto& [kind, json] : analyses) {
+    v1::StoredAnalysis* a = out.add_analyses();
+    a->set_kind(kind);
+    a->set_json(json);
+  }
+  for (const auto& d : decisions) {
+    v1::StoredDecision* sd = out.add_decisions();
+    sd->set_method(d.method);
+    sd->set_spec_json(d.spec_json);
+    sd->set_ranking_json(d.ranking_json);
+  }
+  return out;
 }
 
 absl::StatusOr<v1::Study> StudiesService::DoCancel(const std::string& id) {
@@ -215,6 +279,28 @@ grpc::ServerUnaryReactor* StudiesService::GetParetoFront(grpc::CallbackServerCon
                                                          v1::ParetoFront* response) {
   return Offload(ctx, [this, request, response]() -> absl::Status {
     auto s = DoFront(*request);
+    if (!s.ok()) return s.status();
+    *response = std::move(*s);
+    return absl::OkStatus();
+  });
+}
+
+grpc::ServerUnaryReactor* StudiesService::Decide(grpc::CallbackServerContext* ctx,
+                                                 const v1::DecideRequest* request,
+                                                 v1::Decision* response) {
+  return Offload(ctx, [this, request, response]() -> absl::Status {
+    auto s = DoDecide(*request);
+    if (!s.ok()) return s.status();
+    *response = std::move(*s);
+    return absl::OkStatus();
+  });
+}
+
+grpc::ServerUnaryReactor* StudiesService::GetStudyResults(grpc::CallbackServerContext* ctx,
+                                                          const v1::GetStudyResultsRequest* request,
+                                                          v1::StudyResults* response) {
+  return Offload(ctx, [this, request, response]() -> absl::Status {
+    auto s = DoResults(request->id());
     if (!s.ok()) return s.status();
     *response = std::move(*s);
     return absl::OkStatus();

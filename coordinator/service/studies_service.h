@@ -60,12 +60,25 @@ class StudiesService final : public v1::Studies::CallbackService {
                                            v1::ParetoFront* response) override;
   grpc::ServerWriteReactor<v1::StoredEvaluation>* ListEvaluations(
       grpc::CallbackServerContext* ctx, const v1::ListEvaluationsRequest* request) override;
+  grpc::ServerUnaryReactor* Decide(grpc::CallbackServerContext* ctx,
+                                   const v1::DecideRequest* request,
+                                   v1::Decision* response) override;
+  grpc::ServerUnaryReactor* GetStudyResults(grpc::CallbackServerContext* ctx,
+                                            const v1::GetStudyResultsRequest* request,
+                                            v1::StudyResults* response) override;
+
+  // The one place every handler finds a study by id: INVALID_ARGUMENT for an empty id,
+  // NOT_FOUND for an unknown one. (Access checks belong here.)
+  absl::StatusOr<storage::StudyRecord> LookupStudy(const std::string& id);
 
   // The blocking bodies, also used directly by tests.
   absl::StatusOr<v1::Study> DoCreate(const v1::StudySpec& spec, const std::string& owner);
   absl::StatusOr<v1::Study> DoGet(const std::string& id);
   absl::StatusOr<v1::Study> DoCancel(const std::string& id);
   absl::StatusOr<v1::ParetoFront> DoFront(const v1::GetParetoFrontRequest& request);
+  // Runs TOPSIS on the study's front or evaluations and stores the decision.
+  absl::StatusOr<v1::Decision> DoDecide(const v1::DecideRequest& request);
+  absl::StatusOr<v1::StudyResults> DoResults(const std::string& id);
 
   boost::asio::thread_pool& pool() { return pool_; }
   storage::StudyStore* store() { return store_; }

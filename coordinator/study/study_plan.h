@@ -6,11 +6,13 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "absl/status/statusor.h"
 #include "coordinator/algorithms/algorithm.h"
+#include "coordinator/study/study_kinds.h"
 #include "worker/sim/spec.h"
 
 namespace sprung::coordinator {
@@ -46,6 +48,13 @@ struct StudyPlan {
   // negated, normalised ones divided by the nominal value). Empty: derived from the first
   // generation (worst successful value of each objective plus 10 % of its range).
   std::vector<double> reference_point;
+
+  // Set for the study types that end with an analysis (study_finish.h); at most one of
+  // weighting, doe and sweep.
+  std::optional<WeightingDef> weighting;
+  std::optional<DoeDef> doe;
+  std::optional<SweepDef> sweep;
+  std::optional<ValidationDef> validation;
 };
 
 }  // namespace sprung::coordinator

@@ -10,6 +10,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "coordinator/algorithms/hypervolume.h"
+#include "coordinator/study/study_finish.h"
 
 namespace sprung::coordinator {
 namespace {
@@ -377,7 +378,30 @@ absl::Status StudyRunner::RunLoop() {
     failed_ += generation_failed;
     PublishProgress(StudyState::kRunning, absl::StrCat("generation ", commit.generation));
   }
-  return absl::OkStatus();
+  if (Stopping() || !NeedsFinishing(plan_)) return absl::OkStatus();
+  return FinishWithRetry();
+}
+
+absl::Status StudyRunner::FinishWithRetry() {
+  FinishContext context;
+  context.plan = &plan_;
+  context.store = store_;
+  context.evaluator = evaluator_;
+  context.cancelled = &stop_;
+  context.nominal = envelope_.nominal;
+  context.nominal.resize(plan_.objectives.size(), 1.0);
+  context.progress = [this](const std::string& what) {
+    PublishProgress(StudyState::kRunning, what);
+  };
+  auto delay = options_.store_retry_initial;
+  for (;;) {
+    absl::Status s = FinishStudy(context);
+    if (Stopping()) return absl::OkStatus();
+    if (s.ok() || !absl::IsUnavailable(s)) return s;
+    // The database went away between reading the results and storing the analysis.
+    SleepUnlessStopping(delay);
+    delay = std::min(delay * 2, options_.store_retry_max);
+  }
 }
 
 }  // namespace sprung::coordinator

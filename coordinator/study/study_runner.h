@@ -49,6 +49,8 @@ class StudyRunner {
   absl::Status RunLoop();
   absl::Status EvaluateNominal();
   absl::Status CommitWithRetry(const storage::GenerationCommit& commit);
+  // The study type's analyses (study_finish.h), retried while the store is unavailable.
+  absl::Status FinishWithRetry();
   absl::Status SetState(storage::StudyState state, const std::string& message);
   void PublishProgress(storage::StudyState state, const std::string& message);
   bool Stopping() const { return stop_.load(); }

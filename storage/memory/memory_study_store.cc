@@ -181,7 +181,7 @@ absl::Status MemoryStudyStore::SaveDecision(const std::string& study_id, const s
   absl::MutexLock lock(&mu_);
   Study* study = Find(study_id);
   if (study == nullptr) return NotFound(study_id);
-  ++study->decisions;  // the interface has no reader for decisions yet
+  study->decisions.push_back({method, spec_json, ranking_json});
   return absl::OkStatus();
 }
 
@@ -201,6 +201,14 @@ absl::StatusOr<std::vector<std::pair<std::string, std::string>>> MemoryStudyStor
   Study* study = Find(study_id);
   if (study == nullptr) return NotFound(study_id);
   return study->analyses;
+}
+
+absl::StatusOr<std::vector<DecisionRecord>> MemoryStudyStore::ListDecisions(
+    const std::string& study_id) {
+  absl::MutexLock lock(&mu_);
+  Study* study = Find(study_id);
+  if (study == nullptr) return NotFound(study_id);
+  return study->decisions;
 }
 
 }  // namespace sprung::storage

@@ -45,6 +45,7 @@ class MemoryStudyStore final : public StudyStore {
                             const std::string& result_json) override;
   absl::StatusOr<std::vector<std::pair<std::string, std::string>>> ListAnalyses(
       const std::string& study_id) override;
+  absl::StatusOr<std::vector<DecisionRecord>> ListDecisions(const std::string& study_id) override;
 
  private:
   struct Study {
@@ -54,7 +55,7 @@ class MemoryStudyStore final : public StudyStore {
     std::map<int, FrontRecord> fronts;
     std::map<int, CheckpointRecord> checkpoints;
     std::vector<std::pair<std::string, std::string>> analyses;
-    int decisions = 0;
+    std::vector<DecisionRecord> decisions;
   };
 
   Study* Find(const std::string& id) ABSL_EXCLUSIVE_LOCKS_REQUIRED(mu_);

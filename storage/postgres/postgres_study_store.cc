@@ -247,4 +247,20 @@ absl::StatusOr<std::vector<std::pair<std::string, std::string>>> PostgresStudySt
   return analyses;
 }
 
+absl::StatusOr<std::vector<DecisionRecord>> PostgresStudyStore::ListDecisions(
+    const std::string& study_id) {
+  std::vector<DecisionRecord> decisions;
+  SPRUNG_RETURN_IF_ERROR(Run("ListDecisions", [&](PgConnection& conn) -> absl::Status {
+    decisions.clear();
+    SPRUNG_ASSIGN_OR_RETURN(PgResult rows, conn.Exec(pg::kListDecisions, {Param::Text(study_id)}));
+    if (rows.rows() == 0) return CheckStudyExists(conn, study_id);
+    for (int i = 0; i < rows.rows(); ++i) {
+      decisions.push_back({std::string(rows.Text(i, 0)), std::string(rows.Text(i, 1)),
+                           std::string(rows.Text(i, 2))});
+    }
+    return absl::OkStatus();
+  }));
+  return decisions;
+}
+
 }  // namespace sprung::storage

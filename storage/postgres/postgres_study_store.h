@@ -89,6 +89,7 @@ class PostgresStudyStore final : public StudyStore {
                             const std::string& result_json) override;
   absl::StatusOr<std::vector<std::pair<std::string, std::string>>> ListAnalyses(
       const std::string& study_id) override;
+  absl::StatusOr<std::vector<DecisionRecord>> ListDecisions(const std::string& study_id) override;
 
  private:
   PostgresStudyStore(const std::string& conninfo, Options options);

@@ -148,6 +148,10 @@ inline constexpr Query kInsertAnalysis{
 inline constexpr Query kListAnalyses{
     "list_analyses",
     "SELECT kind, result::text FROM analyses WHERE study_id = $1::text ORDER BY id"};
+inline constexpr Query kListDecisions{
+    "list_decisions",
+    "SELECT method, spec::text, ranking::text FROM decisions WHERE study_id = $1::text"
+    " ORDER BY id"};
 
 }  // namespace sprung::storage::pg
 

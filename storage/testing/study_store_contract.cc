@@ -226,5 +226,21 @@ TEST_P(StudyStoreContract, AnalysesAreListedInTheOrderSavedAndMustBeJson) {
   EXPECT_EQ((*analyses)[1].first, "identification");
 }
 
+TEST_P(StudyStoreContract, DecisionsAreListedInTheOrderSaved) {
+  ASSERT_TRUE(store_->CreateStudy(MakeStudy("s1")).ok());
+  EXPECT_TRUE(store_->ListDecisions("s1")->empty());
+  ASSERT_TRUE(store_->SaveDecision("s1", "topsis", R"({"weights": "entropy"})", "[3, 1, 2]").ok());
+  ASSERT_TRUE(store_->SaveDecision("s1", "ahp", "{}", R"({"pick": 7})").ok());
+  absl::StatusOr<std::vector<DecisionRecord>> decisions = store_->ListDecisions("s1");
+  ASSERT_TRUE(decisions.ok()) << decisions.status();
+  ASSERT_EQ(decisions->size(), 2u);
+  EXPECT_EQ((*decisions)[0].method, "topsis");
+  EXPECT_TRUE(SameJson((*decisions)[0].spec_json, R"({"weights": "entropy"})"));
+  EXPECT_TRUE(SameJson((*decisions)[0].ranking_json, "[3, 1, 2]"));
+  EXPECT_EQ((*decisions)[1].method, "ahp");
+  EXPECT_TRUE(SameJson((*decisions)[1].ranking_json, R"({"pick": 7})"));
+  EXPECT_EQ(store_->ListDecisions("nope").status().code(), absl::StatusCode::kNotFound);
+}
+
 }  // namespace
 }  // namespace sprung::storage::contract
