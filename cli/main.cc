@@ -21,13 +21,11 @@ int main(int argc, char** argv) {
       AddFrontVerb(app),
       AddEvaluationsVerb(app),
       AddCancelVerb(app),
-      AddReportVerb(app),
       AddDecideVerb(app),
       AddResultsVerb(app),
       AddTopsisVerb(app),
       AddDoeVerb(app),
       AddSweepVerb(app),
-      AddIdentifyVerb(app),
   };
   try {
     app.parse(argc, argv);

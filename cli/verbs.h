@@ -19,7 +19,6 @@ Verb AddShowVerb(CLI::App& app);
 Verb AddFrontVerb(CLI::App& app);
 Verb AddEvaluationsVerb(CLI::App& app);
 Verb AddCancelVerb(CLI::App& app);
-Verb AddReportVerb(CLI::App& app);  // cli/report_verb.cc: a self-contained HTML report
 // cli/decide_verb.cc: TOPSIS decisions on a study, its stored analyses and decisions.
 Verb AddDecideVerb(CLI::App& app);
 Verb AddResultsVerb(CLI::App& app);
@@ -27,7 +26,6 @@ Verb AddResultsVerb(CLI::App& app);
 Verb AddTopsisVerb(CLI::App& app);  // cli/topsis_verb.cc: rank a CSV decision matrix
 Verb AddDoeVerb(CLI::App& app);     // cli/doe_verb.cc: design and analyze experiments
 Verb AddSweepVerb(CLI::App& app);   // cli/sweep_verb.cc: one-at-a-time sweeps, in-process
-Verb AddIdentifyVerb(CLI::App& app);  // cli/identify_verb.cc: identification from measurements
 
 }  // namespace sprung::cli
 
