@@ -37,6 +37,7 @@ struct Flags {
   std::string name;
   double shutdown_grace_s = 10.0;
   sprung::security::ServerSecurityFlags security;
+  int prepared_cache_entries = 16;
 };
 
 // "host:port" -> {host, port}; the port is whatever follows the last ':' so "[::1]:0" works.
@@ -74,6 +75,9 @@ int main(int argc, char** argv) {
   app.add_option("--shutdown-grace", flags.shutdown_grace_s,
                  "seconds in-flight calls get to finish on SIGTERM (default 10)")
       ->check(CLI::NonNegativeNumber);
+  app.add_option("--prepared-cache-entries", flags.prepared_cache_entries,
+                 "prepared requests kept by content; 0 prepares every batch afresh (default 16)")
+      ->check(CLI::NonNegativeNumber);
   flags.security.Register(app);
   try {
     app.parse(argc, argv);
@@ -97,6 +101,7 @@ int main(int argc, char** argv) {
 
   sprung::worker::SimulatorServiceOptions options;
   options.threads = flags.threads;
+  options.prepared_cache.max_entries = static_cast<std::size_t>(flags.prepared_cache_entries);
   auto service = sprung::worker::SimulatorService::Create(options);
   if (!service.ok()) {
     std::cerr << "sprung-worker: " << service.status().message() << "\n";

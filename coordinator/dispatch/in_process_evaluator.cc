@@ -9,11 +9,30 @@ namespace sprung::coordinator {
 
 InProcessEvaluator::InProcessEvaluator(int threads) : threads_(std::max(1, threads)) {}
 
+std::shared_ptr<const sim::PreparedRequest> InProcessEvaluator::PrepareOnce(
+    const EvaluationJob& job, absl::Status* error) {
+  {
+    absl::MutexLock lock(&mu_);
+    if (last_input_ == job.input && last_plan_ != nullptr) return last_plan_;
+  }
+  auto prepared = sim::Prepare(*job.input);
+  if (!prepared.ok()) {
+    *error = prepared.status();
+    return nullptr;
+  }
+  std::shared_ptr<const sim::PreparedRequest> plan = *std::move(prepared);
+  absl::MutexLock lock(&mu_);
+  last_input_ = job.input;
+  last_plan_ = plan;
+  return plan;
+}
+
 absl::StatusOr<std::vector<Outcome>> InProcessEvaluator::Evaluate(
     const EvaluationJob& job, const std::vector<sim::Candidate>& candidates,
     const EvaluateControl& control) {
-  auto prepared = sim::Prepare(*job.input);
-  if (!prepared.ok()) return prepared.status();
+  absl::Status error;
+  const std::shared_ptr<const sim::PreparedRequest> prepared = PrepareOnce(job, &error);
+  if (prepared == nullptr) return error;
   std::vector<Outcome> out(candidates.size());
   std::atomic<size_t> next{0};
   // Each thread takes the next unclaimed candidate; results land in their own slot, so the
@@ -21,7 +40,7 @@ absl::StatusOr<std::vector<Outcome>> InProcessEvaluator::Evaluate(
   auto work = [&] {
     for (size_t i = next++; i < candidates.size(); i = next++) {
       if (control.cancelled != nullptr && control.cancelled->load()) return;
-      out[i].result = (*prepared)->Evaluate(candidates[i]);
+      out[i].result = prepared->Evaluate(candidates[i]);
       out[i].worker = "in-process";
     }
   };

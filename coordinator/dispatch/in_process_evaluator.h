@@ -4,7 +4,11 @@
 #ifndef SPRUNG_COORDINATOR_DISPATCH_IN_PROCESS_EVALUATOR_H_
 #define SPRUNG_COORDINATOR_DISPATCH_IN_PROCESS_EVALUATOR_H_
 
+#include <memory>
+
+#include "absl/synchronization/mutex.h"
 #include "coordinator/dispatch/evaluator.h"
+#include "worker/sim/evaluate.h"
 
 namespace sprung::coordinator {
 
@@ -18,7 +22,16 @@ class InProcessEvaluator : public Evaluator {
                                                 const EvaluateControl& control) override;
 
  private:
+  // The input a study sends with every call, prepared once: the last job's input (held, so its
+  // address cannot be reused) and its plan. Like the worker's PreparedCache, this keeps
+  // Prepare (road synthesis) out of every batch after the first.
+  std::shared_ptr<const sim::PreparedRequest> PrepareOnce(const EvaluationJob& job,
+                                                          absl::Status* error);
+
   int threads_;
+  absl::Mutex mu_;
+  std::shared_ptr<const sim::EvaluateInput> last_input_ ABSL_GUARDED_BY(mu_);
+  std::shared_ptr<const sim::PreparedRequest> last_plan_ ABSL_GUARDED_BY(mu_);
 };
 
 }  // namespace sprung::coordinator

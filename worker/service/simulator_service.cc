@@ -39,7 +39,7 @@ struct SimulatorService::Batch {
   const v1::EvaluateRequest* request;
   v1::EvaluateResponse* response;
   grpc::ServerUnaryReactor* reactor;
-  std::unique_ptr<sim::PreparedRequest> prepared;  // set by PrepareBatch, then read-only
+  SharedPrepared prepared;  // set by PrepareBatch, then read-only
   // Evaluation slots are created up front so pool threads write disjoint objects and never
   // touch the repeated field's storage concurrently.
   std::vector<v1::Evaluation*> slots;
@@ -70,6 +70,7 @@ SimulatorService::SimulatorService(const SimulatorServiceOptions& options)
       worker_name_(options.worker_name),
       threads_(ResolveThreads(options.threads)),
       catalogue_(ToProto(sim::GetCatalogue())),
+      cache_(options.prepared_cache),
       pool_(std::make_unique<Pool>(threads_)) {}
 
 SimulatorService::~SimulatorService() { Drain(); }
@@ -104,8 +105,8 @@ void SimulatorService::PrepareBatch(const std::shared_ptr<Batch>& batch) {
     batch->reactor->Finish(grpc::Status::CANCELLED);
     return;
   }
-  absl::StatusOr<std::unique_ptr<sim::PreparedRequest>> prepared =
-      PrepareRequest(*batch->request, options_.limits);
+  absl::StatusOr<SharedPrepared> prepared =
+      GetOrPrepareRequest(cache_, *batch->request, options_.limits);
   if (!prepared.ok()) {
     batch->reactor->Finish(ToGrpcStatus(prepared.status()));
     return;

@@ -3,7 +3,8 @@
 // gRPC's callback threads only convert and enqueue: preparing a request and simulating its
 // candidates run on the service's own fixed thread pool, and the last candidate of a batch
 // finishes the call from there. Candidates of one batch may run on different pool threads at
-// once (a PreparedRequest is immutable and thread-safe). A cancelled call (client gone,
+// once (a PreparedRequest is immutable and thread-safe); prepared requests are cached by
+// request content, so a study's later batches skip Prepare. A cancelled call (client gone,
 // deadline passed) stops simulating its remaining candidates.
 //
 // Thread-safe: gRPC calls the handlers from any thread. The service must outlive the server
@@ -20,6 +21,7 @@
 #include "absl/status/statusor.h"
 #include "absl/synchronization/mutex.h"
 #include "sprung/v1/simulator.grpc.pb.h"
+#include "worker/service/prepared_cache.h"
 #include "worker/sim/evaluate.h"
 
 namespace sprung::worker {
@@ -32,6 +34,9 @@ struct SimulatorServiceOptions {
   int threads = 0;
   // Per-candidate limits passed to sim::Prepare (duration, sample rate, samples).
   sim::Limits limits;
+  // Prepared requests kept per request content (worker/service/prepared_cache.h), so batches
+  // of one study skip Prepare after the first. max_entries = 0 disables the cache.
+  PreparedCacheOptions prepared_cache;
 
   // Names the offending field, e.g. "threads: must be >= 0, got -1".
   absl::Status Validate() const;
@@ -58,6 +63,8 @@ class SimulatorService final : public v1::Simulator::CallbackService {
   // (the server is shut down). Idempotent.
   void Drain();
 
+  PreparedCacheStats prepared_cache_stats() const { return cache_.Stats(); }
+
   // Number of pool threads actually started.
   int threads() const { return threads_; }
 
@@ -80,6 +87,7 @@ class SimulatorService final : public v1::Simulator::CallbackService {
   std::string worker_name_ ABSL_GUARDED_BY(name_mu_);
   const int threads_;
   const v1::ListModelsResponse catalogue_;  // built once: the catalogue is immutable
+  PreparedCache cache_;
   std::unique_ptr<Pool> pool_;
 };
 

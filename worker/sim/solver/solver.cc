@@ -1,6 +1,7 @@
 #include "worker/sim/solver/solver.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "Eigen/Eigenvalues"
@@ -44,39 +45,48 @@ class Integrator {
     for (int c = 0; c < nc_; ++c) {
       model.connections()[c].forces.InitialState(ElementState(y_.data(), c));
     }
+    Compact();
   }
 
   // The derivative at time t of state y under inputs (u, ud), into dy; leaves the connection
   // kinematics and forces of that evaluation in deflection_, rate_, force_.
+  //
+  // The sums run over the non-zero coefficients only, in the same order as the dense sums
+  // x = sum_i a_ci q_i + sum_j b_cj u_j, Q_i = -sum_c a_ci f_c and qdd = M^-1 Q. That is
+  // bit-identical to the dense sums while the state is finite: every accumulator starts at +0,
+  // so under round-to-nearest it never becomes -0, and adding the +-0 of a zero coefficient
+  // changes nothing. (A non-finite state ends the run as diverged at the same step either way.)
   void Derivative(const double* y, const double* u, const double* ud, double* dy) {
     const double* q = y;
     const double* qd = y + n_;
     std::fill(q_force_.begin(), q_force_.end(), 0.0);
     for (int c = 0; c < nc_; ++c) {
-      const ModelConnection& conn = model_.connections()[c];
+      const CompactConnection& conn = compact_[c];
       double x = 0.0, v = 0.0;
-      for (int i = 0; i < n_; ++i) {
-        x += conn.dof[i] * q[i];
-        v += conn.dof[i] * qd[i];
+      for (const Term* t = conn.dof_begin; t != conn.dof_end; ++t) {
+        x += t->coefficient * q[t->index];
+        v += t->coefficient * qd[t->index];
       }
-      for (int j = 0; j < ni_; ++j) {
-        x += conn.input[j] * u[j];
-        v += conn.input[j] * ud[j];
+      for (const Term* t = conn.input_begin; t != conn.input_end; ++t) {
+        x += t->coefficient * u[t->index];
+        v += t->coefficient * ud[t->index];
       }
-      const double* s = ElementState(y, c);
-      const double f = conn.forces.Force(x, v, s);
-      if (conn.forces.StateSize() > 0) {
-        conn.forces.StateDerivative(x, v, s, dy + 2 * n_ + model_.state_offset(c));
-      }
+      const double* s = y + conn.state;
+      const double f = conn.forces->Force(x, v, s);
+      if (conn.stateful) conn.forces->StateDerivative(x, v, s, dy + conn.state);
       deflection_[c] = x;
       rate_[c] = v;
       force_[c] = f;
-      for (int i = 0; i < n_; ++i) q_force_[i] -= conn.dof[i] * f;
+      for (const Term* t = conn.dof_begin; t != conn.dof_end; ++t) {
+        q_force_[t->index] -= t->coefficient * f;
+      }
     }
     for (int i = 0; i < n_; ++i) {
       dy[i] = qd[i];
       double acc = 0.0;
-      for (int k = 0; k < n_; ++k) acc += minv_(i, k) * q_force_[k];
+      for (const Term* t = minv_rows_[i]; t != minv_rows_[i + 1]; ++t) {
+        acc += t->coefficient * q_force_[t->index];
+      }
       dy[n_ + i] = acc;
     }
   }
@@ -147,6 +157,53 @@ class Integrator {
   }
 
  private:
+  // One non-zero coefficient of a sum and the index it multiplies.
+  struct Term {
+    int index;
+    double coefficient;
+  };
+  struct CompactConnection {
+    const Connection* forces;
+    const Term *dof_begin, *dof_end, *input_begin, *input_end;
+    int state;  // offset of the connection's element states in y
+    bool stateful;
+  };
+
+  // Flattens the model's coefficients into terms_ (non-zero entries only, in index order) so
+  // that the step loop reads one contiguous array instead of a vector per connection.
+  void Compact() {
+    std::vector<std::array<size_t, 4>> ranges(nc_);
+    for (int c = 0; c < nc_; ++c) {
+      const ModelConnection& conn = model_.connections()[c];
+      ranges[c][0] = terms_.size();
+      for (int i = 0; i < n_; ++i) {
+        if (conn.dof[i] != 0.0) terms_.push_back({i, conn.dof[i]});
+      }
+      ranges[c][1] = ranges[c][2] = terms_.size();
+      for (int j = 0; j < ni_; ++j) {
+        if (conn.input[j] != 0.0) terms_.push_back({j, conn.input[j]});
+      }
+      ranges[c][3] = terms_.size();
+    }
+    std::vector<size_t> rows(n_ + 1);
+    for (int i = 0; i < n_; ++i) {
+      rows[i] = terms_.size();
+      for (int k = 0; k < n_; ++k) {
+        if (minv_(i, k) != 0.0) terms_.push_back({k, minv_(i, k)});
+      }
+    }
+    rows[n_] = terms_.size();
+    // terms_ is complete: pointers into it stay valid from here on.
+    const Term* base = terms_.data();
+    for (int c = 0; c < nc_; ++c) {
+      const Connection& forces = model_.connections()[c].forces;
+      compact_.push_back({&forces, base + ranges[c][0], base + ranges[c][1], base + ranges[c][2],
+                          base + ranges[c][3], 2 * n_ + model_.state_offset(c),
+                          forces.StateSize() > 0});
+    }
+    for (int i = 0; i <= n_; ++i) minv_rows_.push_back(base + rows[i]);
+  }
+
   double* ElementState(double* y, int c) const { return y + 2 * n_ + model_.state_offset(c); }
   const double* ElementState(const double* y, int c) const {
     return y + 2 * n_ + model_.state_offset(c);
@@ -176,6 +233,9 @@ class Integrator {
   std::vector<double> q_force_, deflection_, rate_, force_;
   std::vector<double> u0_, ud0_, um_, udm_, u1_, ud1_;
   std::vector<double> outputs_;
+  std::vector<Term> terms_;
+  std::vector<CompactConnection> compact_;
+  std::vector<const Term*> minv_rows_;
 };
 
 }  // namespace

@@ -1,0 +1,24 @@
+// The sections of the bench suite (bench/suite_main.cc). Each prints Markdown to stdout and
+// records its targets; RunTargetSummary prints them as one table at the end.
+#ifndef SPRUNG_BENCH_SECTIONS_H_
+#define SPRUNG_BENCH_SECTIONS_H_
+
+#include <string>
+
+#include "bench/bench_util.h"
+
+namespace sprung::bench {
+
+void RunSimulationSection(const SuiteOptions& options);
+void RunServiceSection(const SuiteOptions& options);
+void RunCoordinatorSection(const SuiteOptions& options);
+void RunStorageSection(const SuiteOptions& options);
+
+// A recorded target: met when measured >= threshold (higher_is_better) or <= threshold.
+void RecordTarget(const std::string& what, const std::string& target, double measured,
+                  double threshold, bool higher_is_better, int decimals);
+void RunTargetSummary();
+
+}  // namespace sprung::bench
+
+#endif  // SPRUNG_BENCH_SECTIONS_H_
