@@ -17,6 +17,21 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr WeightingParameters kWk{0.4, 100.0, 12.5, 12.5, 0.63, 2.37, 0.91, 3.35, 0.91, 1.0};
 constexpr WeightingParameters kWd{0.4, 100.0, 2.0, 2.0, 0.63, kInf, 1.0, kInf, 1.0, 1.0};
 constexpr WeightingParameters kWf{0.08, 0.63, kInf, 0.25, 0.86, 0.0625, 0.80, 0.10, 0.80, 1.0};
+// The additional weightings of the same table (REFERENCE.md lists only the principal ones).
+// Wj's Q4 is irrelevant (no transition factor); 1 is a placeholder.
+constexpr WeightingParameters kWc{0.4, 100.0, 8.0, 8.0, 0.63, kInf, 1.0, kInf, 1.0, 1.0};
+constexpr WeightingParameters kWe{0.4, 100.0, 1.0, 1.0, 0.63, kInf, 1.0, kInf, 1.0, 1.0};
+constexpr WeightingParameters kWj{0.4, 100.0, kInf, kInf, 1.0, 3.75, 0.91, 5.32, 0.91, 1.0};
+
+struct NamedWeighting {
+  std::string_view name;
+  Weighting weighting;
+};
+constexpr NamedWeighting kNames[] = {
+    {"wk", Weighting::kWk}, {"wd", Weighting::kWd}, {"wf", Weighting::kWf},
+    {"wc", Weighting::kWc}, {"we", Weighting::kWe}, {"wj", Weighting::kWj},
+    {"none", Weighting::kNone},
+};
 
 using Complex = std::complex<double>;
 
@@ -30,6 +45,12 @@ const WeightingParameters& ParametersOf(Weighting weighting) {
       return kWd;
     case Weighting::kWf:
       return kWf;
+    case Weighting::kWc:
+      return kWc;
+    case Weighting::kWe:
+      return kWe;
+    case Weighting::kWj:
+      return kWj;
     case Weighting::kNone:
       break;
   }
@@ -38,24 +59,16 @@ const WeightingParameters& ParametersOf(Weighting weighting) {
 }
 
 absl::StatusOr<Weighting> ParseWeighting(std::string_view name) {
-  if (name == "wk") return Weighting::kWk;
-  if (name == "wd") return Weighting::kWd;
-  if (name == "wf") return Weighting::kWf;
-  if (name == "none") return Weighting::kNone;
-  return absl::InvalidArgumentError(
-      absl::StrCat("unknown weighting '", std::string(name), "' (known: wk, wd, wf, none)"));
+  for (const NamedWeighting& n : kNames) {
+    if (n.name == name) return n.weighting;
+  }
+  return absl::InvalidArgumentError(absl::StrCat(
+      "unknown weighting '", std::string(name), "' (known: wk, wd, wf, wc, we, wj, none)"));
 }
 
 std::string_view WeightingName(Weighting weighting) {
-  switch (weighting) {
-    case Weighting::kWk:
-      return "wk";
-    case Weighting::kWd:
-      return "wd";
-    case Weighting::kWf:
-      return "wf";
-    case Weighting::kNone:
-      break;
+  for (const NamedWeighting& n : kNames) {
+    if (n.weighting == weighting) return n.name;
   }
   return "none";
 }
@@ -68,7 +81,8 @@ Complex WeightingResponse(Weighting weighting, double f) {
   const double w1 = two_pi * p.f1, w2 = two_pi * p.f2, w3 = two_pi * p.f3, w4 = two_pi * p.f4;
   const Complex hh = s * s / (s * s + std::numbers::sqrt2 * w1 * s + w1 * w1);
   const Complex hl = w2 * w2 / (s * s + std::numbers::sqrt2 * w2 * s + w2 * w2);
-  // s / w3 is exactly 0 for w3 = inf, as the definition intends.
+  // s / w3 is exactly 0 for w3 = inf, as the definition intends, and the whole factor is 1
+  // for w4 = inf (Wj).
   const Complex ht = (1.0 + s / w3) / (1.0 + s / (p.q4 * w4) + s * s / (w4 * w4));
   Complex hs = 1.0;
   if (std::isfinite(p.f5)) {

@@ -1,5 +1,5 @@
-// ISO 2631-1 frequency weightings Wk (vertical), Wd (horizontal) and Wf (motion sickness) in
-// their analog definition, and the standard's comfort scale. Pure functions and constant data;
+// ISO 2631-1 frequency weightings in their analog definition (the principal Wk, Wd, Wf and the
+// additional Wc, We, Wj), and the standard's comfort scale. Pure functions and constant data;
 // thread-safe. The discrete filters that apply a weighting to a record are in
 // weighting_filter.h.
 //
@@ -27,10 +27,14 @@ enum class Weighting {
   kWk,    // vertical, z axis (seated, standing, recumbent)
   kWd,    // horizontal, x and y axes
   kWf,    // motion sickness, vertical
+  kWc,    // seat-back, x axis
+  kWe,    // rotational (roll, pitch, yaw) at the seat; input rad/s^2
+  kWj,    // vertical at the head of a recumbent person
 };
 
 // The corner frequencies (Hz), quality factors and gain of one weighting. An infinite
-// frequency drops its factor (Wd has no step; Wf's transition has no numerator zero).
+// frequency drops its factor (Wd, Wc and We have no step; Wf's transition has no numerator
+// zero; Wj has no transition at all, f3 = f4 = inf).
 struct WeightingParameters {
   double f1, f2, f3, f4, q4, f5, q5, f6, q6, k;
 };
@@ -38,7 +42,7 @@ struct WeightingParameters {
 // The table of ISO 2631-1 Annex A. REQUIRES: weighting != kNone.
 const WeightingParameters& ParametersOf(Weighting weighting);
 
-// "wk", "wd", "wf", "none" (lower case) -> Weighting; INVALID_ARGUMENT naming the known values
+// "wk", "wd", "wf", "wc", "we", "wj", "none" (lower case) -> Weighting; INVALID_ARGUMENT naming the known values
 // otherwise.
 absl::StatusOr<Weighting> ParseWeighting(std::string_view name);
 std::string_view WeightingName(Weighting weighting);

@@ -64,7 +64,7 @@ TEST(Iso2631Weighting, ParseAcceptsTheFourNamesAndNamesTheKnownOnesOtherwise) {
   absl::StatusOr<Weighting> bad = ParseWeighting("Wk");
   ASSERT_FALSE(bad.ok());
   EXPECT_EQ(bad.status().code(), absl::StatusCode::kInvalidArgument);
-  EXPECT_THAT(std::string(bad.status().message()), HasSubstr("wk, wd, wf, none"));
+  EXPECT_THAT(std::string(bad.status().message()), HasSubstr("wk, wd, wf, wc, we, wj, none"));
 }
 
 TEST(ComfortLabels, ReturnEveryOverlappingBandThatHoldsTheValue) {

@@ -46,7 +46,22 @@ bool IsWeightedKind(const std::string& kind) {
   return kind == "weighted_rms" || kind == "mtvv" || kind == "vdv" || kind == "crest_factor";
 }
 
-bool IsIsoKind(const std::string& kind) { return IsWeightedKind(kind) || kind == "total_value"; }
+// The kinds that read several outputs, named in `output` separated by commas, and how many.
+std::size_t OutputCount(const std::string& kind) {
+  if (kind == "total_value") return 3;
+  if (kind == "isolation_rate") return 2;
+  return 1;
+}
+
+bool IsIsoKind(const std::string& kind) { return IsWeightedKind(kind) || OutputCount(kind) > 1; }
+
+// Every listed output named (no empty entry) and as many as the kind reads.
+bool OutputsComplete(const MetricSpec& spec) {
+  const std::vector<std::string> outputs = MetricOutputs(spec);
+  return outputs.size() == OutputCount(spec.kind) &&
+         std::none_of(outputs.begin(), outputs.end(),
+                      [](const std::string& o) { return o.empty(); });
+}
 
 // The `weighting` and `output` settings of the ISO 2631-1 kinds, and `weighting` being unset
 // everywhere else.
@@ -55,8 +70,8 @@ absl::Status ValidateIsoSettings(const MetricSpec& spec, double sample_rate,
   if (!IsIsoKind(spec.kind)) {
     if (spec.weighting.empty()) return absl::OkStatus();
     return FieldError(field, "weighting",
-                      "applies only to kinds weighted_rms, mtvv, vdv, crest_factor and "
-                      "total_value");
+                      "applies only to kinds weighted_rms, mtvv, vdv, crest_factor, "
+                      "total_value and isolation_rate");
   }
   if (!std::isfinite(sample_rate) || !(sample_rate > 0.0)) {
     return FieldError(field, "kind",
@@ -65,19 +80,29 @@ absl::Status ValidateIsoSettings(const MetricSpec& spec, double sample_rate,
   if (IsWeightedKind(spec.kind)) {
     if (spec.weighting.empty()) {
       return FieldError(field, "weighting",
-                        absl::StrCat("required for kind ", spec.kind, " (wk, wd, wf or none)"));
+                        absl::StrCat("required for kind ", spec.kind,
+                                     " (wk, wd, wf, wc, we, wj or none)"));
     }
     absl::StatusOr<Weighting> w = ParseWeighting(spec.weighting);
     if (!w.ok()) return FieldError(field, "weighting", w.status().message());
     return absl::OkStatus();
   }
+  if (spec.kind == "isolation_rate") {
+    // Optional: both records are weighted alike; unset means unweighted, as in seed 002.
+    if (!spec.weighting.empty()) {
+      absl::StatusOr<Weighting> w = ParseWeighting(spec.weighting);
+      if (!w.ok()) return FieldError(field, "weighting", w.status().message());
+    }
+    if (!OutputsComplete(spec)) {
+      return FieldError(field, "output",
+                        absl::StrCat("isolation_rate needs two outputs 'upper,lower' (got '",
+                                     spec.output, "')"));
+    }
+    return absl::OkStatus();
+  }
   absl::StatusOr<TotalValueFactors> factors = ParseTotalValueFactors(spec.weighting);
   if (!factors.ok()) return FieldError(field, "weighting", factors.status().message());
-  const std::vector<std::string> outputs = MetricOutputs(spec);
-  const bool three =
-      outputs.size() == 3 &&
-      std::none_of(outputs.begin(), outputs.end(), [](const std::string& o) { return o.empty(); });
-  if (!three) {
+  if (!OutputsComplete(spec)) {
     return FieldError(
         field, "output",
         absl::StrCat("total_value needs three outputs 'x,y,z' (got '", spec.output, "')"));
@@ -123,6 +148,21 @@ absl::StatusOr<double> ComputeIsoMetric(const MetricSpec& spec,
     const double z = k.kz * Rms(weighted(Weighting::kWk, records[2]));
     return std::sqrt(x * x + y * y + z * z);
   }
+  if (spec.kind == "isolation_rate") {
+    // Seed 002: eps = 1 - RMS_upper / RMS_lower across a mount (REFERENCE.md, 002).
+    Weighting w = Weighting::kNone;
+    if (!spec.weighting.empty()) {
+      SPRUNG_ASSIGN_OR_RETURN(w, ParseWeighting(spec.weighting));
+    }
+    const double upper = Rms(weighted(w, records[0]));
+    const double lower = Rms(weighted(w, records[1]));
+    if (!(lower > 0.0)) {
+      return absl::FailedPreconditionError(
+          absl::StrCat(Label(spec), ": the lower output '", outputs[1],
+                       "' is zero in the window; an isolation rate needs motion below the mount"));
+    }
+    return 1.0 - upper / lower;
+  }
   SPRUNG_ASSIGN_OR_RETURN(Weighting w, ParseWeighting(spec.weighting));
   const std::vector<double> a = weighted(w, records[0]);
   if (spec.kind == "weighted_rms") return Rms(a);
@@ -134,7 +174,7 @@ absl::StatusOr<double> ComputeIsoMetric(const MetricSpec& spec,
 }  // namespace
 
 std::vector<std::string> MetricOutputs(const MetricSpec& spec) {
-  if (spec.kind != "total_value") return {spec.output};
+  if (OutputCount(spec.kind) == 1) return {spec.output};
   std::vector<std::string> out = absl::StrSplit(spec.output, ',');
   for (std::string& name : out) absl::StripAsciiWhitespace(&name);
   return out;
@@ -216,9 +256,10 @@ absl::Status ValidateMetric(const MetricSpec& spec, double sample_rate, double d
 
 absl::StatusOr<double> ComputeMetric(const MetricSpec& spec, std::span<const double> samples,
                                      double sample_rate) {
-  if (spec.kind == "total_value") {
-    return absl::InvalidArgumentError(
-        absl::StrCat(Label(spec), ": total_value needs the records of its three outputs"));
+  if (OutputCount(spec.kind) > 1) {
+    return absl::InvalidArgumentError(absl::StrCat(Label(spec), ": ", spec.kind,
+                                                   " needs the records of its ",
+                                                   OutputCount(spec.kind), " outputs"));
   }
   const std::span<const double> records[] = {samples};
   return ComputeMetric(spec, records, sample_rate);

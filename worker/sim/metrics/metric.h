@@ -1,5 +1,6 @@
 // Metrics: numbers computed from sampled outputs (RMS, max |x|, peak-to-peak, Welch PSD band
-// integral, ISO 2631-1 weighted RMS, MTVV, VDV, crest factor, total value, ...). Pure
+// integral, ISO 2631-1 weighted RMS, MTVV, VDV, crest factor, total value, isolation rate,
+// ...). Pure
 // functions; thread-safe.
 #ifndef SPRUNG_WORKER_SIM_METRICS_METRIC_H_
 #define SPRUNG_WORKER_SIM_METRICS_METRIC_H_
@@ -24,13 +25,14 @@ absl::Status ValidateMetric(const MetricSpec& spec, double sample_rate, double d
 // Computes the metric over `samples` taken at `sample_rate` Hz (sample k at k / sample_rate),
 // restricted to [t_start, t_end) when a window is set. The ISO 2631-1 kinds weight the whole
 // record (the filter starts from rest at sample 0) and then take the window, so t_start can
-// leave the filter's start-up transient out. Kind total_value needs three records: use the
-// overload below (this one returns INVALID_ARGUMENT for it).
+// leave the filter's start-up transient out. Kinds total_value (three records) and
+// isolation_rate (two) need the overload below (this one returns INVALID_ARGUMENT for them).
 absl::StatusOr<double> ComputeMetric(const MetricSpec& spec, std::span<const double> samples,
                                      double sample_rate);
 
-// The outputs a metric reads, in order: a total_value's `output` "x,y,z" split at the commas
-// (whitespace around names dropped), else {output}.
+// The outputs a metric reads, in order: a total_value's `output` "x,y,z" or an
+// isolation_rate's "upper,lower" split at the commas (whitespace around names dropped), else
+// {output}.
 std::vector<std::string> MetricOutputs(const MetricSpec& spec);
 
 // As above with records[i] the samples of MetricOutputs(spec)[i], all of one length.

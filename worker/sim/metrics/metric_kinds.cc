@@ -41,7 +41,7 @@ std::vector<TypeInfo> MetricKinds() {
        "segment, segment = largest power of two <= n/4): the band's mean square, units^2",
        window},
       {"value", "the last sample in the window (a static model records exactly one)", window},
-      {"weighted_rms", "ISO 2631-1 weighted RMS a_w of the output (weighting wk, wd, wf, none)",
+      {"weighted_rms", "ISO 2631-1 weighted RMS a_w of the output (weighting wk, wd, wf, wc, we, wj, none)",
        window},
       {"mtvv",
        "ISO 2631-1 maximum transient vibration value: max of the exponential running RMS of a_w, "
@@ -53,6 +53,10 @@ std::vector<TypeInfo> MetricKinds() {
        "ISO 2631-1 total value sqrt((kx a_xw)^2 + (ky a_yw)^2 + (kz a_zw)^2) of output 'x,y,z' "
        "(Wd on x, y; Wk on z); weighting 'health' (1.4, 1.4, 1; default), 'comfort' or "
        "'kx,ky,kz'",
+       window},
+      {"isolation_rate",
+       "mount isolation rate 1 - RMS(upper) / RMS(lower) of output 'upper,lower' (seed 002); "
+       "optional weighting (wk, wd, ...) applied to both, unset: unweighted",
        window},
   };
   for (TypeInfo& kind : kinds) {

@@ -52,7 +52,8 @@ TEST(MetricKinds, ListsEveryKindAndOnlyPsdBandHasABand) {
   }
   EXPECT_EQ(names, (std::set<std::string>{"rms", "mean", "min", "max", "max_abs", "max_abs_deg",
                                           "peak_to_peak", "psd_band", "value", "weighted_rms",
-                                          "mtvv", "vdv", "crest_factor", "total_value"}));
+                                          "mtvv", "vdv", "crest_factor", "total_value",
+                                          "isolation_rate"}));
 }
 
 TEST(ComputeMetric, RmsOfASineIsAmplitudeOverRootTwo) {

@@ -26,8 +26,11 @@ std::vector<AnalogSection> AnalogSections(const WeightingParameters& p) {
   std::vector<AnalogSection> out;
   out.push_back({1, 0, 0, 1, std::numbers::sqrt2 * w1, w1 * w1, w1});
   out.push_back({0, 0, w2 * w2, 1, std::numbers::sqrt2 * w2, w2 * w2, w2});
-  // 1 / w3 is 0 for f3 = inf (Wf): the transition then has no zero.
-  out.push_back({0, 1.0 / (kTwoPi * p.f3), 1, 1.0 / (w4 * w4), 1.0 / (p.q4 * w4), 1, w4});
+  // 1 / w3 is 0 for f3 = inf (Wf): the transition then has no zero. f4 = inf (Wj): no
+  // transition at all (its prewarp frequency would be infinite).
+  if (std::isfinite(p.f4)) {
+    out.push_back({0, 1.0 / (kTwoPi * p.f3), 1, 1.0 / (w4 * w4), 1.0 / (p.q4 * w4), 1, w4});
+  }
   if (std::isfinite(p.f5)) {
     const double w5 = kTwoPi * p.f5, w6 = kTwoPi * p.f6;
     out.push_back({1, w5 / p.q5, w5 * w5, 1, w6 / p.q6, w6 * w6, std::sqrt(w5 * w6)});
@@ -40,7 +43,7 @@ std::vector<AnalogSection> AnalogSections(const WeightingParameters& p) {
 double SlowestDecay(const WeightingParameters& p) {
   double rate = kTwoPi * p.f1 / std::numbers::sqrt2;
   rate = std::min(rate, kTwoPi * p.f2 / std::numbers::sqrt2);
-  rate = std::min(rate, kTwoPi * p.f4 / (2.0 * p.q4));
+  if (std::isfinite(p.f4)) rate = std::min(rate, kTwoPi * p.f4 / (2.0 * p.q4));
   if (std::isfinite(p.f6)) rate = std::min(rate, kTwoPi * p.f6 / (2.0 * p.q6));
   return rate;
 }
