@@ -70,3 +70,8 @@ sprung_test(sprung_deploy_test SOURCES deploy_manifests_test.cc LIBS sprung_test
 sprung_test(sprung_cli_analysis_test SOURCES cli_analysis_test.cc
   LIBS sprung_test_support nlohmann_json::nlohmann_json)
 add_dependencies(sprung_cli_analysis_test sprung)
+
+# The study types of issue 5 (weighting, DOE, sweep + TOPSIS, validation) on one cluster.
+sprung_test(sprung_study_types_test SOURCES study_types_test.cc
+  LIBS sprung_reliability_support nlohmann_json::nlohmann_json)
+add_dependencies(sprung_study_types_test sprung sprung-coordinator sprung-worker)
