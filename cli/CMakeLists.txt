@@ -1,6 +1,6 @@
 # cli/client: what other programs reuse (the Studies client, YAML/JSON spec files -> protobuf).
 add_subdirectory(client)
 sprung_folder_library(sprung_cli LIBS sprung_cli_client sprung_worker_service sprung_sim
-  sprung_proto sprung_analysis yaml-cpp nlohmann_json::nlohmann_json CLI11::CLI11)
+  sprung_proto sprung_analysis sprung_identification yaml-cpp nlohmann_json::nlohmann_json CLI11::CLI11)
 add_executable(sprung main.cc)
 target_link_libraries(sprung PRIVATE sprung_cli)

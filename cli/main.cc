@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
       AddTopsisVerb(app),
       AddDoeVerb(app),
       AddSweepVerb(app),
+      AddIdentifyVerb(app),
   };
   try {
     app.parse(argc, argv);

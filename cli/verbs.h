@@ -26,6 +26,7 @@ Verb AddResultsVerb(CLI::App& app);
 Verb AddTopsisVerb(CLI::App& app);  // cli/topsis_verb.cc: rank a CSV decision matrix
 Verb AddDoeVerb(CLI::App& app);     // cli/doe_verb.cc: design and analyze experiments
 Verb AddSweepVerb(CLI::App& app);   // cli/sweep_verb.cc: one-at-a-time sweeps, in-process
+Verb AddIdentifyVerb(CLI::App& app);  // cli/identify_verb.cc: identification from measurements
 
 }  // namespace sprung::cli
 

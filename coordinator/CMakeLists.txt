@@ -1,6 +1,7 @@
 add_subdirectory(algorithms)
 add_subdirectory(analysis)
 add_subdirectory(dispatch)
+add_subdirectory(identification)
 add_subdirectory(study)
 add_subdirectory(service)
 

@@ -6,6 +6,7 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "worker/sim/elements/air_spring_damper_types.h"
+#include "worker/sim/elements/identification_elements.h"
 #include "worker/sim/elements/linear_damper.h"
 #include "worker/sim/elements/linear_spring.h"
 #include "worker/sim/elements/nonlinear_element_types.h"
@@ -28,6 +29,7 @@ std::vector<ElementType> BuildTypes() {
                    [](std::span<const double> v) { return std::make_unique<LinearDamper>(v[0]); }});
   AppendAirSpringDamperTypes(&types);  // seed 002 air spring-damper laws
   AddNonlinearElementTypes(&types);    // seed 000 top mount, friction, hysteresis
+  AddIdentificationElementTypes(&types);  // terms of the identification effect library
   return types;
 }
 

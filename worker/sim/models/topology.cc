@@ -6,6 +6,7 @@
 #include "worker/sim/models/benchmark_model.h"
 #include "worker/sim/models/cab_3dof.h"
 #include "worker/sim/models/cab_6dof.h"
+#include "worker/sim/models/component_rig.h"
 #include "worker/sim/models/half_car.h"
 #include "worker/sim/models/quarter_car.h"
 #include "worker/sim/models/quarter_car_top_mount.h"
@@ -24,6 +25,7 @@ const std::vector<const Topology*>& Topologies() {
     list->push_back(&Cab3DofTopology());  // truck cabs (seeds 001, 002)
     list->push_back(&Cab6DofTopology());
     list->push_back(&QuarterCarTopMountTopology());  // seed 000 damper top mount
+    list->push_back(&ComponentTestTopology());  // component rigs (identification)
     // The benchmark topologies live as long as the process, like the list itself.
     for (std::unique_ptr<StaticTopology>& t : MakeBenchmarkTopologies()) {
       list->push_back(t.release());

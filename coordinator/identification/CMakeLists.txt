@@ -1,0 +1,5 @@
+# Model identification from measured records (docs/identification.md): fit, diagnose the
+# residual, add the missing effect, refit; virtual iteration of inputs. Runs through the
+# Evaluator seam (in-process or on workers).
+sprung_folder_library(sprung_identification LIBS sprung_dispatch sprung_algorithms sprung_sim sprung_worker_service sprung_proto
+  sprung_common Eigen3::Eigen nlohmann_json::nlohmann_json)

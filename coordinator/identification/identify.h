@@ -1,0 +1,99 @@
+// The identification loop: fit (MIGA global search, then Levenberg-Marquardt), diagnose the
+// residual, screen every candidate effect of the library (its own parameters fitted with the
+// rest held), refit the best ones with everything free, accept one only if it lowers both the
+// held-out validation error and the BIC, and repeat until none is accepted
+// (docs/identification.md). Runs through an Evaluator, so the same engine runs in-process or
+// on a worker pool; a step callback reports progress and a cancellation flag stops it.
+#ifndef SPRUNG_COORDINATOR_IDENTIFICATION_IDENTIFY_H_
+#define SPRUNG_COORDINATOR_IDENTIFICATION_IDENTIFY_H_
+
+#include <atomic>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "Eigen/Core"
+#include "absl/status/statusor.h"
+#include "coordinator/dispatch/evaluator.h"
+#include "coordinator/identification/problem.h"
+
+namespace sprung::coordinator::identification {
+
+struct ParameterEstimate {
+  std::string name;
+  double value = 0.0;
+  double std_error = 0.0;
+  double lower = 0.0;
+  double upper = 0.0;
+};
+
+struct FitSummary {
+  std::vector<ParameterEstimate> parameters;
+  std::vector<std::vector<double>> correlation;
+  std::vector<std::string> warnings;
+  double fit_error = 0.0;         // normalised (see simulation.h)
+  double validation_error = 0.0;
+  double bic = 0.0;               // n ln(RSS / n) + k ln n on the fit residual
+  int n = 0;
+  int k = 0;
+  int lm_iterations = 0;
+  double condition = 0.0;
+};
+
+// The residual of a fit, for plots: first mapped output over the fit window.
+struct Diagnosis {
+  double sample_rate = 0.0;
+  std::vector<double> measured, simulated, residual;  // fit window, first output
+  std::vector<double> frequency, residual_psd, measured_psd;  // Welch, one-sided
+  std::vector<double> deflection, velocity;  // site connection (empty when not configured)
+  std::vector<double> validation_measured, validation_simulated;
+};
+
+struct CandidateScore {
+  std::string effect;
+  std::string description;
+  double screened_error = 0.0;   // fit error with only its own parameters fitted
+  double explained = 0.0;        // fraction of the residual's sum of squares it removes
+  bool refitted = false;
+  double fit_error = 0.0;        // after the full refit
+  double validation_error = 0.0;
+  double delta_bic = 0.0;
+  bool accepted = false;
+  std::string verdict;           // why accepted or refused
+};
+
+struct Step {
+  int index = 0;                 // 0: the nominal model
+  std::string effect;            // added in this step (empty for step 0)
+  std::string description;
+  FitSummary fit;
+  sim::ModelSpec model;          // the model of this step (fitted values in `fit`)
+  double delta_bic = 0.0;        // against the previous step
+  // Relative change of the parameters the previous step already had (value_now / before - 1).
+  std::vector<std::pair<std::string, double>> moved;
+  std::vector<CandidateScore> candidates;  // the screening that followed this fit
+  Diagnosis diagnosis;
+  int evaluations = 0;           // in this step (fit + screening)
+};
+
+struct IdentificationResult {
+  std::string name;
+  std::vector<Step> steps;
+  std::vector<std::string> effects;  // accepted, in order
+  double initial_validation_error = 0.0;
+  double final_validation_error = 0.0;
+  int evaluations = 0;
+};
+
+struct RunControl {
+  const std::atomic<bool>* cancelled = nullptr;   // CANCELLED when set
+  std::function<void(const Step&)> on_step;       // after every completed step
+};
+
+// REQUIRES nothing: the problem is validated first (INVALID_ARGUMENT naming the field).
+absl::StatusOr<IdentificationResult> Identify(const IdentificationProblem& problem,
+                                              Evaluator& evaluator, const RunControl& control = {});
+
+}  // namespace sprung::coordinator::identification
+
+#endif  // SPRUNG_COORDINATOR_IDENTIFICATION_IDENTIFY_H_
