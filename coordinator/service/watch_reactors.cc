@@ -61,7 +61,7 @@ class WatchReactor : public grpc::ServerWriteReactor<v1::ProgressEvent> {
 
  private:
   void WriteStoredState() {
-    auto record = service_->store()->GetStudy(id_);
+    auto record = service_->LookupStudy(id_);
     absl::MutexLock lock(&mu_);
     pending_read_ = false;
     finished_ = true;  // whatever happens below ends the call
@@ -129,7 +129,7 @@ class ListEvaluationsReactor : public grpc::ServerWriteReactor<v1::StoredEvaluat
 
   void Fetch(bool first) {
     if (first) {
-      auto study = service_->store()->GetStudy(id_);
+      auto study = service_->LookupStudy(id_);
       if (!study.ok()) {
         Finish(worker::ToGrpcStatus(study.status()));
         return;
