@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
       AddFrontVerb(app),
       AddEvaluationsVerb(app),
       AddCancelVerb(app),
+      AddReportVerb(app),
       AddDecideVerb(app),
       AddResultsVerb(app),
       AddTopsisVerb(app),

@@ -19,6 +19,7 @@ Verb AddShowVerb(CLI::App& app);
 Verb AddFrontVerb(CLI::App& app);
 Verb AddEvaluationsVerb(CLI::App& app);
 Verb AddCancelVerb(CLI::App& app);
+Verb AddReportVerb(CLI::App& app);  // cli/report_verb.cc: a self-contained HTML report
 // cli/decide_verb.cc: TOPSIS decisions on a study, its stored analyses and decisions.
 Verb AddDecideVerb(CLI::App& app);
 Verb AddResultsVerb(CLI::App& app);

@@ -2,6 +2,10 @@
 // runs studies on a pool of sprung-worker processes and keeps everything in PostgreSQL.
 //
 //   sprung-coordinator --listen HOST:PORT --db POSTGRES_URL --workers LIST_OR_DNS
+//                      [--http-listen HOST:PORT] [--web-root DIR]
+//
+// With --http-listen it also serves /healthz, /readyz, Prometheus /metrics, the JSON API and
+// the dashboard (docs/dashboard.md) and prints "sprung-coordinator http on HOST:PORT".
 //
 // Prints "sprung-coordinator listening on HOST:PORT" once it accepts calls (the bound port
 // when PORT is 0), resumes unfinished studies from their checkpoints, and on SIGTERM or SIGINT
@@ -20,6 +24,13 @@
 
 #include "CLI/CLI.hpp"
 #include "coordinator/dispatch/grpc_evaluator.h"
+#include "coordinator/http/coordinator_metrics.h"
+#include "coordinator/http/dashboard_routes.h"
+#include "coordinator/http/http_server.h"
+#include "coordinator/http/metered_study_store.h"
+#include "coordinator/http/readiness.h"
+#include "coordinator/http/view/web_assets.h"
+#include "coordinator/metrics/registry.h"
 #include "coordinator/service/studies_service.h"
 #include "coordinator/study/study_manager.h"
 #include "grpcpp/ext/proto_server_reflection_plugin.h"
@@ -59,6 +70,8 @@ int main(int argc, char** argv) {
   double worker_backoff_max_s = 5.0;
   double waiting_after_s = 2.0;
   double store_retry_max_s = 5.0;
+  std::string http_listen = Env("SPRUNG_HTTP_LISTEN");
+  std::string web_root;
   CLI::App app{"sprung-coordinator: runs Sprung studies on sprung-worker processes"};
   app.add_option("--listen", listen, "HOST:PORT to listen on; port 0 picks a free port");
   app.add_option("--db", db, "PostgreSQL URL or conninfo (env SPRUNG_DB)");
@@ -79,6 +92,12 @@ int main(int argc, char** argv) {
                  "longest pause, in seconds, between commits while PostgreSQL is away "
                  "(default 5)")
       ->check(CLI::Range(0.2, 3600.0));
+  app.add_option("--http-listen", http_listen,
+                 "HOST:PORT for /healthz, /readyz, /metrics and the dashboard; port 0 picks a "
+                 "free port; empty: no HTTP (env SPRUNG_HTTP_LISTEN)");
+  app.add_option("--web-root", web_root,
+                 "directory of the dashboard's built files (default: $SPRUNG_WEB_ROOT, else "
+                 "<binary>/../web, else <binary>/../share/sprung/web)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -107,11 +126,29 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  auto store = sprung::storage::PostgresStudyStore::Connect(db, {});
-  if (!store.ok()) {
-    std::cerr << "sprung-coordinator: --db: " << store.status().message() << "\n";
+  if (!http_listen.empty()) {
+    if (auto hp = sprung::http::SplitHostPort(http_listen, "--http-listen"); !hp.ok()) {
+      std::cerr << "sprung-coordinator: " << hp.status().message() << "\n";
+      return 2;
+    }
+    if (web_root.empty()) web_root = sprung::view::DefaultWebRoot();
+    if (absl::Status s = sprung::view::CheckWebRoot(web_root); !s.ok()) {
+      // The API and metrics still work; only the page is missing.
+      std::cerr << "sprung-coordinator: --web-root: " << s.message()
+                << " (the dashboard page is not served)\n";
+      web_root.clear();
+    }
+  }
+  auto postgres = sprung::storage::PostgresStudyStore::Connect(db, {});
+  if (!postgres.ok()) {
+    std::cerr << "sprung-coordinator: --db: " << postgres.status().message() << "\n";
     return 1;
   }
+  // Every database write is timed and every stored evaluation counted (sprung_db_*,
+  // sprung_evaluations_total), whether or not the HTTP port is on.
+  sprung::metrics::Registry registry;
+  sprung::http::MeteredStudyStore metered_store(postgres->get(), &registry);
+  sprung::storage::StudyStore* store = &metered_store;
   sprung::coordinator::GrpcEvaluatorOptions eval_options;
   eval_options.targets = sprung::coordinator::ParseTargets(workers);
   eval_options.max_in_flight_per_target = batch_in_flight;
@@ -121,6 +158,7 @@ int main(int argc, char** argv) {
       std::chrono::milliseconds(static_cast<long>(worker_backoff_max_s * 1000));
   eval_options.backoff_initial = std::min(eval_options.backoff_initial, eval_options.backoff_max);
   eval_options.waiting_after = std::chrono::milliseconds(static_cast<long>(waiting_after_s * 1000));
+  eval_options.on_call_done = sprung::http::WorkerCallObserver(&registry);
   auto evaluator = sprung::coordinator::GrpcEvaluator::Create(eval_options);
   if (!evaluator.ok()) {
     std::cerr << "sprung-coordinator: " << evaluator.status().message() << "\n";
@@ -131,8 +169,10 @@ int main(int argc, char** argv) {
       std::chrono::milliseconds(static_cast<long>(store_retry_max_s * 1000));
   runner_options.store_retry_initial =
       std::min(runner_options.store_retry_initial, runner_options.store_retry_max);
-  sprung::coordinator::StudyManager manager(store->get(), evaluator->get(), runner_options);
-  sprung::coordinator::StudiesService service(store->get(), &manager);
+  sprung::coordinator::StudyManager manager(store, evaluator->get(), runner_options);
+  sprung::coordinator::StudiesService service(store, &manager);
+  sprung::http::RegisterDispatchMetrics(&registry, evaluator->get());
+  sprung::http::RegisterStudyMetrics(&registry, store);
 
   grpc::EnableDefaultHealthCheckService(true);
   grpc::reflection::InitProtoReflectionServerBuilderPlugin();
@@ -155,6 +195,29 @@ int main(int argc, char** argv) {
   }
   server->GetHealthCheckService()->SetServingStatus(true);
 
+  std::unique_ptr<sprung::http::ReadinessProbe> readiness;
+  std::unique_ptr<sprung::http::DashboardRoutes> routes;
+  std::unique_ptr<sprung::http::HttpServer> http_server;
+  if (!http_listen.empty()) {
+    readiness = std::make_unique<sprung::http::ReadinessProbe>(store, eval_options.targets);
+    routes = std::make_unique<sprung::http::DashboardRoutes>(&service, readiness.get(),
+                                                             &registry, web_root);
+    sprung::http::HttpServerOptions http_options;
+    http_options.listen = http_listen;
+    auto started = sprung::http::HttpServer::Start(
+        http_options, [r = routes.get()](const sprung::http::HttpRequest& q) { return r->Handle(q); });
+    if (!started.ok()) {
+      std::cerr << "sprung-coordinator: " << started.status().message() << "\n";
+      server->Shutdown();
+      service.Drain();
+      manager.Shutdown();
+      return 1;
+    }
+    http_server = *std::move(started);
+    std::cout << "sprung-coordinator http on " << http_server->host() << ":" << http_server->port()
+              << std::endl;
+  }
+
   std::thread signal_thread([&] {
     int signal_number = 0;
     sigwait(&shutdown_signals, &signal_number);
@@ -166,6 +229,7 @@ int main(int argc, char** argv) {
   std::cout << "sprung-coordinator listening on " << host << ":" << selected_port << std::endl;
   server->Wait();
   signal_thread.join();
+  if (http_server != nullptr) http_server->Stop();
   service.Drain();
   manager.Shutdown();
   server.reset();

@@ -10,10 +10,11 @@ COPY scripts/packages.txt scripts/packages.txt
 RUN apt-get update \
  && grep -v '^\s*#' scripts/packages.txt | sed '/^\s*$/d' \
     | xargs apt-get install -y --no-install-recommends \
+ && (command -v npm || apt-get install -y --no-install-recommends npm) \
  && rm -rf /var/lib/apt/lists/*
 COPY . .
 RUN cmake -S . -B /build -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=OFF \
- && cmake --build /build -j"$(nproc)" --target sprung-worker sprung-coordinator sprung \
+ && cmake --build /build -j"$(nproc)" --target sprung-worker sprung-coordinator sprung sprung_web \
  && strip /build/worker/sprung-worker /build/coordinator/sprung-coordinator /build/cli/sprung
 
 # Shared runtime: the shared libraries the binaries link against, and an unprivileged user.
@@ -33,6 +34,8 @@ CMD ["--listen", "0.0.0.0:7071"]
 
 FROM runtime AS coordinator
 COPY --from=build /build/coordinator/sprung-coordinator /usr/local/bin/sprung-coordinator
+# The dashboard (--web-root default: <binary>/../share/sprung/web); HTTP with --http-listen.
+COPY --from=build /build/share/sprung/web /usr/local/share/sprung/web
 EXPOSE 7070
 # SPRUNG_DB and SPRUNG_WORKERS come from the environment (see docker-compose.yml).
 ENTRYPOINT ["/usr/local/bin/sprung-coordinator"]
@@ -40,5 +43,6 @@ CMD ["--listen", "0.0.0.0:7070"]
 
 FROM runtime AS cli
 COPY --from=build /build/cli/sprung /usr/local/bin/sprung
+COPY --from=build /build/share/sprung/web /usr/local/share/sprung/web
 COPY examples /examples
 ENTRYPOINT ["/usr/local/bin/sprung"]

@@ -75,3 +75,8 @@ add_dependencies(sprung_cli_analysis_test sprung)
 sprung_test(sprung_study_types_test SOURCES study_types_test.cc
   LIBS sprung_reliability_support nlohmann_json::nlohmann_json)
 add_dependencies(sprung_study_types_test sprung sprung-coordinator sprung-worker)
+
+# The HTTP port, the dashboard in headless Chromium and `sprung report` (docs/dashboard.md).
+sprung_test(sprung_dashboard_test SOURCES dashboard_test.cc
+  LIBS sprung_reliability_support sprung_study_view sprung_storage_postgres)
+add_dependencies(sprung_dashboard_test sprung-coordinator sprung-worker sprung sprung_web)

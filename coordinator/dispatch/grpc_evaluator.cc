@@ -128,7 +128,15 @@ class GrpcEvaluator::Impl {
 
   Stats GetStats() {
     absl::MutexLock lock(&mu_);
-    return stats_;
+    Stats s = stats_;
+    s.in_flight = static_cast<int64_t>(in_flight_.size());
+    for (const auto& [study, q] : queues_) s.queued += static_cast<int64_t>(q.size());
+    s.targets = static_cast<int64_t>(targets_.size());
+    const auto now = Clock::now();
+    for (const auto& t : targets_) {
+      if (t->consecutive_failures > 0 && now < t->retry_after) ++s.targets_backing_off;
+    }
+    return s;
   }
 
  private:
@@ -168,6 +176,7 @@ class GrpcEvaluator::Impl {
     v1::EvaluateResponse response;
     Task task;
     Target* target = nullptr;
+    Clock::time_point started;  // for on_call_done
   };
 
   void Tick();
@@ -248,12 +257,17 @@ std::vector<GrpcEvaluator::Impl::Rpc*> GrpcEvaluator::Impl::Schedule() {
 
 void GrpcEvaluator::Impl::StartAll(const std::vector<Rpc*>& rpcs) {
   for (Rpc* rpc : rpcs) {
+    rpc->started = Clock::now();
     rpc->target->stub->async()->Evaluate(&rpc->ctx, &rpc->request, &rpc->response,
                                          [this, rpc](grpc::Status s) { OnDone(rpc, s); });
   }
 }
 
 void GrpcEvaluator::Impl::OnDone(Rpc* rpc, const grpc::Status& status) {
+  if (options_.on_call_done) {
+    options_.on_call_done(std::chrono::duration<double>(Clock::now() - rpc->started).count(),
+                          status.ok());
+  }
   std::vector<Rpc*> next;
   {
     absl::MutexLock lock(&mu_);

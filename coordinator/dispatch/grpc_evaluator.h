@@ -14,6 +14,7 @@
 #define SPRUNG_COORDINATOR_DISPATCH_GRPC_EVALUATOR_H_
 
 #include <chrono>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -44,6 +45,10 @@ struct GrpcEvaluatorOptions {
   int max_message_bytes = 64 << 20;
   // Insecure when null.
   std::shared_ptr<grpc::ChannelCredentials> credentials;
+  // Told when a worker call ends, with its wall time in seconds and whether it succeeded (for
+  // metrics). Runs on a gRPC thread with no lock held: must be cheap and thread-safe. May be
+  // empty.
+  std::function<void(double seconds, bool ok)> on_call_done;
 
   // INVALID_ARGUMENT naming the field.
   absl::Status Validate() const;
@@ -62,6 +67,10 @@ class GrpcEvaluator : public Evaluator {
     int64_t calls = 0;
     int64_t retries = 0;
     int64_t failures = 0;  // calls that failed (then retried or reported)
+    int64_t in_flight = 0;      // batches on a worker now
+    int64_t queued = 0;         // batches waiting for a worker now
+    int64_t targets = 0;        // configured worker targets
+    int64_t targets_backing_off = 0;  // of them, failing and not tried again yet
   };
   Stats GetStats() const;
 

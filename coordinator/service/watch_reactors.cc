@@ -1,5 +1,6 @@
 #include "coordinator/service/watch_reactors.h"
 
+#include <atomic>
 #include <memory>
 #include <utility>
 #include <vector>
@@ -16,9 +17,12 @@ namespace {
 // Writes the hub's latest event whenever no write is in flight and the event is newer than
 // the last one written; finishes after writing a terminal event. Without a hub (the study
 // is not running here) it writes the stored state once and finishes.
+std::atomic<int64_t> active_watch_streams{0};  // for the sprung_watchers metric
+
 class WatchReactor : public grpc::ServerWriteReactor<v1::ProgressEvent> {
  public:
   WatchReactor(StudiesService* service, std::string id) : service_(service), id_(std::move(id)) {
+    ++active_watch_streams;
     hub_ = service_->manager()->Hub(id_);
     if (hub_ != nullptr) {
       token_ = hub_->Subscribe([this] { MaybeWrite(); });
@@ -56,6 +60,7 @@ class WatchReactor : public grpc::ServerWriteReactor<v1::ProgressEvent> {
 
   void OnDone() override {
     if (hub_ != nullptr) hub_->Unsubscribe(token_);
+    --active_watch_streams;
     delete this;
   }
 
@@ -168,6 +173,8 @@ class ListEvaluationsReactor : public grpc::ServerWriteReactor<v1::StoredEvaluat
 };
 
 }  // namespace
+
+int64_t ActiveWatchStreams() { return active_watch_streams.load(); }
 
 grpc::ServerWriteReactor<v1::ProgressEvent>* NewWatchReactor(StudiesService* service,
                                                              const std::string& study_id) {

@@ -4,6 +4,7 @@
 #ifndef SPRUNG_COORDINATOR_SERVICE_WATCH_REACTORS_H_
 #define SPRUNG_COORDINATOR_SERVICE_WATCH_REACTORS_H_
 
+#include <cstdint>
 #include <string>
 
 #include "grpcpp/grpcpp.h"
@@ -18,6 +19,9 @@ grpc::ServerWriteReactor<v1::ProgressEvent>* NewWatchReactor(StudiesService* ser
 
 grpc::ServerWriteReactor<v1::StoredEvaluation>* NewListEvaluationsReactor(
     StudiesService* service, const v1::ListEvaluationsRequest& request);
+
+// WatchStudy streams open now, in this process (the coordinator's sprung_watchers metric).
+int64_t ActiveWatchStreams();
 
 }  // namespace sprung::coordinator
 

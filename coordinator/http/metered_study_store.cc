@@ -1,0 +1,119 @@
+#include "coordinator/http/metered_study_store.h"
+
+#include <chrono>
+
+namespace sprung::http {
+
+namespace {
+
+// 1 ms to about 16 s: a commit of a large generation on a busy server, and the retries
+// around a database outage, both land inside a bucket.
+std::vector<double> WriteBuckets() { return metrics::ExponentialBuckets(0.001, 2.0, 15); }
+
+}  // namespace
+
+MeteredStudyStore::MeteredStudyStore(storage::StudyStore* inner, metrics::Registry* registry)
+    : inner_(inner),
+      evaluations_ok_(registry->AddCounter("sprung_evaluations_total",
+                                           "Evaluations stored in the database, by outcome",
+                                           {{"status", "ok"}})),
+      evaluations_failed_(registry->AddCounter(
+          "sprung_evaluations_total", "Evaluations stored in the database, by outcome",
+          {{"status", "failed"}})) {
+  for (const char* op : {"create_study", "update_state", "commit_generation", "save_decision",
+                         "save_analysis"}) {
+    writes_[op] = WriteMetrics{
+        registry->AddHistogram("sprung_db_write_seconds",
+                               "Wall time of database writes (one transaction each), by operation",
+                               WriteBuckets(), {{"op", op}}),
+        registry->AddCounter("sprung_db_write_errors_total", "Database writes that failed",
+                             {{"op", op}})};
+  }
+}
+
+absl::Status MeteredStudyStore::Timed(const WriteMetrics& m,
+                                      const std::function<absl::Status()>& write) {
+  const auto start = std::chrono::steady_clock::now();
+  absl::Status s = write();
+  m.seconds->Observe(
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  if (!s.ok()) m.errors->Increment();
+  return s;
+}
+
+absl::Status MeteredStudyStore::CreateStudy(const storage::StudyRecord& study) {
+  return Timed(writes_.at("create_study"), [&] { return inner_->CreateStudy(study); });
+}
+
+absl::StatusOr<storage::StudyRecord> MeteredStudyStore::GetStudy(const std::string& id) {
+  return inner_->GetStudy(id);
+}
+
+absl::StatusOr<std::vector<storage::StudyRecord>> MeteredStudyStore::ListStudies(
+    const std::string& owner) {
+  return inner_->ListStudies(owner);
+}
+
+absl::StatusOr<std::vector<storage::StudyRecord>> MeteredStudyStore::ListUnfinishedStudies() {
+  return inner_->ListUnfinishedStudies();
+}
+
+absl::Status MeteredStudyStore::UpdateStudyState(const std::string& id, storage::StudyState state,
+                                                 const std::string& message) {
+  return Timed(writes_.at("update_state"),
+               [&] { return inner_->UpdateStudyState(id, state, message); });
+}
+
+absl::Status MeteredStudyStore::CommitGeneration(const storage::GenerationCommit& commit) {
+  absl::Status s =
+      Timed(writes_.at("commit_generation"), [&] { return inner_->CommitGeneration(commit); });
+  if (s.ok()) {
+    int64_t ok = 0;
+    for (const auto& e : commit.evaluations) ok += e.status == "ok" ? 1 : 0;
+    evaluations_ok_->Increment(static_cast<double>(ok));
+    evaluations_failed_->Increment(static_cast<double>(commit.evaluations.size() - ok));
+  }
+  return s;
+}
+
+absl::StatusOr<std::optional<storage::CheckpointRecord>> MeteredStudyStore::LatestCheckpoint(
+    const std::string& study_id) {
+  return inner_->LatestCheckpoint(study_id);
+}
+
+absl::StatusOr<std::vector<storage::EvaluationRecord>> MeteredStudyStore::ListEvaluations(
+    const std::string& study_id, const storage::EvaluationFilter& filter) {
+  return inner_->ListEvaluations(study_id, filter);
+}
+
+absl::StatusOr<std::optional<storage::FrontRecord>> MeteredStudyStore::GetFront(
+    const std::string& study_id, std::optional<int> generation) {
+  return inner_->GetFront(study_id, generation);
+}
+
+absl::Status MeteredStudyStore::SaveDecision(const std::string& study_id,
+                                             const std::string& method,
+                                             const std::string& spec_json,
+                                             const std::string& ranking_json) {
+  return Timed(writes_.at("save_decision"),
+               [&] { return inner_->SaveDecision(study_id, method, spec_json, ranking_json); });
+}
+
+absl::Status MeteredStudyStore::SaveAnalysis(const std::string& study_id,
+                                             const std::string& kind,
+                                             const std::string& result_json) {
+  return Timed(writes_.at("save_analysis"),
+               [&] { return inner_->SaveAnalysis(study_id, kind, result_json); });
+}
+
+absl::StatusOr<std::vector<std::pair<std::string, std::string>>> MeteredStudyStore::ListAnalyses(
+    const std::string& study_id) {
+  return inner_->ListAnalyses(study_id);
+}
+
+absl::StatusOr<std::vector<storage::DecisionRecord>> MeteredStudyStore::ListDecisions(
+    const std::string& study_id) {
+  return inner_->ListDecisions(study_id);
+}
+
+}  // namespace sprung::http
