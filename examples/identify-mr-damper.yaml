@@ -13,7 +13,7 @@ records:
     csv: ../../shared/data/mr-damper-dyke/ranran_50.csv
     time_column: t
     resample_hz: 1000   # the file's time column is printed to 0.1 ms, so resample onto a grid
-    t_max: 12
+    t_max: 4
 inputs:
   - {column: D, target: displacement, scale: 0.01}   # cm -> m
   - {column: Y, target: command}                     # V
@@ -23,8 +23,8 @@ parameters:
   - {name: c, lower: 0, upper: 50000, initial: 5000}
   - {name: k, lower: -100000, upper: 100000, initial: 0}
   - {name: f0, lower: -1000, upper: 1000, initial: 0}
-fit: {record: ranran_50, t_start: 0.5, t_end: 8}
-validation: {record: ranran_50, t_start: 8, t_end: 12}
+fit: {record: ranran_50, t_start: 0.5, t_end: 3}
+validation: {record: ranran_50, t_start: 3, t_end: 4}
 sites:
   connections: [assembly]
   scaled_connection: scaled
@@ -35,6 +35,8 @@ sites:
 budget:
   islands: 4
   island_size: 10
-  generations: 4
-  lm_iterations: 30
-  max_effects: 5
+  generations: 2
+  lm_iterations: 15
+  screen_lm_iterations: 3
+  max_refits: 2
+  max_effects: 3

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "coordinator/dispatch/in_process_evaluator.h"
+#include "coordinator/identification/result_json.h"
 #include "coordinator/identification/synthetic.h"
 #include "gtest/gtest.h"
 
@@ -111,6 +112,15 @@ TEST(IdentifyTest, AddsNothingToAControlRecordWithoutAHiddenEffect) {
   ASSERT_EQ(r->steps.size(), 1u);
   EXPECT_NEAR(Value(r->steps[0], "ks"), 29300.0, 0.05 * 29300.0);
   EXPECT_NEAR(Value(r->steps[0], "cs"), 3000.0, 0.05 * 3000.0);
+  // Every candidate was refused, and the JSON says so under its stable keys.
+  const nlohmann::json j = ResultToJson(*r);
+  EXPECT_TRUE(j["effects"].empty());
+  EXPECT_EQ(j["steps"][0]["parameters"][0]["name"], "ks");
+  for (const nlohmann::json& c : j["steps"][0]["candidates"]) {
+    EXPECT_FALSE(c["accepted"].get<bool>()) << c["effect"];
+    EXPECT_FALSE(c["verdict"].get<std::string>().empty());
+  }
+  EXPECT_EQ(j["steps"][0]["model"]["topology"], "quarter_car");
 }
 
 // Seed 001's cab on four mounts driven by the frame; the truth mounts carry dry friction the

@@ -8,6 +8,21 @@ namespace {
 // NaN and infinities are not JSON: null.
 nlohmann::json Number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
 
+// The step's model as a ModelSpec-shaped object (fixed element roles included), so the
+// identified model can be reused in a request with the step's parameter values.
+nlohmann::json ModelJson(const sim::ModelSpec& m) {
+  nlohmann::json connections = nlohmann::json::array();
+  for (const sim::ConnectionSpec& c : m.connections) {
+    nlohmann::json elements = nlohmann::json::array();
+    for (const sim::ElementSpec& e : c.elements) {
+      elements.push_back({{"type", e.type}, {"name", e.name}, {"parameters", e.parameters}});
+    }
+    connections.push_back(
+        {{"name", c.name}, {"replace_defaults", c.replace_defaults}, {"elements", elements}});
+  }
+  return {{"topology", m.topology}, {"connections", connections}, {"parameters", m.parameters}};
+}
+
 nlohmann::json StepJson(const Step& s, bool with_series) {
   nlohmann::json parameters = nlohmann::json::array();
   for (const ParameterEstimate& p : s.fit.parameters) {
@@ -54,6 +69,7 @@ nlohmann::json StepJson(const Step& s, bool with_series) {
                       {"correlation", correlation},
                       {"warnings", s.fit.warnings},
                       {"moved", moved},
+                      {"model", ModelJson(s.model)},
                       {"candidates", candidates}};
   if (with_series) {
     const Diagnosis& d = s.diagnosis;

@@ -3,6 +3,7 @@
 //  "steps": [{"index", "effect", "description", "fit_error", "validation_error", "bic",
 //             "delta_bic", "n", "k", "condition", "parameters": [{"name", "value",
 //             "std_error", "lower", "upper"}], "correlation", "warnings", "moved": {name: rel},
+//             "model": {"topology", "connections", "parameters"} (fixed values),
 //             "candidates": [{"effect", "description", "screened_error", "explained",
 //             "refitted", "fit_error", "validation_error", "delta_bic", "accepted",
 //             "verdict"}]}]}
