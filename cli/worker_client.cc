@@ -3,7 +3,6 @@
 #include <chrono>
 
 #include "absl/strings/str_cat.h"
-#include "common/security/bearer_tokens.h"
 #include "common/security/client_credentials.h"
 #include "grpcpp/grpcpp.h"
 #include "worker/service/grpc_status.h"
@@ -25,13 +24,11 @@ WorkerClient::WorkerClient(const std::string& target, int max_message_mb) : targ
   security::ClientCredentials credentials =
       security::ClientChannelFromEnvironment(target, arguments);
   setup_ = credentials.setup;
-  token_ = credentials.token;
   stub_ = v1::Simulator::NewStub(credentials.channel);
 }
 
 void WorkerClient::SetDeadline(grpc::ClientContext* context, absl::Duration deadline) const {
   context->set_deadline(std::chrono::system_clock::now() + absl::ToChronoMilliseconds(deadline));
-  security::AttachToken(*context, token_);
 }
 
 absl::StatusOr<v1::ListModelsResponse> WorkerClient::ListModels(absl::Duration deadline) {

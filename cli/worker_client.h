@@ -24,10 +24,9 @@ class WorkerClient {
                                                 absl::Duration deadline);
 
  private:
-  // Every call's deadline and bearer token (credentials as for StudiesClient: the environment).
+  // Every call's deadline (credentials come from the environment, as for StudiesClient).
   void SetDeadline(grpc::ClientContext* context, absl::Duration deadline) const;
   absl::Status setup_;  // an unreadable CA or token file, returned by every call
-  std::string token_;
   std::string target_;
   std::unique_ptr<v1::Simulator::Stub> stub_;
 };

@@ -2,7 +2,6 @@
 
 #include <chrono>
 
-#include "common/security/bearer_tokens.h"
 #include "common/security/client_credentials.h"
 #include "grpcpp/grpcpp.h"
 
@@ -21,13 +20,11 @@ constexpr absl::Duration kUnaryDeadline = absl::Seconds(60);
 StudiesClient::StudiesClient(const std::string& address) {
   security::ClientCredentials credentials = security::ClientChannelFromEnvironment(address);
   setup_ = credentials.setup;
-  token_ = credentials.token;
   stub_ = v1::Studies::NewStub(credentials.channel);
 }
 
 void StudiesClient::SetDeadline(grpc::ClientContext& ctx, absl::Duration d) const {
   ctx.set_deadline(std::chrono::system_clock::now() + absl::ToChronoMilliseconds(d));
-  security::AttachToken(ctx, token_);
 }
 
 absl::StatusOr<v1::Study> StudiesClient::Create(const v1::StudySpec& spec) {

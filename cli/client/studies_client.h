@@ -42,11 +42,10 @@ class StudiesClient {
                                                                const std::string& status = "");
 
  private:
-  // Every call's deadline and credentials.
+  // Every call's deadline.
   void SetDeadline(grpc::ClientContext& ctx, absl::Duration d) const;
   // The setup error (unreadable CA or token file), checked by every call.
   absl::Status setup_;
-  std::string token_;
   std::unique_ptr<v1::Studies::Stub> stub_;
 };
 
