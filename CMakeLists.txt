@@ -28,6 +28,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(benchmark REQUIRED)
 find_package(Boost 1.74 REQUIRED)
+find_package(spdlog REQUIRED)
 
 include(CTest)
 include(GoogleTest)

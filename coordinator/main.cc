@@ -36,6 +36,8 @@
 #include "grpcpp/ext/proto_server_reflection_plugin.h"
 #include "grpcpp/grpcpp.h"
 #include "grpcpp/health_check_service_interface.h"
+#include "spdlog/sinks/stdout_sinks.h"
+#include "spdlog/spdlog.h"
 #include "storage/postgres/postgres_study_store.h"
 
 namespace {
@@ -113,6 +115,14 @@ int main(int argc, char** argv) {
                  "(or SPRUNG_WORKERS)\n";
     return 2;
   }
+
+  // Structured log lines on stderr: `ts=... level=info study=ID state=running ...`
+  // ($SPRUNG_LOG_LEVEL: debug, info (default), warn, error, off).
+  spdlog::set_default_logger(spdlog::stderr_logger_mt("sprung"));
+  spdlog::set_pattern("ts=%Y-%m-%dT%H:%M:%S.%eZ level=%l %v", spdlog::pattern_time_type::utc);
+  spdlog::set_level(spdlog::level::from_str(Env("SPRUNG_LOG_LEVEL").empty()
+                                                ? "info"
+                                                : Env("SPRUNG_LOG_LEVEL")));
 
   sigset_t shutdown_signals;
   sigemptyset(&shutdown_signals);
@@ -214,6 +224,8 @@ int main(int argc, char** argv) {
       return 1;
     }
     http_server = *std::move(started);
+    spdlog::info("event=http_listening address={}:{} web_root=\"{}\"", http_server->host(),
+                 http_server->port(), web_root);
     std::cout << "sprung-coordinator http on " << http_server->host() << ":" << http_server->port()
               << std::endl;
   }

@@ -136,7 +136,7 @@ class DashboardTest : public ::testing::Test {
   }
   void SetUp() override { ASSERT_NE(cluster_, nullptr) << "the cluster did not start"; }
 
-  // A small ZDT1 study (7 generations of 20) run to completion; its final record.
+  // A small ZDT1 study (6 generations of 20: 120 evaluations) run to completion; its record.
   static absl::StatusOr<v1::Study> CompletedStudy() {
     auto study = cluster_->client().Create(Zdt1(20, 6, 5));
     if (!study.ok()) return study.status();

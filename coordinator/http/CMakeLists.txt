@@ -3,4 +3,5 @@
 add_subdirectory(view)
 sprung_folder_library(sprung_http LIBS sprung_study_view sprung_metrics sprung_coordinator_service
   sprung_dispatch sprung_storage Boost::headers Threads::Threads nlohmann_json::nlohmann_json absl::synchronization
+  spdlog::spdlog
   TEST_LIBS sprung_storage_memory)

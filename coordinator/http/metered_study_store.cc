@@ -2,9 +2,17 @@
 
 #include <chrono>
 
+#include "absl/strings/str_replace.h"
+#include "spdlog/spdlog.h"
+
 namespace sprung::http {
 
 namespace {
+
+// A value inside a key="value" log field.
+std::string Quoted(const std::string& text) {
+  return absl::StrReplaceAll(text, {{"\\", "\\\\"}, {"\"", "\\\""}, {"\n", "\\n"}});
+}
 
 // 1 ms to about 16 s: a commit of a large generation on a busy server, and the retries
 // around a database outage, both land inside a bucket.
@@ -42,7 +50,14 @@ absl::Status MeteredStudyStore::Timed(const WriteMetrics& m,
 }
 
 absl::Status MeteredStudyStore::CreateStudy(const storage::StudyRecord& study) {
-  return Timed(writes_.at("create_study"), [&] { return inner_->CreateStudy(study); });
+  absl::Status s = Timed(writes_.at("create_study"), [&] { return inner_->CreateStudy(study); });
+  if (s.ok()) {
+    spdlog::info("study={} event=created name=\"{}\" owner={} evaluations_total={}", study.id,
+                 Quoted(study.name), study.owner, study.evaluations_total);
+  } else {
+    spdlog::warn("study={} op=create_study error=\"{}\"", study.id, Quoted(std::string(s.message())));
+  }
+  return s;
 }
 
 absl::StatusOr<storage::StudyRecord> MeteredStudyStore::GetStudy(const std::string& id) {
@@ -60,8 +75,16 @@ absl::StatusOr<std::vector<storage::StudyRecord>> MeteredStudyStore::ListUnfinis
 
 absl::Status MeteredStudyStore::UpdateStudyState(const std::string& id, storage::StudyState state,
                                                  const std::string& message) {
-  return Timed(writes_.at("update_state"),
-               [&] { return inner_->UpdateStudyState(id, state, message); });
+  absl::Status s = Timed(writes_.at("update_state"),
+                         [&] { return inner_->UpdateStudyState(id, state, message); });
+  if (s.ok()) {
+    spdlog::info("study={} state={} message=\"{}\"", id, storage::StudyStateName(state),
+                 Quoted(message));
+  } else {
+    spdlog::warn("study={} op=update_state state={} error=\"{}\"", id,
+                 storage::StudyStateName(state), Quoted(std::string(s.message())));
+  }
+  return s;
 }
 
 absl::Status MeteredStudyStore::CommitGeneration(const storage::GenerationCommit& commit) {
@@ -72,6 +95,12 @@ absl::Status MeteredStudyStore::CommitGeneration(const storage::GenerationCommit
     for (const auto& e : commit.evaluations) ok += e.status == "ok" ? 1 : 0;
     evaluations_ok_->Increment(static_cast<double>(ok));
     evaluations_failed_->Increment(static_cast<double>(commit.evaluations.size() - ok));
+    spdlog::debug("study={} event=committed generation={} evaluations={} failed={}",
+                  commit.study_id, commit.generation, commit.evaluations.size(),
+                  commit.evaluations.size() - static_cast<size_t>(ok));
+  } else {
+    spdlog::warn("study={} op=commit_generation generation={} error=\"{}\"", commit.study_id,
+                 commit.generation, Quoted(std::string(s.message())));
   }
   return s;
 }

@@ -3,6 +3,9 @@
 // (sprung_evaluations_total{status="ok"|"failed"}: "failed" is every status other than "ok").
 // Everything else is passed through unchanged; a failed write is timed too and counted in
 // sprung_db_write_errors_total{op} but its evaluations are not counted (nothing was stored).
+// It also writes the coordinator's structured log lines about studies (spdlog, key=value):
+// every state change (`study=ID state=running message="..."`), every generation committed
+// (debug level) and every failed write (warning), so a study's life can be followed by id.
 //
 // Thread-safe as the wrapped store is. Borrows `inner` and `registry`; both must outlive it.
 #ifndef SPRUNG_COORDINATOR_HTTP_METERED_STUDY_STORE_H_
