@@ -438,5 +438,21 @@ TEST_F(DashboardTest, ReportRefusesAnUnknownStudyAndWritesNothing) {
   EXPECT_THAT(usage->stderr_text, HasSubstr("--out"));
 }
 
+// Needs no cluster: the flag is checked before the database is contacted.
+TEST(CoordinatorHttpFlags, AMalformedHttpListenIsAUsageErrorNamingTheFlag) {
+  auto binary = testing::BuiltBinary("coordinator/sprung-coordinator");
+  ASSERT_TRUE(binary.ok()) << binary.status();
+  for (const char* bad : {"8080", "127.0.0.1:http", "127.0.0.1:70000"}) {
+    testing::ChildProcessOptions options;
+    options.binary = *binary;
+    options.args = {"--db", "host=127.0.0.1 port=1", "--workers", "127.0.0.1:1",
+                    "--http-listen", bad};
+    auto run = testing::RunCommand(options, absl::Seconds(30));
+    ASSERT_TRUE(run.ok()) << run.status();
+    EXPECT_EQ(run->exit.code, 2) << bad << ": " << run->stderr_text;
+    EXPECT_THAT(run->stderr_text, HasSubstr("--http-listen")) << bad;
+  }
+}
+
 }  // namespace
 }  // namespace sprung
