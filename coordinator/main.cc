@@ -3,6 +3,9 @@
 //
 //   sprung-coordinator --listen HOST:PORT --db POSTGRES_URL --workers LIST_OR_DNS
 //                      [--http-listen HOST:PORT] [--web-root DIR]
+//                      [--tls-cert F --tls-key F [--tls-client-ca F]] [--token-file F]
+//                      [--worker-tls-ca F [--worker-tls-cert F --worker-tls-key F]]
+//                      [--worker-token-file F]          (docs/security.md)
 //
 // With --http-listen it also serves /healthz, /readyz, Prometheus /metrics, the JSON API and
 // the dashboard (docs/dashboard.md) and prints "sprung-coordinator http on HOST:PORT".
@@ -23,6 +26,7 @@
 #include <thread>
 
 #include "CLI/CLI.hpp"
+#include "common/security/security_flags.h"
 #include "coordinator/dispatch/grpc_evaluator.h"
 #include "coordinator/http/coordinator_metrics.h"
 #include "coordinator/http/dashboard_routes.h"
@@ -100,11 +104,24 @@ int main(int argc, char** argv) {
   app.add_option("--web-root", web_root,
                  "directory of the dashboard's built files (default: $SPRUNG_WEB_ROOT, else "
                  "<binary>/../web, else <binary>/../share/sprung/web)");
+  // docs/security.md: TLS and client tokens on the Studies port, credentials for the workers.
+  sprung::security::ServerSecurityFlags server_security;
+  server_security.Register(app);
+  sprung::security::WorkerClientFlags worker_security;
+  worker_security.Register(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
+  }
+  auto server_credentials = server_security.Credentials();
+  auto worker_credentials = worker_security.Credentials();
+  for (const absl::Status& s : {server_credentials.status(), worker_credentials.status()}) {
+    if (!s.ok()) {
+      std::cerr << "sprung-coordinator: " << s.message() << "\n";
+      return 2;
+    }
   }
   if (db.empty()) {
     std::cerr << "sprung-coordinator: --db: a PostgreSQL URL is required (or SPRUNG_DB)\n";
@@ -169,6 +186,7 @@ int main(int argc, char** argv) {
   eval_options.backoff_initial = std::min(eval_options.backoff_initial, eval_options.backoff_max);
   eval_options.waiting_after = std::chrono::milliseconds(static_cast<long>(waiting_after_s * 1000));
   eval_options.on_call_done = sprung::http::WorkerCallObserver(&registry);
+  eval_options.credentials = *worker_credentials;
   auto evaluator = sprung::coordinator::GrpcEvaluator::Create(eval_options);
   if (!evaluator.ok()) {
     std::cerr << "sprung-coordinator: " << evaluator.status().message() << "\n";
@@ -188,7 +206,7 @@ int main(int argc, char** argv) {
   grpc::reflection::InitProtoReflectionServerBuilderPlugin();
   grpc::ServerBuilder builder;
   int selected_port = 0;
-  builder.AddListeningPort(listen, grpc::InsecureServerCredentials(), &selected_port);
+  builder.AddListeningPort(listen, *server_credentials, &selected_port);
   builder.RegisterService(&service);
   builder.SetMaxReceiveMessageSize(64 << 20);
   builder.SetMaxSendMessageSize(64 << 20);

@@ -80,3 +80,8 @@ add_dependencies(sprung_study_types_test sprung sprung-coordinator sprung-worker
 sprung_test(sprung_dashboard_test SOURCES dashboard_test.cc
   LIBS sprung_reliability_support sprung_study_view sprung_storage_postgres)
 add_dependencies(sprung_dashboard_test sprung-coordinator sprung-worker sprung sprung_web)
+
+# Security (docs/security.md): TLS, mutual TLS to the workers, bearer tokens, owners.
+sprung_test(sprung_security_process_test SOURCES security_test.cc
+  LIBS sprung_test_support sprung_cli sprung_pg_testing)
+add_dependencies(sprung_security_process_test sprung sprung-coordinator sprung-worker)

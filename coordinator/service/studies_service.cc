@@ -7,6 +7,7 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "boost/asio/post.hpp"
+#include "common/security/token_auth.h"
 #include "common/status_macros.h"
 #include "coordinator/service/plan_kinds.h"
 #include "coordinator/service/study_convert.h"
@@ -34,6 +35,10 @@ StudiesService::StudiesService(storage::StudyStore* store, StudyManager* manager
       pool_(static_cast<size_t>(std::max(1, options_.threads))) {}
 
 StudiesService::~StudiesService() { Drain(); }
+
+std::string StudiesService::Caller(const grpc::CallbackServerContext& ctx) {
+  return security::AuthenticatedOwner(ctx);
+}
 
 void StudiesService::Drain() { pool_.join(); }
 
@@ -77,18 +82,25 @@ absl::StatusOr<v1::Study> StudiesService::DoCreate(const v1::StudySpec& spec,
   return DoGet(id);
 }
 
-absl::StatusOr<storage::StudyRecord> StudiesService::LookupStudy(const std::string& id) {
+absl::StatusOr<storage::StudyRecord> StudiesService::LookupStudy(const std::string& id,
+                                                                 const std::string& caller) {
   if (id.empty()) return absl::InvalidArgumentError("id: a study id is required");
-  return store_->GetStudy(id);
+  absl::StatusOr<storage::StudyRecord> record = store_->GetStudy(id);
+  const bool hidden = record.ok() && !caller.empty() && record->owner != caller;
+  if (hidden || absl::IsNotFound(record.status())) {
+    return absl::NotFoundError(absl::StrCat("id: no study '", id, "'"));
+  }
+  return record;
 }
 
-absl::StatusOr<v1::Study> StudiesService::DoGet(const std::string& id) {
-  SPRUNG_ASSIGN_OR_RETURN(storage::StudyRecord record, LookupStudy(id));
+absl::StatusOr<v1::Study> StudiesService::DoGet(const std::string& id, const std::string& caller) {
+  SPRUNG_ASSIGN_OR_RETURN(storage::StudyRecord record, LookupStudy(id, caller));
   return ToProto(record);
 }
 
-absl::StatusOr<v1::Decision> StudiesService::DoDecide(const v1::DecideRequest& request) {
-  SPRUNG_ASSIGN_OR_RETURN(storage::StudyRecord record, LookupStudy(request.id()));
+absl::StatusOr<v1::Decision> StudiesService::DoDecide(const v1::DecideRequest& request,
+                                                      const std::string& caller) {
+  SPRUNG_ASSIGN_OR_RETURN(storage::StudyRecord record, LookupStudy(request.id(), caller));
   v1::StudySpec spec;
   if (!spec.ParseFromString(record.spec)) return absl::DataLossError("stored spec cannot be parsed");
   auto plan = BuildStudyPlan(spec, record.id, options_.limits);
@@ -125,8 +137,9 @@ absl::StatusOr<v1::Decision> StudiesService::DoDecide(const v1::DecideRequest& r
   return out;
 }
 
-absl::StatusOr<v1::StudyResults> StudiesService::DoResults(const std::string& id) {
-  SPRUNG_ASSIGN_OR_RETURN(storage::StudyRecord record, LookupStudy(id));
+absl::StatusOr<v1::StudyResults> StudiesService::DoResults(const std::string& id,
+                                                           const std::string& caller) {
+  SPRUNG_ASSIGN_OR_RETURN(storage::StudyRecord record, LookupStudy(id, caller));
   SPRUNG_ASSIGN_OR_RETURN(auto analyses, store_->ListAnalyses(record.id));
   SPRUNG_ASSIGN_OR_RETURN(auto decisions, store_->ListDecisions(record.id));
   v1::StudyResults out;
@@ -145,8 +158,9 @@ absl::StatusOr<v1::StudyResults> StudiesService::DoResults(const std::string& id
   return out;
 }
 
-absl::StatusOr<v1::Study> StudiesService::DoCancel(const std::string& id) {
-  auto study = DoGet(id);
+absl::StatusOr<v1::Study> StudiesService::DoCancel(const std::string& id,
+                                                   const std::string& caller) {
+  auto study = DoGet(id, caller);
   if (!study.ok()) return study.status();
   absl::Status s = manager_->Cancel(id);
   if (absl::IsNotFound(s)) {
@@ -169,8 +183,9 @@ absl::StatusOr<v1::Study> StudiesService::DoCancel(const std::string& id) {
   return DoGet(id);
 }
 
-absl::StatusOr<v1::ParetoFront> StudiesService::DoFront(const v1::GetParetoFrontRequest& req) {
-  auto study = DoGet(req.id());
+absl::StatusOr<v1::ParetoFront> StudiesService::DoFront(const v1::GetParetoFrontRequest& req,
+                                                        const std::string& caller) {
+  auto study = DoGet(req.id(), caller);
   if (!study.ok()) return study.status();
   std::optional<int> generation;
   if (req.has_generation()) generation = req.generation();
@@ -233,8 +248,8 @@ absl::StatusOr<int> StudiesService::ResumeUnfinished() {
 grpc::ServerUnaryReactor* StudiesService::CreateStudy(grpc::CallbackServerContext* ctx,
                                                       const v1::CreateStudyRequest* request,
                                                       v1::Study* response) {
-  return Offload(ctx, [this, request, response]() -> absl::Status {
-    auto s = DoCreate(request->spec(), "");
+  return Offload(ctx, [this, request, response, caller = Caller(*ctx)]() -> absl::Status {
+    auto s = DoCreate(request->spec(), caller);
     if (!s.ok()) return s.status();
     *response = std::move(*s);
     return absl::OkStatus();
@@ -244,8 +259,8 @@ grpc::ServerUnaryReactor* StudiesService::CreateStudy(grpc::CallbackServerContex
 grpc::ServerUnaryReactor* StudiesService::GetStudy(grpc::CallbackServerContext* ctx,
                                                    const v1::GetStudyRequest* request,
                                                    v1::Study* response) {
-  return Offload(ctx, [this, request, response]() -> absl::Status {
-    auto s = DoGet(request->id());
+  return Offload(ctx, [this, request, response, caller = Caller(*ctx)]() -> absl::Status {
+    auto s = DoGet(request->id(), caller);
     if (!s.ok()) return s.status();
     *response = std::move(*s);
     return absl::OkStatus();
@@ -255,8 +270,8 @@ grpc::ServerUnaryReactor* StudiesService::GetStudy(grpc::CallbackServerContext* 
 grpc::ServerUnaryReactor* StudiesService::ListStudies(grpc::CallbackServerContext* ctx,
                                                       const v1::ListStudiesRequest* request,
                                                       v1::ListStudiesResponse* response) {
-  return Offload(ctx, [this, response]() -> absl::Status {
-    auto list = store_->ListStudies("");
+  return Offload(ctx, [this, response, caller = Caller(*ctx)]() -> absl::Status {
+    auto list = store_->ListStudies(caller);  // empty: everyone's (no tokens checked)
     if (!list.ok()) return list.status();
     for (const auto& r : *list) *response->add_studies() = ToProto(r);
     return absl::OkStatus();
@@ -266,8 +281,8 @@ grpc::ServerUnaryReactor* StudiesService::ListStudies(grpc::CallbackServerContex
 grpc::ServerUnaryReactor* StudiesService::CancelStudy(grpc::CallbackServerContext* ctx,
                                                       const v1::CancelStudyRequest* request,
                                                       v1::Study* response) {
-  return Offload(ctx, [this, request, response]() -> absl::Status {
-    auto s = DoCancel(request->id());
+  return Offload(ctx, [this, request, response, caller = Caller(*ctx)]() -> absl::Status {
+    auto s = DoCancel(request->id(), caller);
     if (!s.ok()) return s.status();
     *response = std::move(*s);
     return absl::OkStatus();
@@ -277,8 +292,8 @@ grpc::ServerUnaryReactor* StudiesService::CancelStudy(grpc::CallbackServerContex
 grpc::ServerUnaryReactor* StudiesService::GetParetoFront(grpc::CallbackServerContext* ctx,
                                                          const v1::GetParetoFrontRequest* request,
                                                          v1::ParetoFront* response) {
-  return Offload(ctx, [this, request, response]() -> absl::Status {
-    auto s = DoFront(*request);
+  return Offload(ctx, [this, request, response, caller = Caller(*ctx)]() -> absl::Status {
+    auto s = DoFront(*request, caller);
     if (!s.ok()) return s.status();
     *response = std::move(*s);
     return absl::OkStatus();
@@ -288,8 +303,8 @@ grpc::ServerUnaryReactor* StudiesService::GetParetoFront(grpc::CallbackServerCon
 grpc::ServerUnaryReactor* StudiesService::Decide(grpc::CallbackServerContext* ctx,
                                                  const v1::DecideRequest* request,
                                                  v1::Decision* response) {
-  return Offload(ctx, [this, request, response]() -> absl::Status {
-    auto s = DoDecide(*request);
+  return Offload(ctx, [this, request, response, caller = Caller(*ctx)]() -> absl::Status {
+    auto s = DoDecide(*request, caller);
     if (!s.ok()) return s.status();
     *response = std::move(*s);
     return absl::OkStatus();
@@ -299,8 +314,8 @@ grpc::ServerUnaryReactor* StudiesService::Decide(grpc::CallbackServerContext* ct
 grpc::ServerUnaryReactor* StudiesService::GetStudyResults(grpc::CallbackServerContext* ctx,
                                                           const v1::GetStudyResultsRequest* request,
                                                           v1::StudyResults* response) {
-  return Offload(ctx, [this, request, response]() -> absl::Status {
-    auto s = DoResults(request->id());
+  return Offload(ctx, [this, request, response, caller = Caller(*ctx)]() -> absl::Status {
+    auto s = DoResults(request->id(), caller);
     if (!s.ok()) return s.status();
     *response = std::move(*s);
     return absl::OkStatus();
@@ -309,12 +324,12 @@ grpc::ServerUnaryReactor* StudiesService::GetStudyResults(grpc::CallbackServerCo
 
 grpc::ServerWriteReactor<v1::ProgressEvent>* StudiesService::WatchStudy(
     grpc::CallbackServerContext* ctx, const v1::WatchStudyRequest* request) {
-  return NewWatchReactor(this, request->id());
+  return NewWatchReactor(this, request->id(), Caller(*ctx));
 }
 
 grpc::ServerWriteReactor<v1::StoredEvaluation>* StudiesService::ListEvaluations(
     grpc::CallbackServerContext* ctx, const v1::ListEvaluationsRequest* request) {
-  return NewListEvaluationsReactor(this, *request);
+  return NewListEvaluationsReactor(this, *request, Caller(*ctx));
 }
 
 }  // namespace sprung::coordinator

@@ -68,23 +68,31 @@ class StudiesService final : public v1::Studies::CallbackService {
                                             v1::StudyResults* response) override;
 
   // The one place every handler finds a study by id: INVALID_ARGUMENT for an empty id,
-  // NOT_FOUND for an unknown one. (Access checks belong here.)
-  absl::StatusOr<storage::StudyRecord> LookupStudy(const std::string& id);
+  // NOT_FOUND for an unknown one. `caller` is the authenticated owner (empty when the server
+  // does not check tokens); another owner's study is NOT_FOUND with the very message an
+  // unknown id gets, so a refusal does not confirm that the study exists.
+  absl::StatusOr<storage::StudyRecord> LookupStudy(const std::string& id,
+                                                   const std::string& caller = "");
 
-  // The blocking bodies, also used directly by tests.
+  // The blocking bodies, also used directly by tests; `caller` as for LookupStudy.
   absl::StatusOr<v1::Study> DoCreate(const v1::StudySpec& spec, const std::string& owner);
-  absl::StatusOr<v1::Study> DoGet(const std::string& id);
-  absl::StatusOr<v1::Study> DoCancel(const std::string& id);
-  absl::StatusOr<v1::ParetoFront> DoFront(const v1::GetParetoFrontRequest& request);
+  absl::StatusOr<v1::Study> DoGet(const std::string& id, const std::string& caller = "");
+  absl::StatusOr<v1::Study> DoCancel(const std::string& id, const std::string& caller = "");
+  absl::StatusOr<v1::ParetoFront> DoFront(const v1::GetParetoFrontRequest& request,
+                                          const std::string& caller = "");
   // Runs TOPSIS on the study's front or evaluations and stores the decision.
-  absl::StatusOr<v1::Decision> DoDecide(const v1::DecideRequest& request);
-  absl::StatusOr<v1::StudyResults> DoResults(const std::string& id);
+  absl::StatusOr<v1::Decision> DoDecide(const v1::DecideRequest& request,
+                                        const std::string& caller = "");
+  absl::StatusOr<v1::StudyResults> DoResults(const std::string& id,
+                                             const std::string& caller = "");
 
   boost::asio::thread_pool& pool() { return pool_; }
   storage::StudyStore* store() { return store_; }
   StudyManager* manager() { return manager_; }
 
  private:
+  // The owner the call authenticated as (empty: the server checks no tokens).
+  static std::string Caller(const grpc::CallbackServerContext& ctx);
   // Runs `body` on the pool and finishes the unary call with its status.
   grpc::ServerUnaryReactor* Offload(grpc::CallbackServerContext* ctx,
                                     std::function<absl::Status()> body);

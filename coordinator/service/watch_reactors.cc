@@ -21,8 +21,16 @@ std::atomic<int64_t> active_watch_streams{0};  // for the sprung_watchers metric
 
 class WatchReactor : public grpc::ServerWriteReactor<v1::ProgressEvent> {
  public:
-  WatchReactor(StudiesService* service, std::string id) : service_(service), id_(std::move(id)) {
+  WatchReactor(StudiesService* service, std::string id, std::string caller)
+      : service_(service), id_(std::move(id)), caller_(std::move(caller)) {
     ++active_watch_streams;
+    if (!caller_.empty()) {
+      // Owners are checked in the store before any event is written, so the running-study
+      // fast path below is for servers that check no tokens.
+      pending_read_ = true;
+      boost::asio::post(service_->pool(), [this] { WriteStoredState(); });
+      return;
+    }
     hub_ = service_->manager()->Hub(id_);
     if (hub_ != nullptr) {
       token_ = hub_->Subscribe([this] { MaybeWrite(); });
@@ -66,7 +74,26 @@ class WatchReactor : public grpc::ServerWriteReactor<v1::ProgressEvent> {
 
  private:
   void WriteStoredState() {
-    auto record = service_->LookupStudy(id_);
+    auto record = service_->LookupStudy(id_, caller_);
+    if (record.ok() && !caller_.empty()) {
+      // The caller owns it: follow the live progress when the study runs here.
+      hub_ = service_->manager()->Hub(id_);
+      if (hub_ != nullptr) {
+        token_ = hub_->Subscribe([this] { MaybeWrite(); });
+        bool finish_cancelled = false;
+        {
+          absl::MutexLock lock(&mu_);
+          pending_read_ = false;
+          if (cancelled_ && !finished_) finished_ = finish_cancelled = true;
+        }
+        if (finish_cancelled) {
+          Finish(grpc::Status(grpc::StatusCode::CANCELLED, "watch cancelled"));
+        } else {
+          MaybeWrite();
+        }
+        return;
+      }
+    }
     absl::MutexLock lock(&mu_);
     pending_read_ = false;
     finished_ = true;  // whatever happens below ends the call
@@ -95,6 +122,7 @@ class WatchReactor : public grpc::ServerWriteReactor<v1::ProgressEvent> {
 
   StudiesService* service_;
   const std::string id_;
+  const std::string caller_;
   std::shared_ptr<ProgressHub> hub_;
   int token_ = -1;
   absl::Mutex mu_;
@@ -111,8 +139,9 @@ class WatchReactor : public grpc::ServerWriteReactor<v1::ProgressEvent> {
 // pool) only when the previous one has been written, so memory stays bounded.
 class ListEvaluationsReactor : public grpc::ServerWriteReactor<v1::StoredEvaluation> {
  public:
-  ListEvaluationsReactor(StudiesService* service, const v1::ListEvaluationsRequest& request)
-      : service_(service), id_(request.id()) {
+  ListEvaluationsReactor(StudiesService* service, const v1::ListEvaluationsRequest& request,
+                         std::string caller)
+      : service_(service), id_(request.id()), caller_(std::move(caller)) {
     if (request.has_generation()) filter_.generation = request.generation();
     if (!request.status().empty()) filter_.status = request.status();
     filter_.limit = kPage;
@@ -134,7 +163,7 @@ class ListEvaluationsReactor : public grpc::ServerWriteReactor<v1::StoredEvaluat
 
   void Fetch(bool first) {
     if (first) {
-      auto study = service_->LookupStudy(id_);
+      auto study = service_->LookupStudy(id_, caller_);
       if (!study.ok()) {
         Finish(worker::ToGrpcStatus(study.status()));
         return;
@@ -165,6 +194,7 @@ class ListEvaluationsReactor : public grpc::ServerWriteReactor<v1::StoredEvaluat
 
   StudiesService* service_;
   const std::string id_;
+  const std::string caller_;
   storage::EvaluationFilter filter_;
   std::vector<storage::EvaluationRecord> page_;
   size_t next_ = 0;
@@ -177,13 +207,15 @@ class ListEvaluationsReactor : public grpc::ServerWriteReactor<v1::StoredEvaluat
 int64_t ActiveWatchStreams() { return active_watch_streams.load(); }
 
 grpc::ServerWriteReactor<v1::ProgressEvent>* NewWatchReactor(StudiesService* service,
-                                                             const std::string& study_id) {
-  return new WatchReactor(service, study_id);
+                                                             const std::string& study_id,
+                                                             const std::string& caller) {
+  return new WatchReactor(service, study_id, caller);
 }
 
 grpc::ServerWriteReactor<v1::StoredEvaluation>* NewListEvaluationsReactor(
-    StudiesService* service, const v1::ListEvaluationsRequest& request) {
-  return new ListEvaluationsReactor(service, request);
+    StudiesService* service, const v1::ListEvaluationsRequest& request,
+    const std::string& caller) {
+  return new ListEvaluationsReactor(service, request, caller);
 }
 
 }  // namespace sprung::coordinator

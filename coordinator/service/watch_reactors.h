@@ -14,11 +14,15 @@ namespace sprung::coordinator {
 
 class StudiesService;
 
+// `caller`: the authenticated owner, or empty when the server checks no tokens (see
+// StudiesService::LookupStudy).
 grpc::ServerWriteReactor<v1::ProgressEvent>* NewWatchReactor(StudiesService* service,
-                                                             const std::string& study_id);
+                                                             const std::string& study_id,
+                                                             const std::string& caller);
 
 grpc::ServerWriteReactor<v1::StoredEvaluation>* NewListEvaluationsReactor(
-    StudiesService* service, const v1::ListEvaluationsRequest& request);
+    StudiesService* service, const v1::ListEvaluationsRequest& request,
+    const std::string& caller);
 
 // WatchStudy streams open now, in this process (the coordinator's sprung_watchers metric).
 int64_t ActiveWatchStreams();
