@@ -61,7 +61,7 @@ add_dependencies(sprung_reliability_coordinator_faults_test sprung-coordinator s
 
 sprung_test(sprung_reliability_bad_input_test SOURCES reliability_bad_input_test.cc
   LIBS sprung_reliability_support)
-add_dependencies(sprung_reliability_bad_input_test sprung-coordinator sprung-worker)
+add_dependencies(sprung_reliability_bad_input_test sprung-coordinator sprung-worker sprung)
 
 # deploy/: compose file, Kubernetes manifests and Dockerfile checked for consistency.
 sprung_test(sprung_deploy_test SOURCES deploy_manifests_test.cc LIBS sprung_test_support yaml-cpp)
@@ -71,17 +71,23 @@ sprung_test(sprung_cli_analysis_test SOURCES cli_analysis_test.cc
   LIBS sprung_test_support nlohmann_json::nlohmann_json)
 add_dependencies(sprung_cli_analysis_test sprung)
 
-# The study types of issue 5 (weighting, DOE, sweep + TOPSIS, validation) on one cluster.
-sprung_test(sprung_study_types_test SOURCES study_types_test.cc
-  LIBS sprung_reliability_support nlohmann_json::nlohmann_json)
-add_dependencies(sprung_study_types_test sprung sprung-coordinator sprung-worker)
+# Load (docs/reliability.md): 20 studies, 50 watchers, a slow and a stalled watcher, the
+# coordinator's memory.
+sprung_test(sprung_reliability_load_test SOURCES reliability_load_test.cc
+  LIBS sprung_reliability_support)
+add_dependencies(sprung_reliability_load_test sprung-coordinator sprung-worker)
 
 # The HTTP port, the dashboard in headless Chromium and `sprung report` (docs/dashboard.md).
 sprung_test(sprung_dashboard_test SOURCES dashboard_test.cc
   LIBS sprung_reliability_support sprung_study_view sprung_storage_postgres)
 add_dependencies(sprung_dashboard_test sprung-coordinator sprung-worker sprung sprung_web)
 
+# The study types of issue 5 (weighting, DOE, sweep + TOPSIS, validation) on one cluster.
+sprung_test(sprung_study_types_test SOURCES study_types_test.cc
+  LIBS sprung_reliability_support nlohmann_json::nlohmann_json)
+add_dependencies(sprung_study_types_test sprung sprung-coordinator sprung-worker)
+
 # Security (docs/security.md): TLS, mutual TLS to the workers, bearer tokens, owners.
 sprung_test(sprung_security_process_test SOURCES security_test.cc
-  LIBS sprung_test_support sprung_cli sprung_pg_testing)
+  LIBS sprung_test_support sprung_cli sprung_study_view sprung_pg_testing)
 add_dependencies(sprung_security_process_test sprung sprung-coordinator sprung-worker)

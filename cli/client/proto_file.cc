@@ -87,7 +87,15 @@ absl::Status JsonToMessage(const nlohmann::json& json, const std::string& source
   message->Clear();
   google::protobuf::util::JsonParseOptions options;
   options.ignore_unknown_fields = false;
-  const std::string text = json.dump();
+  std::string text;
+  try {
+    text = json.dump();
+  } catch (const nlohmann::json::exception& e) {
+    // A string that is not UTF-8 (a Latin-1 file, say) cannot become JSON; this used to
+    // escape as an exception and abort the CLI (found by fuzz/spec, docs/reliability.md).
+    return absl::InvalidArgumentError(
+        absl::StrCat(source, ": the text is not valid UTF-8 (", e.what(), ")"));
+  }
   auto status = google::protobuf::util::JsonStringToMessage(text, message, options);
   if (!status.ok()) {
     return absl::InvalidArgumentError(absl::StrCat(source, ": not a valid ",

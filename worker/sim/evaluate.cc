@@ -76,7 +76,6 @@ absl::Status PrepareScenario(const ScenarioSpec& spec, int index, const Compiled
     }
   }
   out->spec = spec;
-  out->samples = NumSamples(spec.duration, spec.sample_rate);
   const std::vector<double> offsets = Offsets(inputs);
   out->nominal_offsets = offsets;
   const double samples = spec.duration * spec.sample_rate;
@@ -92,6 +91,9 @@ absl::Status PrepareScenario(const ScenarioSpec& spec, int index, const Compiled
                         samples, limits.max_samples);
   }
   if (!out->limit_error.empty()) return absl::OkStatus();
+  // Only within the limits: an absurd duration * rate (1e132 samples) does not fit the
+  // integer count (found by fuzz/evaluate, docs/reliability.md).
+  out->samples = NumSamples(spec.duration, spec.sample_rate);
 
   const std::vector<std::string>& channels = model.info().input_channels;
   for (size_t j = 0; j < channels.size(); ++j) {

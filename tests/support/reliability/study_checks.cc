@@ -22,6 +22,28 @@ absl::StatusOr<v1::StudySpec> QuarterCarStudy(int generations, double seconds) {
   return spec;
 }
 
+v1::StudySpec ZdtStudy(const std::string& name, int population, int generations) {
+  v1::StudySpec spec;
+  spec.set_name(name);
+  spec.mutable_model()->set_topology("zdt1");
+  (*spec.mutable_model()->mutable_parameters())["n"] = 3;
+  for (int i = 1; i <= 3; ++i) {
+    auto* v = spec.add_variables();
+    v->set_name(absl::StrCat("x", i));
+    v->set_lower(0);
+    v->set_upper(1);
+  }
+  for (const char* f : {"f1", "f2"}) {
+    auto* o = spec.add_objectives();
+    o->set_name(f);
+    o->mutable_metric()->set_output(f);
+    o->mutable_metric()->set_kind("value");
+  }
+  spec.mutable_algorithm()->mutable_nsga2()->set_population_size(population);
+  spec.mutable_algorithm()->mutable_nsga2()->set_generations(generations);
+  return spec;
+}
+
 absl::StatusOr<v1::Study> WaitForStudy(cli::StudiesClient& client, const std::string& id,
                                        const std::function<bool(const v1::Study&)>& done,
                                        absl::Duration timeout) {

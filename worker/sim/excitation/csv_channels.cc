@@ -72,7 +72,15 @@ absl::Status Resample(const CsvChannelsOptions& options, std::string_view source
   const double fs = options.sample_rate;
   const std::vector<double> in_time = table->time;
   const double t0 = in_time.front(), t1 = in_time.back();
-  const auto n = static_cast<std::size_t>(std::floor((t1 - t0) * fs * (1.0 + 1e-12))) + 1;
+  // Bounded before the count becomes an integer: 1e300 s at 1 Hz neither fits a size_t nor
+  // memory (found by fuzz/csv, docs/reliability.md).
+  const double count = std::floor((t1 - t0) * fs * (1.0 + 1e-12)) + 1.0;
+  if (!(count <= kMaxResampledSamples)) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        std::string(source), ": sample_rate: ", fs, " Hz over the record's ", t1 - t0,
+        " s gives ", count, " samples, above the limit of ", kMaxResampledSamples));
+  }
+  const auto n = static_cast<std::size_t>(count);
   const double mean_rate = static_cast<double>(in_time.size() - 1) / (t1 - t0);
   const bool average = options.anti_alias && fs < mean_rate;
   std::vector<double> out_time(n);

@@ -19,6 +19,10 @@
 
 namespace sprung::sim {
 
+// Most samples a resampled record may have (the simulator's own limit of samples per scenario,
+// sim::Limits::max_samples); beyond it ParseChannelsCsv is INVALID_ARGUMENT naming sample_rate.
+inline constexpr double kMaxResampledSamples = 2.0e7;
+
 struct CsvChannelsOptions {
   // Name of the time column (s). Empty: the first column.
   std::string time_column;

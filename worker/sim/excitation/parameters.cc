@@ -19,7 +19,9 @@ absl::StatusOr<Parameters> Parameters::Parse(const std::map<std::string, double>
   for (const auto& [name, value] : given) {
     const std::string path = p.Path(name);
     auto it = std::find_if(infos.begin(), infos.end(),
-                           [&](const ParameterInfo& i) { return i.name == name; });
+                           // Captures the key by name: clang 14 (the fuzz build) cannot
+                           // capture a structured binding.
+                           [&key = name](const ParameterInfo& i) { return i.name == key; });
     if (it == infos.end()) {
       std::vector<std::string> known;
       for (const ParameterInfo& i : infos) known.push_back(i.name);

@@ -1,0 +1,2 @@
+name: x
+model: {topology: zdt1
