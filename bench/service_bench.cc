@@ -2,7 +2,12 @@
 // InProcessEvaluator on 2 threads and by the GrpcEvaluator over two local sprung-worker
 // processes (--threads 1 each, so both sides use two cores), batch sizes 1 to 256, measured
 // alternately in the same run; then where the difference goes.
+#include <unistd.h>
+
+#include <fstream>
 #include <iostream>
+#include <iterator>
+#include <sstream>
 #include <memory>
 
 #include "absl/strings/str_cat.h"
@@ -48,9 +53,34 @@ absl::StatusOr<Workers> StartWorkers(int count, const std::vector<std::string>& 
   return w;
 }
 
-// Wall seconds for one Evaluate of every candidate; NAN when a candidate failed.
+// CPU seconds (user + system) a process has used so far, from /proc/PID/stat.
+double ProcessCpuSeconds(pid_t pid) {
+  std::ifstream stat(absl::StrCat("/proc/", pid, "/stat"));
+  std::string text((std::istreambuf_iterator<char>(stat)), std::istreambuf_iterator<char>());
+  // Fields after the command name, which is in parentheses and may contain blanks.
+  std::istringstream rest(text.substr(text.rfind(')') + 2));
+  std::string field;
+  double utime = 0.0, stime = 0.0;
+  for (int i = 3; i <= 15 && rest >> field; ++i) {
+    if (i == 14) utime = std::stod(field);
+    if (i == 15) stime = std::stod(field);
+  }
+  return (utime + stime) / static_cast<double>(sysconf(_SC_CLK_TCK));
+}
+
+// CPU seconds of this process and the given workers together.
+double CpuOf(const std::vector<pid_t>& workers) {
+  double total = ProcessCpuSeconds(getpid());
+  for (pid_t p : workers) total += ProcessCpuSeconds(p);
+  return total;
+}
+
+// Wall seconds for one Evaluate of every candidate; NAN when a candidate failed. *cpu: the
+// CPU seconds this process and `workers` spent meanwhile.
 double TimeGeneration(Evaluator& evaluator, const EvaluationJob& job,
-                      const std::vector<sim::Candidate>& candidates, int batch) {
+                      const std::vector<sim::Candidate>& candidates, int batch,
+                      const std::vector<pid_t>& workers = {}, double* cpu = nullptr) {
+  const double cpu_before = cpu != nullptr ? CpuOf(workers) : 0.0;
   EvaluateControl control;
   control.batch_size = batch;
   bool ok = true;
@@ -61,6 +91,7 @@ double TimeGeneration(Evaluator& evaluator, const EvaluationJob& job,
       for (const auto& o : *out) ok = ok && o.result.status == sim::EvaluationStatus::kOk;
     }
   });
+  if (cpu != nullptr) *cpu = CpuOf(workers) - cpu_before;
   return ok ? t : NAN;
 }
 
@@ -93,17 +124,22 @@ void RunServiceSection(const SuiteOptions& options) {
   TimeGeneration(*uncached->evaluator, job, candidates, 64);
   TimeGeneration(in_process, job, candidates, 64);
 
+  std::vector<pid_t> cached_pids;
+  for (const auto& p : cached->processes) cached_pids.push_back(p->process().pid());
   std::vector<double> local;
-  std::map<int, std::vector<double>> remote, remote_uncached, ratio, ratio_uncached;
+  std::map<int, std::vector<double>> remote, remote_uncached, ratio, ratio_uncached, cpu_ratio;
   for (int r = 0; r < runs; ++r) {
     Progress(absl::StrCat("service: run ", r + 1, " of ", runs));
     for (int b : batches) {
       // The in-process reference next to every gRPC figure, so each ratio is of neighbours.
-      const double t_local = TimeGeneration(in_process, job, candidates, b);
-      const double t_remote = TimeGeneration(*cached->evaluator, job, candidates, b);
+      double cpu_local = 0.0, cpu_remote = 0.0;
+      const double t_local = TimeGeneration(in_process, job, candidates, b, {}, &cpu_local);
+      const double t_remote =
+          TimeGeneration(*cached->evaluator, job, candidates, b, cached_pids, &cpu_remote);
       local.push_back(t_local);
       remote[b].push_back(t_remote);
       ratio[b].push_back(t_local / t_remote);
+      cpu_ratio[b].push_back(cpu_local / cpu_remote);
       if (std::find(before_batches.begin(), before_batches.end(), b) != before_batches.end()) {
         const double t_before = TimeGeneration(*uncached->evaluator, job, candidates, b);
         remote_uncached[b].push_back(t_before);
@@ -127,19 +163,28 @@ void RunServiceSection(const SuiteOptions& options) {
   for (int b : batches) {
     const bool has_before = remote_uncached.count(b) > 0;
     rows.push_back({std::to_string(b), Fixed(generation / Median(remote[b]), 0),
-                    Fixed(Median(ratio[b]), 3),
+                    Fixed(Median(ratio[b]), 3), Fixed(Median(cpu_ratio[b]), 3),
                     has_before ? Fixed(generation / Median(remote_uncached[b]), 0) : "",
                     has_before ? Fixed(Median(ratio_uncached[b]), 3) : ""});
   }
-  PrintTable({"batch", "gRPC evaluations/s", "gRPC / in-process",
+  PrintTable({"batch", "gRPC evaluations/s", "gRPC / in-process (wall)",
+              "in-process / gRPC CPU (all processes)",
               "without prepared cache: evaluations/s", "ratio"},
              rows);
-  double worst_from_32 = 1e9;
+  std::cout << "Wall-clock ratios above 1 at small batches are the shared machine's scheduler, "
+               "not the service: worker threads that sleep between calls are favoured when "
+               "they wake over threads that never sleep. The CPU ratio (core-seconds the "
+               "in-process evaluator used for the generation over those of this process and "
+               "both workers together) is the efficiency that load cannot fake.\n\n";
+  double worst_from_32 = 1e9, worst_cpu_from_32 = 1e9;
   for (int b : batches) {
     if (b >= 32) worst_from_32 = std::min(worst_from_32, Median(ratio[b]));
+    if (b >= 32) worst_cpu_from_32 = std::min(worst_cpu_from_32, Median(cpu_ratio[b]));
   }
-  RecordTarget("Two gRPC workers vs two in-process threads, batches >= 32 (worst)", ">= 0.90",
-               worst_from_32, 0.90, true, 3);
+  RecordTarget("Two gRPC workers vs two in-process threads, batches >= 32 (worst, wall)",
+               ">= 0.90", worst_from_32, 0.90, true, 3);
+  RecordTarget("The same, CPU efficiency (in-process core-s / gRPC core-s, worst)", ">= 0.90",
+               worst_cpu_from_32, 0.90, true, 3);
 
   // Where the rest goes, per batch of 32: encoding and decoding both ways, and the round trip
   // of an empty call (channel, HTTP/2, the worker's hand-off to its pool and back).

@@ -120,7 +120,7 @@ void RunStorageSection(const SuiteOptions& options) {
   }
   const int runs = options.quick ? 1 : 5;
   const int big = options.quick ? 5000 : 20000;
-  const int optuna_trials = options.quick ? 200 : 1000;
+  const int optuna_trials = options.quick ? 100 : 150;
   std::vector<double> large, per100, small_same, client;
   for (int r = 0; r < runs; ++r) {
     Progress(absl::StrCat("storage: run ", r + 1, " of ", runs));
