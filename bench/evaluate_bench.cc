@@ -6,7 +6,8 @@
 // the band of highest human sensitivity to vertical vibration in ISO 2631, and the wheel-hop
 // region up to 20 Hz).
 //
-// bench/run builds this and records the figures in docs/performance.md.
+// A quick micro-benchmark for local checks; the recorded figures come from scripts/bench
+// (bench/sprung_bench_suite) and live in docs/performance.md.
 #include <unistd.h>
 
 #include <chrono>
