@@ -16,6 +16,8 @@ target_link_libraries(sprung_bench_suite PRIVATE sprung_worker_service sprung_di
 target_compile_definitions(sprung_bench_suite PRIVATE
   SPRUNG_BENCH_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 add_dependencies(sprung_bench_suite sprung-worker)
+# Built on request only (scripts/bench names it), so the default build and CI stay as they were.
+set_target_properties(sprung_bench_suite PROPERTIES EXCLUDE_FROM_ALL TRUE)
 
 # sprung_bench_pagmo: optimiser quality against pagmo2 at equal budgets. Built only where
 # pagmo is installed (scripts/bench installs Debian's libpagmo-dev); the product never links it.
@@ -24,4 +26,5 @@ if(pagmo_FOUND)
   add_executable(sprung_bench_pagmo pagmo_compare.cc bench_util.cc)
   target_link_libraries(sprung_bench_pagmo PRIVATE Pagmo::pagmo sprung_algorithms
     sprung_sim_benchmarks sprung_worker_service)
+  set_target_properties(sprung_bench_pagmo PROPERTIES EXCLUDE_FROM_ALL TRUE)
 endif()
