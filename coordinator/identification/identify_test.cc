@@ -129,7 +129,7 @@ TEST(IdentifyTest, FindsDryFrictionInTheCabMountsAndTheDampingDropsBack) {
   const char* mounts[4] = {"fl", "fr", "rl", "rr"};
   sim::ModelSpec truth{"cab_3dof", {}, {}};
   std::vector<std::pair<std::string, std::vector<double>>> inputs;
-  const int n = static_cast<int>(4 * kRate);
+  const int n = static_cast<int>(3 * kRate);
   for (int i = 0; i < 4; ++i) {
     const std::string m = mounts[i];
     truth.parameters["k_" + m] = 23500.0;
@@ -158,8 +158,8 @@ TEST(IdentifyTest, FindsDryFrictionInTheCabMountsAndTheDampingDropsBack) {
   p.outputs = {{"bounce_acc", "bounce_acc"}, {"pitch_acc", "pitch_acc"}, {"roll_acc", "roll_acc"}};
   p.parameters = {{"k", k_targets, 10000.0, 50000.0, 20000.0},
                   {"c", c_targets, 200.0, 6000.0, 1000.0}};
-  p.fit = {"bench", 0.0, 2.5};
-  p.validation = {"bench", 2.5, 0.0};
+  p.fit = {"bench", 0.0, 2.0};
+  p.validation = {"bench", 2.0, 0.0};
   p.sites.deflection_output = "fl_travel";
   p.sites.force_output = "fl_force";
   p.sites.friction_velocity = 0.01;
