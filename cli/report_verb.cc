@@ -17,6 +17,7 @@
 #include "absl/time/clock.h"
 #include "cli/client/studies_client.h"
 #include "cli/verbs.h"
+#include "common/security/bearer_tokens.h"
 #include "coordinator/http/view/http_fetch.h"
 #include "coordinator/http/view/study_bundle.h"
 #include "coordinator/http/view/web_assets.h"
@@ -65,8 +66,12 @@ absl::StatusOr<nlohmann::json> BundleFromStudiesApi(const ReportFlags& f) {
 }
 
 absl::StatusOr<nlohmann::json> BundleFromHttp(const ReportFlags& f) {
+  // The same token the gRPC verbs send (SPRUNG_TOKEN_FILE or SPRUNG_TOKEN), for a coordinator
+  // that checks them; its HTTP port then listens on loopback only (docs/security.md).
+  auto token = security::ClientTokenFromEnvironment();
+  if (!token.ok()) return token.status();
   auto reply = view::HttpGet(f.http, absl::StrCat("/api/studies/", f.id, "/bundle"),
-                             absl::Seconds(60));
+                             absl::Seconds(60), *token);
   if (!reply.ok()) return reply.status();
   nlohmann::json body = nlohmann::json::parse(reply->body, nullptr, false);
   if (body.is_discarded()) {

@@ -153,10 +153,29 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
+  std::shared_ptr<const sprung::security::TokenTable> http_tokens;
   if (!http_listen.empty()) {
-    if (auto hp = sprung::http::SplitHostPort(http_listen, "--http-listen"); !hp.ok()) {
+    auto hp = sprung::http::SplitHostPort(http_listen, "--http-listen");
+    if (!hp.ok()) {
       std::cerr << "sprung-coordinator: " << hp.status().message() << "\n";
       return 2;
+    }
+    if (server_security.authenticates()) {
+      // The HTTP port has no TLS of its own: with tokens it serves loopback only, for a TLS
+      // reverse proxy in front (docs/security.md), so no token ever crosses a network in clear.
+      if (hp->first != "127.0.0.1" && hp->first != "localhost" && hp->first != "[::1]" &&
+          hp->first != "::1") {
+        std::cerr << "sprung-coordinator: --http-listen: with --token-file the HTTP port carries "
+                     "bearer tokens and must listen on loopback (127.0.0.1) behind a TLS proxy, "
+                     "not on '" << hp->first << "'\n";
+        return 2;
+      }
+      auto table = sprung::security::TokenTable::Load(server_security.token_file, "--token-file");
+      if (!table.ok()) {
+        std::cerr << "sprung-coordinator: " << table.status().message() << "\n";
+        return 2;
+      }
+      http_tokens = std::make_shared<const sprung::security::TokenTable>(std::move(*table));
     }
     if (web_root.empty()) web_root = sprung::view::DefaultWebRoot();
     if (absl::Status s = sprung::view::CheckWebRoot(web_root); !s.ok()) {
@@ -230,6 +249,7 @@ int main(int argc, char** argv) {
     readiness = std::make_unique<sprung::http::ReadinessProbe>(store, eval_options.targets);
     routes = std::make_unique<sprung::http::DashboardRoutes>(&service, readiness.get(),
                                                              &registry, web_root);
+    if (http_tokens != nullptr) routes->RequireTokens(http_tokens);
     sprung::http::HttpServerOptions http_options;
     http_options.listen = http_listen;
     auto started = sprung::http::HttpServer::Start(

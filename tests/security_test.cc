@@ -12,6 +12,7 @@
 #include "cli/client/proto_file.h"
 #include "cli/client/studies_client.h"
 #include "cli/worker_client.h"
+#include "coordinator/http/view/http_fetch.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "storage/postgres/testing/local_postgres.h"
@@ -119,10 +120,14 @@ class Secured : public ::testing::Test {
                           "--worker-tls-ca",   pki_->ca_cert,
                           "--worker-tls-cert", pki_->client_cert,
                           "--worker-tls-key",  pki_->client_key,
-                          "--worker-token-file", pki_->dir + "/coordinator.token"};
+                          "--worker-token-file", pki_->dir + "/coordinator.token",
+                          "--http-listen",     "127.0.0.1:0"};
     auto coordinator = testing::CoordinatorProcess::Start(options);
     ASSERT_TRUE(coordinator.ok()) << coordinator.status();
     coordinator_ = coordinator->release();
+    auto http = coordinator_->process().WaitForLine(R"(http on (\S+))", absl::Seconds(30));
+    ASSERT_TRUE(http.ok()) << http.status();
+    http_address_ = new std::string((*http)[1]);
   }
 
   static void TearDownTestSuite() {
@@ -135,6 +140,7 @@ class Secured : public ::testing::Test {
   }
 
   static const std::string& address() { return coordinator_->address(); }
+  static std::string* http_address_;
 
   // Alice's completed study, created once.
   static std::string AliceStudy() {
@@ -162,6 +168,7 @@ class Secured : public ::testing::Test {
 testing::TestPki* Secured::pki_ = nullptr;
 std::vector<std::unique_ptr<testing::WorkerProcess>>* Secured::workers_ = nullptr;
 testing::CoordinatorProcess* Secured::coordinator_ = nullptr;
+std::string* Secured::http_address_ = nullptr;
 
 TEST_F(Secured, OwnerRunsAStudyOverTlsThroughMutuallyAuthenticatedWorkers) {
   const std::string id = AliceStudy();
@@ -286,6 +293,33 @@ TEST_F(Secured, SecretsNeverReachTheLogs) {
     EXPECT_THAT(log, Not(HasSubstr(kWorkerToken)));
     EXPECT_THAT(log, Not(HasSubstr(key_body)));
   }
+}
+
+TEST_F(Secured, HttpApiNeedsATokenAndShowsOnlyTheOwnersStudies) {
+  const std::string id = AliceStudy();
+  ASSERT_FALSE(id.empty());
+  const std::string& http = *http_address_;
+  auto anonymous = view::HttpGet(http, "/api/studies");
+  ASSERT_TRUE(anonymous.ok()) << anonymous.status();
+  EXPECT_EQ(anonymous->status, 401);
+  EXPECT_EQ(anonymous->headers["www-authenticate"], "Bearer");
+  EXPECT_EQ(view::HttpGet(http, "/api/studies", absl::Seconds(10), "not-a-valid-token-at-all")
+                ->status,
+            401);
+  auto bob_list = view::HttpGet(http, "/api/studies", absl::Seconds(10), kBobToken);
+  ASSERT_TRUE(bob_list.ok());
+  EXPECT_EQ(bob_list->status, 200);
+  EXPECT_THAT(bob_list->body, Not(HasSubstr(id)));
+  EXPECT_EQ(view::HttpGet(http, "/api/studies/" + id + "/bundle", absl::Seconds(10), kBobToken)
+                ->status,
+            404);
+  auto alice = view::HttpGet(http, "/api/studies/" + id, absl::Seconds(10), kAliceToken);
+  ASSERT_TRUE(alice.ok());
+  EXPECT_EQ(alice->status, 200);
+  EXPECT_THAT(alice->body, HasSubstr(id));
+  // Probes and metrics carry no study data and stay open.
+  EXPECT_EQ(view::HttpGet(http, "/healthz")->status, 200);
+  EXPECT_EQ(view::HttpGet(http, "/metrics")->status, 200);
 }
 
 TEST(SecuritySettings, BinariesRefuseIncompleteTlsSettingsNamingTheFlag) {

@@ -80,15 +80,19 @@ absl::StatusOr<TokenTable> TokenTable::Load(const std::string& path, const std::
 absl::StatusOr<std::string> TokenTable::Authenticate(
     const std::multimap<grpc::string_ref, grpc::string_ref>& client_metadata) const {
   auto it = client_metadata.find(kAuthorizationKey);
-  if (it == client_metadata.end()) {
+  if (it == client_metadata.end()) return AuthenticateHeader("");
+  return AuthenticateHeader(absl::string_view(it->second.data(), it->second.size()));
+}
+
+absl::StatusOr<std::string> TokenTable::AuthenticateHeader(absl::string_view value) const {
+  if (value.empty()) {
     return absl::UnauthenticatedError("missing credentials: send 'authorization: Bearer <token>'");
   }
-  const absl::string_view value(it->second.data(), it->second.size());
   constexpr absl::string_view kScheme = "bearer ";
   if (value.size() <= kScheme.size() || !absl::StartsWithIgnoreCase(value, kScheme)) {
     return absl::UnauthenticatedError("the authorization header is not a bearer token");
   }
-  const grpc::string_ref token = it->second.substr(kScheme.size());
+  const grpc::string_ref token(value.data() + kScheme.size(), value.size() - kScheme.size());
   std::string owner;
   for (const Entry& e : entries_) {
     if (ConstantTimeEqual(e.token, token)) owner = e.owner;

@@ -30,6 +30,8 @@ class TokenTable {
   // bearer token, or unknown; the message never repeats the token.
   absl::StatusOr<std::string> Authenticate(
       const std::multimap<grpc::string_ref, grpc::string_ref>& client_metadata) const;
+  // The same for the value of an HTTP Authorization header (empty: missing).
+  absl::StatusOr<std::string> AuthenticateHeader(absl::string_view value) const;
 
   std::size_t size() const { return entries_.size(); }
 

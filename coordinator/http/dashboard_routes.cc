@@ -88,8 +88,15 @@ HttpResponse DashboardRoutes::Handle(const HttpRequest& request) {
     response = HttpResponse{200, "text/plain; version=0.0.4; charset=utf-8",
                             registry_->Exposition(), {}};
   } else if (absl::StartsWith(request.path, "/api/")) {
-    auto api = Api(request);
-    response = api.ok() ? *std::move(api) : Error(api.status());
+    absl::StatusOr<std::string> caller = std::string();
+    if (tokens_ != nullptr) caller = tokens_->AuthenticateHeader(request.authorization);
+    if (!caller.ok()) {
+      response = Json(401, {{"error", std::string(caller.status().message())}});
+      response.headers["WWW-Authenticate"] = "Bearer";
+    } else {
+      auto api = Api(request, *caller);
+      response = api.ok() ? *std::move(api) : Error(api.status());
+    }
   } else {
     response = ServeStaticFile(web_root_, request.path);
   }
@@ -269,14 +276,15 @@ absl::StatusOr<nlohmann::json> DashboardRoutes::Bundle(const std::string& id) {
   return f->bundle;
 }
 
-absl::StatusOr<HttpResponse> DashboardRoutes::Api(const HttpRequest& request) {
+absl::StatusOr<HttpResponse> DashboardRoutes::Api(const HttpRequest& request,
+                                                  const std::string& caller) {
   std::vector<std::string> parts =
       absl::StrSplit(request.path.substr(std::string("/api/").size()), '/', absl::SkipEmpty());
   if (parts.empty() || parts[0] != "studies" || parts.size() > 3) {
     return absl::NotFoundError(absl::StrCat("no API endpoint ", request.path));
   }
   if (parts.size() == 1) {
-    auto list = store_->ListStudies("");
+    auto list = store_->ListStudies(caller);
     if (!list.ok()) return list.status();
     nlohmann::json studies = nlohmann::json::array();
     for (const auto& r : *list) {
@@ -289,6 +297,8 @@ absl::StatusOr<HttpResponse> DashboardRoutes::Api(const HttpRequest& request) {
     return Json(200, {{"studies", studies}});
   }
   const std::string& id = parts[1];
+  // Another owner's study reads as unknown, as on the gRPC port.
+  SPRUNG_RETURN_IF_ERROR(service_->LookupStudy(id, caller).status());
   if (parts.size() == 2) {
     auto j = StudyJson(id);
     if (!j.ok()) return j.status();

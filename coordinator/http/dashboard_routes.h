@@ -33,6 +33,7 @@
 #include <string>
 
 #include "absl/synchronization/mutex.h"
+#include "common/security/bearer_tokens.h"
 #include "coordinator/http/http_server.h"
 #include "coordinator/http/readiness.h"
 #include "coordinator/http/view/study_bundle.h"
@@ -49,8 +50,16 @@ class DashboardRoutes {
 
   HttpResponse Handle(const HttpRequest& request);
 
+  // From now on /api/ answers only requests with a bearer token of `tokens` (401 otherwise),
+  // and only about the token owner's studies (docs/security.md). Health, readiness, metrics
+  // and the page's static files stay open: they carry no study data.
+  void RequireTokens(std::shared_ptr<const security::TokenTable> tokens) {
+    tokens_ = std::move(tokens);
+  }
+
  private:
-  absl::StatusOr<HttpResponse> Api(const HttpRequest& request);
+  // `caller`: the authenticated owner, empty when no tokens are required.
+  absl::StatusOr<HttpResponse> Api(const HttpRequest& request, const std::string& caller);
   absl::StatusOr<nlohmann::json> StudyJson(const std::string& id);
   absl::StatusOr<nlohmann::json> Bundle(const std::string& id);
   std::optional<v1::ProgressEvent> LiveProgress(const std::string& id);
@@ -88,6 +97,7 @@ class DashboardRoutes {
 
   absl::Mutex mu_;
   std::map<std::string, std::shared_ptr<Followed>> followed_ ABSL_GUARDED_BY(mu_);
+  std::shared_ptr<const security::TokenTable> tokens_;
 };
 
 }  // namespace sprung::http

@@ -194,6 +194,7 @@ class HttpServer::Impl::Session : public std::enable_shared_from_this<Session> {
     auto request = parser_->release();
     HttpRequest r;
     r.method = std::string(request.method_string());
+    r.authorization = std::string(request[bhttp::field::authorization]);
     const bool keep_alive = request.keep_alive();
     const unsigned version = request.version();
     const bool head = request.method() == bhttp::verb::head;

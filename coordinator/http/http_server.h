@@ -28,6 +28,7 @@ struct HttpRequest {
   std::string method;                        // "GET", "HEAD", ...
   std::string path;                          // decoded, without the query
   std::map<std::string, std::string> query;  // decoded; the last value of a repeated key
+  std::string authorization;                 // the Authorization header, if any
 };
 
 struct HttpResponse {

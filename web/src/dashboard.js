@@ -43,8 +43,20 @@
       '</tr></thead><tbody>' + rows.map((r) => '<tr>' + r.map((c) => '<td>' + c + '</td>').join('') + '</tr>').join('') +
       '</tbody></table>';
   }
+  // A coordinator started with --token-file answers the API only with a bearer token
+  // (docs/security.md): ask for it once per tab and keep it in sessionStorage.
+  const TOKEN_KEY = 'sprung-token';
   async function getJson(path) {
-    const response = await fetch(path, { cache: 'no-store' });
+    const token = sessionStorage.getItem(TOKEN_KEY);
+    const headers = token ? { Authorization: 'Bearer ' + token } : {};
+    const response = await fetch(path, { cache: 'no-store', headers: headers });
+    if (response.status === 401) {
+      const entered = window.prompt('This coordinator needs your Sprung token:');
+      if (entered) {
+        sessionStorage.setItem(TOKEN_KEY, entered.trim());
+        return getJson(path);
+      }
+    }
     const body = await response.json();
     if (!response.ok) throw new Error(body.error || response.statusText);
     return body;

@@ -16,7 +16,8 @@ namespace bhttp = boost::beast::http;
 using tcp = boost::asio::ip::tcp;
 
 absl::StatusOr<HttpReply> HttpRequest(const std::string& address, const std::string& method,
-                                      const std::string& target, absl::Duration timeout) {
+                                      const std::string& target, absl::Duration timeout,
+                                      const std::string& bearer_token) {
   const size_t colon = address.rfind(':');
   if (colon == std::string::npos) {
     return absl::InvalidArgumentError(absl::StrCat("address: '", address, "' is not HOST:PORT"));
@@ -32,6 +33,7 @@ absl::StatusOr<HttpReply> HttpRequest(const std::string& address, const std::str
   bhttp::request<bhttp::empty_body> req{bhttp::string_to_verb(method), target, 11};
   req.set(bhttp::field::host, address);
   req.set(bhttp::field::connection, "close");
+  if (!bearer_token.empty()) req.set(bhttp::field::authorization, "Bearer " + bearer_token);
   bhttp::response_parser<bhttp::string_body> parser;
   parser.body_limit(256 * 1024 * 1024);
   if (req.method() == bhttp::verb::head) parser.skip(true);  // headers only, by definition

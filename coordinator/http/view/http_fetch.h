@@ -18,14 +18,17 @@ struct HttpReply {
   std::map<std::string, std::string> headers;  // lower-case names
 };
 
-// `address` is "HOST:PORT"; `target` the path and query ("/metrics"). UNAVAILABLE when the
-// connection fails, DEADLINE_EXCEEDED after `timeout`.
+// `address` is "HOST:PORT"; `target` the path and query ("/metrics"); `bearer_token`, when not
+// empty, goes in an Authorization header. UNAVAILABLE when the connection fails,
+// DEADLINE_EXCEEDED after `timeout`.
 absl::StatusOr<HttpReply> HttpRequest(const std::string& address, const std::string& method,
                                       const std::string& target,
-                                      absl::Duration timeout = absl::Seconds(10));
+                                      absl::Duration timeout = absl::Seconds(10),
+                                      const std::string& bearer_token = "");
 inline absl::StatusOr<HttpReply> HttpGet(const std::string& address, const std::string& target,
-                                         absl::Duration timeout = absl::Seconds(10)) {
-  return HttpRequest(address, "GET", target, timeout);
+                                         absl::Duration timeout = absl::Seconds(10),
+                                         const std::string& bearer_token = "") {
+  return HttpRequest(address, "GET", target, timeout, bearer_token);
 }
 
 }  // namespace sprung::view
