@@ -257,6 +257,13 @@ absl::Status BuildAlgorithm(const v1::StudySpec& spec, const SpecLimits& limits,
     return Invalid("max_evaluations", absl::StrCat(spec.max_evaluations(),
                                                    " is less than one generation"));
   }
+  // The budget limit holds whether it is given or implied by the generations.
+  if (plan->evaluations_total > limits.max_evaluations) {
+    return Invalid(absl::StrCat("algorithm.", options.name, ".generations"),
+                   absl::StrCat("imply ", plan->evaluations_total,
+                                " evaluations, over the limit of ", limits.max_evaluations,
+                                " (lower them or set max_evaluations)"));
+  }
   // Build one now so problems the options cannot see (population vs. variables) show here.
   auto probe = plan->make_algorithm();
   if (!probe.ok()) return WithPrefix(probe.status(), "algorithm: ");
