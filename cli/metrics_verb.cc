@@ -183,7 +183,7 @@ Verb AddMetricsVerb(CLI::App& app) {
   cmd->add_option("file", f->file, "CSV: a time column (s) and channels")->required();
   cmd->add_option("--time", f->time, "time column (default: the first column)");
   cmd->add_option("--column", f->columns, "channel to analyse (repeatable; default: all)");
-  cmd->add_option("--weighting", f->weighting, "wk, wd, wf or none (default wk)");
+  cmd->add_option("--weighting", f->weighting, "wk, wd, wf, wc, we, wj or none (default wk)");
   cmd->add_option("--rate", f->rate, "resample to this rate in Hz (default: the file's own)");
   cmd->add_option("--band", f->bands, "PSD band LOW:HIGH in Hz (repeatable)");
   cmd->add_option("--t-start", f->t_start, "window start in s (default 0)");
