@@ -32,7 +32,7 @@ services:
   coordinator:
     build: {context: .., dockerfile: deploy/Dockerfile, target: coordinator}
     image: sprung-coordinator
-    command: ["--listen", "0.0.0.0:7070"]
+    command: ["--listen", "0.0.0.0:7070", "--http-listen", "0.0.0.0:8080"]
     environment:
       SPRUNG_DB: "postgresql://sprung@postgres:5432/sprung"
       # Read once at start and handed to libpq; never logged.
@@ -44,6 +44,7 @@ services:
       worker: {condition: service_started}
     ports:
       - "7070:7070"
+      - "127.0.0.1:8080:8080"   # dashboard and /metrics, on the host's loopback only
     restart: unless-stopped
 
   cli:

@@ -157,6 +157,27 @@ TEST(DeployKubernetes, EveryContainerHasResourcesProbesAndRunsAsNonRoot) {
   }
 }
 
+TEST(DeployKubernetes, CoordinatorProbesAskTheHttpPortItListensOn) {
+  auto m = Manifests();
+  YAML::Node c = m["Deployment/sprung-coordinator"]["spec"]["template"]["spec"]["containers"][0];
+  std::string http_listen;
+  const YAML::Node args = c["args"];
+  for (std::size_t i = 0; i + 1 < args.size(); ++i) {
+    if (args[i].as<std::string>() == "--http-listen") http_listen = args[i + 1].as<std::string>();
+  }
+  ASSERT_FALSE(http_listen.empty());
+  const std::string port = http_listen.substr(http_listen.rfind(':') + 1);
+  std::string named_port;
+  for (const auto& p : c["ports"]) {
+    if (std::to_string(p["containerPort"].as<int>()) == port) named_port = p["name"].as<std::string>();
+  }
+  ASSERT_FALSE(named_port.empty()) << "no container port " << port;
+  EXPECT_EQ(c["readinessProbe"]["httpGet"]["path"].as<std::string>(), "/readyz");
+  EXPECT_EQ(c["readinessProbe"]["httpGet"]["port"].as<std::string>(), named_port);
+  EXPECT_EQ(c["livenessProbe"]["httpGet"]["path"].as<std::string>(), "/healthz");
+  EXPECT_EQ(c["livenessProbe"]["httpGet"]["port"].as<std::string>(), named_port);
+}
+
 TEST(DeployKubernetes, SecretsTheCoordinatorReadsAreDefined) {
   auto m = Manifests();
   YAML::Node pod = m["Deployment/sprung-coordinator"]["spec"]["template"]["spec"];

@@ -17,7 +17,10 @@ spec:
       containers:
         - name: coordinator
           image: sprung-coordinator:latest
-          args: ["--listen", "0.0.0.0:7070"]
+          # HTTP: probes, Prometheus /metrics and the dashboard (docs/dashboard.md). Keep the
+          # Service internal; with --token-file the HTTP port must stay on loopback behind a TLS
+          # proxy sidecar (docs/security.md).
+          args: ["--listen", "0.0.0.0:7070", "--http-listen", "0.0.0.0:8080"]
           env:
             - name: SPRUNG_WORKERS
               value: "dns:///sprung-worker:7071"
@@ -30,14 +33,17 @@ spec:
             - {name: db-secret, mountPath: /var/run/secrets/sprung-db, readOnly: true}
           ports:
             - {name: grpc, containerPort: 7070}
+            - {name: http, containerPort: 8080}
           resources:
             requests: {cpu: 500m, memory: 256Mi}
             limits: {cpu: "2", memory: 2Gi}
+          # Ready: the database answers and at least one worker connects (/readyz); alive: the
+          # process serves (/healthz), so a database outage does not get it restarted.
           readinessProbe:
-            grpc: {port: 7070}
+            httpGet: {path: /readyz, port: http}
             periodSeconds: 5
           livenessProbe:
-            grpc: {port: 7070}
+            httpGet: {path: /healthz, port: http}
             periodSeconds: 10
             failureThreshold: 6
       volumes:
@@ -53,3 +59,4 @@ spec:
   selector: {app.kubernetes.io/name: sprung-coordinator}
   ports:
     - {name: grpc, port: 7070, targetPort: grpc}
+    - {name: http, port: 8080, targetPort: http}
