@@ -180,10 +180,8 @@ TEST(ReliabilityBadInput, EveryKindOfBadSpecIsRefusedNamingItsFieldAndNothingIsS
       {"unknown excitation parameter",
        [](auto& s) { (*s.mutable_scenarios(0)->mutable_excitation()->mutable_parameters())["sede"] = 1; },
        "scenarios[0].excitation.parameters.sede"},
-      // Only the type: a typo in the type of an excitation that carries type-specific fields
-      // (road_class, time) is reported as those fields being misplaced (docs/reliability.md).
+      // A misspelt type is named as such even when the excitation keeps its own fields.
       {"unknown excitation type", [](auto& s) {
-         s.mutable_scenarios(0)->mutable_excitation()->Clear();
          s.mutable_scenarios(0)->mutable_excitation()->set_type("iso8806");
        }, "scenarios[0].excitation.type"},
       {"unknown input channel",

@@ -47,6 +47,18 @@ absl::StatusOr<std::unique_ptr<Excitation>> MakeExcitation(const ExcitationSpec&
   if (!std::isfinite(axle_offset)) {
     return FieldError(field, absl::StrCat("axle offset must be finite (got ", axle_offset, ")"));
   }
+  // The type first: a misspelt type is named as such, not as its fields being misplaced.
+  const Kind* found = nullptr;
+  std::vector<std::string> known;
+  for (const Kind& kind : kKinds) {
+    if (kind.info().name == spec.type) found = &kind;
+    known.push_back(kind.info().name);
+  }
+  if (found == nullptr) {
+    return FieldError(absl::StrCat(field, ".type"),
+                      absl::StrCat("unknown excitation type '", spec.type,
+                                   "' (known: ", absl::StrJoin(known, ", "), ")"));
+  }
   // Fields that belong to one type are errors elsewhere: they signal a mistaken type.
   if (!spec.road_class.empty() && spec.type != "iso8608") {
     return FieldError(absl::StrCat(field, ".road_class"), "applies only to type 'iso8608'");
@@ -55,16 +67,7 @@ absl::StatusOr<std::unique_ptr<Excitation>> MakeExcitation(const ExcitationSpec&
     return FieldError(absl::StrCat(field, spec.time.empty() ? ".values" : ".time"),
                       "applies only to type 'series'");
   }
-  const Context context{speed, duration, axle_offset, field};
-  std::vector<std::string> known;
-  for (const Kind& kind : kKinds) {
-    const TypeInfo info = kind.info();
-    if (info.name == spec.type) return kind.make(spec, context);
-    known.push_back(info.name);
-  }
-  return FieldError(absl::StrCat(field, ".type"),
-                    absl::StrCat("unknown excitation type '", spec.type,
-                                 "' (known: ", absl::StrJoin(known, ", "), ")"));
+  return found->make(spec, Context{speed, duration, axle_offset, field});
 }
 
 std::vector<TypeInfo> ExcitationTypes() {

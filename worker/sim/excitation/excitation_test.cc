@@ -88,6 +88,16 @@ TEST(MakeExcitation, FieldsOfAnotherTypeAreRejected) {
   ExpectInvalid(spec, "scenarios[0].excitation.time");
 }
 
+TEST(MakeExcitation, AMisspeltTypeIsNamedEvenWhenItCarriesAnotherTypesFields) {
+  ExcitationSpec spec = Spec("iso8806");
+  spec.road_class = "C";
+  ExpectInvalid(spec, "scenarios[0].excitation.type: unknown excitation type 'iso8806'");
+  spec = Spec("serie");
+  spec.time = {0.0, 1.0};
+  spec.values = {0.0, 0.0};
+  ExpectInvalid(spec, "scenarios[0].excitation.type: unknown excitation type 'serie'");
+}
+
 TEST(MakeExcitation, NegativeSpeedIsRejected) {
   auto made = MakeExcitation(Spec("step"), -1.0, 1.0, 0.0, kField);
   EXPECT_EQ(made.status().code(), absl::StatusCode::kInvalidArgument);
