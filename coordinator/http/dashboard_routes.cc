@@ -323,9 +323,7 @@ absl::StatusOr<HttpResponse> DashboardRoutes::Api(const HttpRequest& request,
     return Json(200, cli::FrontToJson(*front));
   }
   if (what == "evaluations") {
-    auto study = store_->GetStudy(id);
-    if (!study.ok()) return study.status();
-    storage::EvaluationFilter filter;
+    storage::EvaluationFilter filter;  // the study's existence was checked above
     auto limit = IntParam(request, "limit", 1000, 1, kMaxEvaluationPage);
     if (!limit.ok()) return limit.status();
     filter.limit = *limit;

@@ -31,9 +31,7 @@ class WatchReactor : public grpc::ServerWriteReactor<v1::ProgressEvent> {
       boost::asio::post(service_->pool(), [this] { WriteStoredState(); });
       return;
     }
-    hub_ = service_->manager()->Hub(id_);
-    if (hub_ != nullptr) {
-      token_ = hub_->Subscribe([this] { MaybeWrite(); });
+    if (FollowHub()) {
       MaybeWrite();
       return;
     }
@@ -75,24 +73,20 @@ class WatchReactor : public grpc::ServerWriteReactor<v1::ProgressEvent> {
  private:
   void WriteStoredState() {
     auto record = service_->LookupStudy(id_, caller_);
-    if (record.ok() && !caller_.empty()) {
-      // The caller owns it: follow the live progress when the study runs here.
-      hub_ = service_->manager()->Hub(id_);
-      if (hub_ != nullptr) {
-        token_ = hub_->Subscribe([this] { MaybeWrite(); });
-        bool finish_cancelled = false;
-        {
-          absl::MutexLock lock(&mu_);
-          pending_read_ = false;
-          if (cancelled_ && !finished_) finished_ = finish_cancelled = true;
-        }
-        if (finish_cancelled) {
-          Finish(grpc::Status(grpc::StatusCode::CANCELLED, "watch cancelled"));
-        } else {
-          MaybeWrite();
-        }
-        return;
+    // The caller owns it: follow the live progress when the study runs here.
+    if (record.ok() && !caller_.empty() && FollowHub()) {
+      bool finish_cancelled = false;
+      {
+        absl::MutexLock lock(&mu_);
+        pending_read_ = false;
+        if (cancelled_ && !finished_) finished_ = finish_cancelled = true;
       }
+      if (finish_cancelled) {
+        Finish(grpc::Status(grpc::StatusCode::CANCELLED, "watch cancelled"));
+      } else {
+        MaybeWrite();
+      }
+      return;
     }
     absl::MutexLock lock(&mu_);
     pending_read_ = false;
@@ -106,6 +100,14 @@ class WatchReactor : public grpc::ServerWriteReactor<v1::ProgressEvent> {
       // One event, then done: WriteAndFinish avoids a second round trip.
       StartWriteAndFinish(&event_, grpc::WriteOptions(), grpc::Status::OK);
     }
+  }
+
+  // Subscribes to the study's progress hub when it runs in this process.
+  bool FollowHub() {
+    hub_ = service_->manager()->Hub(id_);
+    if (hub_ == nullptr) return false;
+    token_ = hub_->Subscribe([this] { MaybeWrite(); });
+    return true;
   }
 
   void MaybeWrite() {
