@@ -278,6 +278,9 @@ absl::StatusOr<std::unique_ptr<StudyPlan>> BuildStudyPlan(const v1::StudySpec& s
   if (spec.name().size() > limits.max_name_length) {
     return Invalid("name", absl::StrCat("longer than ", limits.max_name_length, " characters"));
   }
+  if (spec.algorithm().has_identification()) {
+    return Invalid("algorithm.identification", "identification studies are not served yet");
+  }
   if (spec.max_evaluations() < 0 || spec.max_evaluations() > limits.max_evaluations) {
     return Invalid("max_evaluations", absl::StrCat(spec.max_evaluations(), " is outside [0, ",
                                                    limits.max_evaluations, "]"));
