@@ -91,3 +91,8 @@ add_dependencies(sprung_study_types_test sprung sprung-coordinator sprung-worker
 sprung_test(sprung_security_process_test SOURCES security_test.cc
   LIBS sprung_test_support sprung_cli sprung_study_view sprung_pg_testing)
 add_dependencies(sprung_security_process_test sprung sprung-coordinator sprung-worker)
+
+# Identification studies through the coordinator (docs/identification.md) on one cluster.
+sprung_test(sprung_identification_study_test SOURCES identification_study_test.cc
+  LIBS sprung_reliability_support sprung_identification sprung_dispatch nlohmann_json::nlohmann_json)
+add_dependencies(sprung_identification_study_test sprung sprung-coordinator sprung-worker)

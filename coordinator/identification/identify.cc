@@ -16,15 +16,26 @@
 namespace sprung::coordinator::identification {
 namespace {
 
-// Evaluates points of a subspace: `free` indices vary, the rest stay at `base`.
+// Evaluates points of a subspace: `free` indices vary, the rest stay at `base`. Every batch
+// is reported to the run's observer with the step and phase it belongs to.
 class Objective {
  public:
   Objective(const Simulation& sim, Evaluator& evaluator, const IdentificationProblem& problem,
-            const RunControl& control, std::vector<int> free, Eigen::VectorXd base)
-      : sim_(sim), evaluator_(evaluator), free_(std::move(free)), base_(std::move(base)) {
+            const RunControl& control, std::vector<int> free, Eigen::VectorXd base, int step,
+            std::string phase)
+      : sim_(sim),
+        evaluator_(evaluator),
+        on_evaluated_(control.on_evaluated),
+        free_(std::move(free)),
+        base_(std::move(base)),
+        step_(step),
+        phase_(std::move(phase)) {
     control_.batch_size = problem.budget.batch_size;
     control_.cancelled = control.cancelled;
+    control_.on_waiting = control.on_waiting;
   }
+
+  void set_phase(std::string phase) { phase_ = std::move(phase); }
 
   Eigen::VectorXd Full(const Eigen::VectorXd& sub) const {
     Eigen::VectorXd x = base_;
@@ -55,9 +66,7 @@ class Objective {
                -> absl::StatusOr<std::vector<std::optional<Eigen::VectorXd>>> {
       std::vector<Eigen::VectorXd> full;
       for (const Eigen::VectorXd& s : subs) full.push_back(Full(s));
-      SPRUNG_ASSIGN_OR_RETURN(std::vector<PointResponse> rs,
-                              sim_.Run(full, evaluator_, control_, false));
-      evaluations_ += static_cast<int>(subs.size());
+      SPRUNG_ASSIGN_OR_RETURN(std::vector<PointResponse> rs, Run(full, false));
       std::vector<std::optional<Eigen::VectorXd>> out;
       for (PointResponse& r : rs) {
         if (r.ok) {
@@ -72,20 +81,38 @@ class Objective {
 
   // Full response (with series) of one full point.
   absl::StatusOr<PointResponse> Response(const Eigen::VectorXd& full) {
-    SPRUNG_ASSIGN_OR_RETURN(std::vector<PointResponse> rs,
-                            sim_.Run({full}, evaluator_, control_, true));
-    ++evaluations_;
+    SPRUNG_ASSIGN_OR_RETURN(std::vector<PointResponse> rs, Run({full}, true));
     return std::move(rs[0]);
   }
 
   int evaluations() const { return evaluations_; }
 
  private:
+  absl::StatusOr<std::vector<PointResponse>> Run(const std::vector<Eigen::VectorXd>& full,
+                                                 bool keep_series) {
+    SPRUNG_ASSIGN_OR_RETURN(std::vector<PointResponse> rs,
+                            sim_.Run(full, evaluator_, control_, keep_series));
+    evaluations_ += static_cast<int>(full.size());
+    if (on_evaluated_) {
+      EvaluatedBatch batch;
+      batch.step = step_;
+      batch.phase = phase_;
+      batch.parameters = &sim_.model().parameters;
+      batch.points = &full;
+      batch.responses = &rs;
+      SPRUNG_RETURN_IF_ERROR(on_evaluated_(batch));
+    }
+    return rs;
+  }
+
   const Simulation& sim_;
   Evaluator& evaluator_;
+  const std::function<absl::Status(const EvaluatedBatch&)>& on_evaluated_;
   EvaluateControl control_;
   std::vector<int> free_;
   Eigen::VectorXd base_;
+  int step_ = 0;
+  std::string phase_;
   int evaluations_ = 0;
 };
 
@@ -169,17 +196,21 @@ struct FitOutcome {
   int evaluations = 0;
 };
 
+// `step` and `what` ("nominal", "refit bump_stop") label the evaluations.
 absl::StatusOr<FitOutcome> FitAll(const IdentificationProblem& problem, ModelUnderTest model,
                                   const Eigen::VectorXd& start, bool global, int iterations,
-                                  Evaluator& evaluator, const RunControl& control) {
+                                  Evaluator& evaluator, const RunControl& control, int step,
+                                  const std::string& what) {
   FitOutcome out;
   SPRUNG_ASSIGN_OR_RETURN(out.sim, Simulation::Create(problem, std::move(model)));
   const int k = static_cast<int>(start.size());
-  Objective objective(*out.sim, evaluator, problem, control, Range(0, k), start);
+  Objective objective(*out.sim, evaluator, problem, control, Range(0, k), start, step,
+                      absl::StrCat(what, ": global search"));
   Eigen::VectorXd x = start;
   if (global && problem.budget.generations > 0) {
     SPRUNG_ASSIGN_OR_RETURN(x, GlobalSearch(objective, start, problem.budget));
   }
+  objective.set_phase(absl::StrCat(what, ": least squares"));
   LmOptions options;
   options.max_iterations = iterations;
   options.cost_tolerance = 1e-10;
@@ -293,9 +324,37 @@ std::string Insignificant(const std::vector<Effect>& library, const std::string&
 
 }  // namespace
 
+int64_t EstimatedEvaluations(const IdentificationProblem& problem) {
+  const FitBudget& b = problem.budget;
+  const int64_t library = static_cast<int64_t>(
+      BuildLibrary(problem.sites, MotionScales{}, problem.sites.damping_parameter).size());
+  const int64_t k = static_cast<int64_t>(problem.parameters.size());
+  // A least-squares fit: a Jacobian (k + 1 points) per iteration, then the fitted point.
+  auto fit = [&](int64_t params) { return b.lm_iterations * (params + 1) + 1; };
+  int64_t total = fit(k);
+  if (b.generations > 0) total += static_cast<int64_t>(b.islands) * b.island_size * b.generations + 1;
+  for (int s = 1; s <= b.max_effects; ++s) {
+    const int64_t before = k + 2 * (s - 1);  // an effect brings about two parameters
+    total += (library - (s - 1)) * b.screen_lm_iterations * 3;
+    total += std::min<int64_t>(b.max_refits, library) * fit(before + 2);
+  }
+  return total;
+}
+
 absl::StatusOr<IdentificationResult> Identify(const IdentificationProblem& problem,
-                                              Evaluator& evaluator, const RunControl& control) {
+                                              Evaluator& evaluator, const RunControl& outer) {
   SPRUNG_RETURN_IF_ERROR(ValidateProblem(problem));
+  // An observer's error (the store refused the evaluations) ends the run even where a failed
+  // screening or refit would only be a verdict.
+  RunControl control = outer;
+  absl::Status observer;
+  if (outer.on_evaluated) {
+    control.on_evaluated = [&](const EvaluatedBatch& batch) {
+      absl::Status s = outer.on_evaluated(batch);
+      if (!s.ok() && observer.ok()) observer = s;
+      return s;
+    };
+  }
   IdentificationResult result;
   result.name = problem.name;
   ModelUnderTest current{problem.model, problem.parameters};
@@ -305,7 +364,8 @@ absl::StatusOr<IdentificationResult> Identify(const IdentificationProblem& probl
     x[static_cast<int>(i)] = std::isfinite(p.initial) ? p.initial : 0.5 * (p.lower + p.upper);
   }
   SPRUNG_ASSIGN_OR_RETURN(FitOutcome fit, FitAll(problem, current, x, true,
-                                                 problem.budget.lm_iterations, evaluator, control));
+                                                 problem.budget.lm_iterations, evaluator, control,
+                                                 0, "nominal"));
   Step step;
   step.description = "nominal model";
   step.fit = fit.summary;
@@ -358,7 +418,8 @@ absl::StatusOr<IdentificationResult> Identify(const IdentificationProblem& probl
           if (m.parameters[i].name == problem.sites.damping_parameter) own.push_back(static_cast<int>(i));
         }
       }
-      Objective objective(**sim, evaluator, problem, control, own, full);
+      Objective objective(**sim, evaluator, problem, control, own, full, s,
+                          absl::StrCat("screen ", effect.name));
       LmOptions options;
       options.max_iterations = problem.budget.screen_lm_iterations;
       options.cost_tolerance = 1e-4;
@@ -369,6 +430,7 @@ absl::StatusOr<IdentificationResult> Identify(const IdentificationProblem& probl
       step.evaluations += objective.evaluations();
       if (!lm.ok()) {
         if (absl::IsCancelled(lm.status())) return lm.status();
+        SPRUNG_RETURN_IF_ERROR(observer);
         score.verdict = absl::StrCat("screening failed: ", lm.status().message());
       } else {
         score.screened_error = std::sqrt(lm->cost);
@@ -400,10 +462,12 @@ absl::StatusOr<IdentificationResult> Identify(const IdentificationProblem& probl
         continue;
       }
       ++refits;
-      absl::StatusOr<FitOutcome> refit = FitAll(problem, models[i], starts[i], false,
-                                                problem.budget.lm_iterations, evaluator, control);
+      absl::StatusOr<FitOutcome> refit =
+          FitAll(problem, models[i], starts[i], false, problem.budget.lm_iterations, evaluator,
+                 control, s, absl::StrCat("refit ", c.effect));
       if (!refit.ok()) {
         if (absl::IsCancelled(refit.status())) return refit.status();
+        SPRUNG_RETURN_IF_ERROR(observer);
         c.verdict = absl::StrCat("refit failed: ", refit.status().message());
         continue;
       }

@@ -8,6 +8,7 @@
 #define SPRUNG_COORDINATOR_IDENTIFICATION_IDENTIFY_H_
 
 #include <atomic>
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
@@ -16,6 +17,7 @@
 #include "absl/status/statusor.h"
 #include "coordinator/dispatch/evaluator.h"
 #include "coordinator/identification/problem.h"
+#include "coordinator/identification/simulation.h"
 
 namespace sprung::coordinator::identification {
 
@@ -85,10 +87,28 @@ struct IdentificationResult {
   int evaluations = 0;
 };
 
+// One batch of points the engine evaluated, for whoever keeps every evaluation (the
+// coordinator stores them). Pointers are valid during the call only.
+struct EvaluatedBatch {
+  int step = 0;                  // the step being fitted or tried (0: the nominal model)
+  std::string phase;             // "nominal: global search", "screen bump_stop", ...
+  const std::vector<FitParameter>* parameters = nullptr;  // of the model under test
+  const std::vector<Eigen::VectorXd>* points = nullptr;   // full points, parameters order
+  const std::vector<PointResponse>* responses = nullptr;  // one per point
+};
+
 struct RunControl {
   const std::atomic<bool>* cancelled = nullptr;   // CANCELLED when set
   std::function<void(const Step&)> on_step;       // after every completed step
+  // After every evaluated batch, before the engine uses it; an error stops the run with it.
+  std::function<absl::Status(const EvaluatedBatch&)> on_evaluated;
+  // Passed to the evaluator (EvaluateControl::on_waiting): the pool is unreachable or back.
+  std::function<void(bool, const std::string&)> on_waiting;
 };
+
+// A rough upper estimate of the evaluations Identify makes (every allowed step tried, every
+// iteration used), for progress and for refusing an oversized budget before it runs.
+int64_t EstimatedEvaluations(const IdentificationProblem& problem);
 
 // REQUIRES nothing: the problem is validated first (INVALID_ARGUMENT naming the field).
 absl::StatusOr<IdentificationResult> Identify(const IdentificationProblem& problem,

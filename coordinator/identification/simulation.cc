@@ -204,6 +204,8 @@ absl::StatusOr<std::vector<PointResponse>> Simulation::Run(
   for (std::size_t i = 0; i < points.size(); ++i) {
     const sim::CandidateResult& r = outcomes[i].result;
     PointResponse& p = out[i];
+    p.worker = outcomes[i].worker;
+    p.sim_seconds = r.sim_seconds;
     if (r.status != sim::EvaluationStatus::kOk) {
       p.message = r.message.empty() ? "evaluation failed" : r.message;
       continue;

@@ -34,6 +34,8 @@ struct PointResponse {
   Eigen::VectorXd residual;      // fit residual, sum of squares = fit_error^2
   double fit_error = 0.0;
   double validation_error = 0.0;
+  std::string worker;            // where it ran
+  double sim_seconds = 0.0;
   // With keep_series: per mapped output, simulated (delayed) over the fit and validation
   // windows; the site deflection and force over the fit window (empty when not configured).
   std::vector<std::vector<double>> fit_outputs, validation_outputs;

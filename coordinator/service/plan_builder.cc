@@ -279,7 +279,7 @@ absl::StatusOr<std::unique_ptr<StudyPlan>> BuildStudyPlan(const v1::StudySpec& s
     return Invalid("name", absl::StrCat("longer than ", limits.max_name_length, " characters"));
   }
   if (spec.algorithm().has_identification()) {
-    return Invalid("algorithm.identification", "identification studies are not served yet");
+    return BuildIdentificationPlan(spec, study_id, limits);
   }
   if (spec.max_evaluations() < 0 || spec.max_evaluations() > limits.max_evaluations) {
     return Invalid("max_evaluations", absl::StrCat(spec.max_evaluations(), " is outside [0, ",

@@ -6,6 +6,7 @@
 #ifndef SPRUNG_COORDINATOR_SERVICE_PLAN_KINDS_H_
 #define SPRUNG_COORDINATOR_SERVICE_PLAN_KINDS_H_
 
+#include <memory>
 #include <string>
 
 #include "absl/status/statusor.h"
@@ -41,6 +42,12 @@ absl::Status BuildSweep(const v1::StudySpec& spec, const SpecLimits& limits,
                         const sim::CompiledModel& model, StudyPlan* plan);
 // Nothing when spec.validation has no scenarios (and nothing else set).
 absl::Status BuildValidation(const v1::StudySpec& spec, StudyPlan* plan);
+
+// An identification study: algorithm.identification with records inline (the coordinator
+// reads no client files) and StudySpec's own model, variables, goals and budget left empty.
+absl::StatusOr<std::unique_ptr<StudyPlan>> BuildIdentificationPlan(const v1::StudySpec& spec,
+                                                                   const std::string& study_id,
+                                                                   const SpecLimits& limits);
 
 // A decision over the designs of a study planned as `plan` (criteria must be its objectives',
 // constraints', metrics' or variables' names). `field` prefixes every error.

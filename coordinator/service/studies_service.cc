@@ -194,6 +194,8 @@ absl::StatusOr<v1::ParetoFront> StudiesService::DoFront(const v1::GetParetoFront
   v1::ParetoFront out;
   out.set_study_id(req.id());
   for (const auto& o : study->spec().objectives()) out.add_objective_names(o.name());
+  // An identification study's front is its best-fitting evaluation (identification_run.cc).
+  if (study->spec().algorithm().has_identification()) out.add_objective_names("fit_error");
   if (!front->has_value()) {
     if (generation.has_value()) {
       return absl::NotFoundError(absl::StrCat("generation ", *generation, " of study ", req.id(),

@@ -1,1 +1,1 @@
-sprung_folder_library(sprung_study LIBS sprung_dispatch sprung_algorithms sprung_analysis sprung_sim_analysis sprung_storage absl::synchronization nlohmann_json::nlohmann_json TEST_LIBS sprung_storage_memory)
+sprung_folder_library(sprung_study LIBS sprung_dispatch sprung_identification sprung_algorithms sprung_analysis sprung_sim_analysis sprung_storage absl::synchronization nlohmann_json::nlohmann_json TEST_LIBS sprung_storage_memory)

@@ -12,6 +12,7 @@
 
 #include "absl/status/statusor.h"
 #include "coordinator/algorithms/algorithm.h"
+#include "coordinator/identification/problem.h"
 #include "coordinator/study/study_kinds.h"
 #include "worker/sim/spec.h"
 
@@ -55,6 +56,10 @@ struct StudyPlan {
   std::optional<DoeDef> doe;
   std::optional<SweepDef> sweep;
   std::optional<ValidationDef> validation;
+
+  // Set for an identification study (docs/identification.md): the runner runs the
+  // identification loop instead of an algorithm; input, problem and goals stay empty.
+  std::shared_ptr<const identification::IdentificationProblem> identification;
 };
 
 }  // namespace sprung::coordinator

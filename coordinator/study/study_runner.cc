@@ -90,9 +90,14 @@ void StudyRunner::SleepUnlessStopping(std::chrono::milliseconds d) {
 }
 
 absl::Status StudyRunner::SetState(StudyState state, const std::string& message) {
+  return StoreWithRetry(
+      [&] { return store_->UpdateStudyState(plan_.study_id, state, message); });
+}
+
+absl::Status StudyRunner::StoreWithRetry(const std::function<absl::Status()>& write) {
   auto delay = options_.store_retry_initial;
   for (;;) {
-    absl::Status s = store_->UpdateStudyState(plan_.study_id, state, message);
+    absl::Status s = write();
     if (s.ok() || !absl::IsUnavailable(s)) return s;
     // The database is away; keep what we know and try again.
     if (abandoned_.load()) return s;
@@ -105,7 +110,7 @@ void StudyRunner::PublishProgress(StudyState state, const std::string& message) 
   Progress p;
   p.study_id = plan_.study_id;
   p.state = state;
-  p.generation = algorithm_ ? algorithm_->Generation() - 1 : -1;
+  p.generation = algorithm_ ? algorithm_->Generation() - 1 : generation_;
   p.evaluations_done = done_;
   p.evaluations_total = plan_.evaluations_total;
   p.evaluations_failed = failed_;
@@ -204,6 +209,7 @@ absl::Status StudyRunner::CommitWithRetry(const storage::GenerationCommit& commi
 }
 
 absl::Status StudyRunner::RunLoop() {
+  if (plan_.identification) return RunIdentification();
   auto algorithm = plan_.make_algorithm();
   if (!algorithm.ok()) return algorithm.status();
   algorithm_ = std::move(*algorithm);

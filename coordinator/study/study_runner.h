@@ -12,6 +12,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <functional>
 #include <memory>
 #include <thread>
 
@@ -49,6 +50,10 @@ class StudyRunner {
   absl::Status RunLoop();
   absl::Status EvaluateNominal();
   absl::Status CommitWithRetry(const storage::GenerationCommit& commit);
+  // An identification study's loop instead of an algorithm's (identification_run.cc).
+  absl::Status RunIdentification();
+  // Retries `write` while the store is unavailable (until abandoned).
+  absl::Status StoreWithRetry(const std::function<absl::Status()>& write);
   // The study type's analyses (study_finish.h), retried while the store is unavailable.
   absl::Status FinishWithRetry();
   absl::Status SetState(storage::StudyState state, const std::string& message);
@@ -71,6 +76,7 @@ class StudyRunner {
   std::chrono::steady_clock::time_point started_;
   std::optional<double> best_;
   int front_size_ = 0;
+  int generation_ = -1;  // the last committed batch, when there is no algorithm
   double hypervolume_ = 0.0;
   // The last state change could not be stored (the database was away); see RunLoop.
   bool state_stale_ = false;

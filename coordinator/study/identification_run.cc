@@ -1,0 +1,152 @@
+// StudyRunner::RunIdentification: an identification study (docs/identification.md) on the
+// runner's thread. The engine's loop runs through the study's evaluator; every batch it
+// evaluates is committed as one generation (its evaluations with fit_error and
+// validation_error, the best-fitting evaluation so far as the front), each completed step is
+// saved as an "identification_step" analysis and the whole result, with its series, as
+// "identification" at the end.
+//
+// After a coordinator restart the loop starts again from the beginning: it is deterministic
+// (seeded global search, results in candidate order), so the re-run asks for the same points
+// in the same order, their evaluation ids repeat and the store keeps each once; steps already
+// saved are not saved again, and a study whose result was saved is not run again.
+#include <optional>
+#include <string>
+#include <utility>
+
+#include "absl/strings/str_cat.h"
+#include "common/status_macros.h"
+#include "coordinator/identification/identify.h"
+#include "coordinator/identification/result_json.h"
+#include "coordinator/study/study_runner.h"
+
+namespace sprung::coordinator {
+namespace {
+
+namespace id = identification;
+constexpr char kStepAnalysis[] = "identification_step";
+constexpr char kResultAnalysis[] = "identification";
+
+// Sends the engine's jobs under the study's id, so the evaluator shares its workers fairly
+// between this and the other running studies.
+class StudyJobs : public Evaluator {
+ public:
+  StudyJobs(Evaluator* inner, std::string study_id)
+      : inner_(inner), study_id_(std::move(study_id)) {}
+  absl::StatusOr<std::vector<Outcome>> Evaluate(const EvaluationJob& job,
+                                                const std::vector<sim::Candidate>& candidates,
+                                                const EvaluateControl& control) override {
+    return inner_->Evaluate(EvaluationJob{study_id_, job.input}, candidates, control);
+  }
+
+ private:
+  Evaluator* inner_;
+  std::string study_id_;
+};
+
+std::string StepJson(const id::Step& step) {
+  id::IdentificationResult one;
+  one.steps.push_back(step);
+  return id::ResultToJson(one)["steps"][0].dump();
+}
+
+}  // namespace
+
+absl::Status StudyRunner::RunIdentification() {
+  const id::IdentificationProblem& problem = *plan_.identification;
+  SPRUNG_ASSIGN_OR_RETURN(storage::StudyRecord study, store_->GetStudy(plan_.study_id));
+  done_ = done_at_start_ = study.evaluations_done;
+  failed_ = study.evaluations_failed;
+  // What a run before a coordinator restart already saved.
+  SPRUNG_ASSIGN_OR_RETURN(auto analyses, store_->ListAnalyses(plan_.study_id));
+  int steps_saved = 0;
+  for (const auto& [kind, json] : analyses) {
+    if (kind == kResultAnalysis) return absl::OkStatus();
+    if (kind == kStepAnalysis) ++steps_saved;
+  }
+  SPRUNG_RETURN_IF_ERROR(SetState(storage::StudyState::kRunning, "running"));
+  PublishProgress(storage::StudyState::kRunning, "running");
+
+  int64_t next_id = 0;
+  int batch = 0;
+  int steps_done = 0;
+  std::optional<std::pair<double, int64_t>> best;  // fit error, eval id
+  absl::Status step_status;  // a step analysis the store refused
+  id::RunControl control;
+  control.cancelled = &stop_;
+  control.on_waiting = [&](bool waiting, const std::string& why) {
+    PublishProgress(waiting ? storage::StudyState::kWaiting : storage::StudyState::kRunning, why);
+    state_stale_ = !store_
+                        ->UpdateStudyState(plan_.study_id,
+                                           waiting ? storage::StudyState::kWaiting
+                                                   : storage::StudyState::kRunning,
+                                           why)
+                        .ok();
+  };
+  control.on_evaluated = [&](const id::EvaluatedBatch& b) -> absl::Status {
+    SPRUNG_RETURN_IF_ERROR(step_status);
+    storage::GenerationCommit commit;
+    commit.study_id = plan_.study_id;
+    commit.generation = batch;
+    int64_t batch_done = 0, batch_failed = 0;
+    for (std::size_t i = 0; i < b.points->size(); ++i) {
+      const id::PointResponse& r = (*b.responses)[i];
+      storage::EvaluationRecord rec;
+      rec.eval_id = next_id + static_cast<int64_t>(i);
+      rec.generation = batch;
+      rec.island = b.step;
+      for (std::size_t j = 0; j < b.parameters->size(); ++j) {
+        rec.params[(*b.parameters)[j].name] = (*b.points)[i][static_cast<int>(j)];
+      }
+      rec.worker = r.worker;
+      rec.sim_ms = r.sim_seconds * 1000.0;
+      if (r.ok) {
+        rec.status = "ok";
+        rec.objectives = {r.fit_error};
+        rec.metrics = {{"fit_error", r.fit_error}, {"validation_error", r.validation_error}};
+        if (!best || r.fit_error < best->first) best = {r.fit_error, rec.eval_id};
+      } else {
+        rec.status = "failed";
+        rec.error = r.message;
+      }
+      // A re-run after a restart repeats the stored evaluations: count only new ones.
+      if (rec.eval_id >= done_at_start_) {
+        ++batch_done;
+        if (!r.ok) ++batch_failed;
+      }
+      commit.evaluations.push_back(std::move(rec));
+    }
+    if (best) commit.front = storage::FrontRecord{batch, {best->second}, 0.0};
+    commit.checkpoint.generation = batch;
+    commit.checkpoint.state = absl::StrCat("identification step ", b.step, ": ", b.phase);
+    SPRUNG_RETURN_IF_ERROR(CommitWithRetry(commit));
+    if (state_stale_ && store_->UpdateStudyState(plan_.study_id, storage::StudyState::kRunning,
+                                                 "running").ok()) {
+      state_stale_ = false;
+    }
+    next_id += static_cast<int64_t>(b.points->size());
+    done_ += batch_done;
+    failed_ += batch_failed;
+    if (best) best_ = best->first;
+    front_size_ = best ? 1 : 0;
+    generation_ = batch++;
+    PublishProgress(storage::StudyState::kRunning, absl::StrCat("step ", b.step, ": ", b.phase));
+    return absl::OkStatus();
+  };
+  control.on_step = [&](const id::Step& step) {
+    if (++steps_done <= steps_saved || !step_status.ok()) return;
+    const std::string json = StepJson(step);
+    step_status = StoreWithRetry(
+        [&] { return store_->SaveAnalysis(plan_.study_id, kStepAnalysis, json); });
+  };
+
+  StudyJobs evaluator(evaluator_, plan_.study_id);
+  absl::StatusOr<id::IdentificationResult> result = id::Identify(problem, evaluator, control);
+  if (Stopping()) return absl::OkStatus();
+  if (!result.ok()) return result.status();
+  SPRUNG_RETURN_IF_ERROR(step_status);
+  const std::string json = id::ResultToJson(*result, /*with_series=*/true).dump();
+  return StoreWithRetry(
+      [&] { return store_->SaveAnalysis(plan_.study_id, kResultAnalysis, json); });
+}
+
+}  // namespace sprung::coordinator

@@ -1,0 +1,305 @@
+// Identification studies through the coordinator (docs/identification.md, "Through the
+// coordinator") on a real cluster: its own PostgreSQL, two sprung-worker processes and the
+// sprung-coordinator. The record is synthetic, from a quarter car whose truth carries a
+// progressive bump stop the nominal model lacks. The stored result must equal, number for
+// number, the same loop run in this process (the loop is deterministic and the workers run
+// the same simulation), every evaluation the loop made must be stored exactly once (also
+// across a coordinator killed mid-run), and bad specs are refused naming the field with
+// nothing stored.
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "absl/strings/str_cat.h"
+#include "coordinator/dispatch/in_process_evaluator.h"
+#include "coordinator/identification/identify.h"
+#include "coordinator/identification/result_json.h"
+#include "coordinator/identification/spec_proto.h"
+#include "coordinator/identification/synthetic.h"
+#include "gmock/gmock.h"
+#include "gtest/gtest.h"
+#include "nlohmann/json.hpp"
+#include "tests/support/reliability/study_checks.h"
+#include "tests/support/reliability/study_cluster.h"
+
+namespace sprung {
+namespace {
+
+namespace id = coordinator::identification;
+using nlohmann::json;
+using ::testing::HasSubstr;
+using testing::StudyCluster;
+
+constexpr double kRate = 100.0;
+const absl::Duration kStudyTimeout = absl::Minutes(5);
+
+// The quarter car of identify_test.cc with a small budget: a short global search and at most
+// one effect, so a study takes a few hundred evaluations.
+v1::IdentificationSpec BumpStopSpec() {
+  sim::ModelSpec truth{"quarter_car", {}, {{"ks", 29300.0}, {"cs", 3000.0}}};
+  truth.connections.push_back(
+      {"suspension", false,
+       {{"bump_stop", "stop",
+         {{"gap_compression", 0.012}, {"gap_rebound", 10.0}, {"k", 4.0e7}, {"exponent", 2.0}}}}});
+  const int n = static_cast<int>(5 * kRate);
+  id::SyntheticOptions options;
+  options.sample_rate = kRate;
+  absl::StatusOr<id::Record> record = id::SimulateRecord(
+      truth, {{"road", id::BandLimitedNoise(n, kRate, 0.5, 15.0, 0.015, 3)}},
+      {"body_acc", "susp_travel"}, options, "drive");
+  EXPECT_TRUE(record.ok()) << record.status();
+
+  v1::IdentificationSpec spec;
+  spec.set_name("bump stop through the coordinator");
+  spec.mutable_model()->set_topology("quarter_car");
+  v1::MeasuredRecord* r = spec.add_records();
+  r->set_name("drive");
+  if (record.ok()) {
+    r->mutable_time()->Add(record->time.begin(), record->time.end());
+    for (const auto& [name, values] : record->columns) {
+      (*r->mutable_columns())[name].mutable_values()->Add(values.begin(), values.end());
+    }
+  }
+  v1::ChannelMapping* road = spec.add_inputs();
+  road->set_column("road");
+  road->set_target("road");
+  for (const char* output : {"body_acc", "susp_travel"}) {
+    v1::ChannelMapping* o = spec.add_outputs();
+    o->set_column(output);
+    o->set_target(output);
+  }
+  auto parameter = [&](const char* name, double lower, double upper, double initial) {
+    v1::IdentifiedParameter* p = spec.add_parameters();
+    p->set_name(name);
+    p->set_lower(lower);
+    p->set_upper(upper);
+    p->set_initial(initial);
+  };
+  parameter("ks", 10000.0, 60000.0, 20000.0);
+  parameter("cs", 500.0, 8000.0, 2000.0);
+  spec.mutable_fit()->set_record("drive");
+  spec.mutable_fit()->set_t_end(3.0);
+  spec.mutable_validation()->set_record("drive");
+  spec.mutable_validation()->set_t_start(3.0);
+  v1::EffectSites* sites = spec.mutable_sites();
+  sites->add_connections("suspension");
+  sites->set_deflection_output("susp_travel");
+  sites->set_force_output("susp_force");
+  sites->set_damping_parameter("cs");
+  v1::IdentificationBudget* budget = spec.mutable_budget();
+  budget->set_islands(2);
+  budget->set_island_size(6);
+  budget->set_generations(2);
+  budget->set_lm_iterations(25);
+  budget->set_max_effects(1);
+  budget->set_batch_size(8);
+  return spec;
+}
+
+v1::StudySpec Study(const v1::IdentificationSpec& identification) {
+  v1::StudySpec spec;
+  spec.set_name(identification.name());
+  *spec.mutable_algorithm()->mutable_identification() = identification;
+  return spec;
+}
+
+// The same loop in this process: the reference the study must reproduce.
+const id::IdentificationResult& Reference() {
+  static const auto* reference = [] {
+    absl::StatusOr<id::IdentificationProblem> problem = id::ProblemFromSpec(BumpStopSpec(), "");
+    EXPECT_TRUE(problem.ok()) << problem.status();
+    coordinator::InProcessEvaluator evaluator(2);
+    absl::StatusOr<id::IdentificationResult> r = id::Identify(*problem, evaluator);
+    EXPECT_TRUE(r.ok()) << r.status();
+    return new id::IdentificationResult(r.ok() ? *r : id::IdentificationResult{});
+  }();
+  return *reference;
+}
+
+// One cluster for the file, started on the main thread before the tests.
+class ClusterEnvironment : public ::testing::Environment {
+ public:
+  static std::unique_ptr<StudyCluster>& Get() {
+    static auto* cluster = new std::unique_ptr<StudyCluster>();
+    return *cluster;
+  }
+  void SetUp() override {
+    auto c = StudyCluster::Start({});
+    ASSERT_TRUE(c.ok()) << c.status();
+    Get() = std::move(*c);
+  }
+  void TearDown() override { Get().reset(); }
+};
+const auto* const kCluster = ::testing::AddGlobalTestEnvironment(new ClusterEnvironment);
+
+StudyCluster* Cluster() { return ClusterEnvironment::Get().get(); }
+
+// The study's stored analyses of `kind`, parsed.
+std::vector<json> Analyses(const std::string& study_id, const std::string& kind) {
+  std::vector<json> out;
+  absl::StatusOr<v1::StudyResults> results = Cluster()->client().Results(study_id);
+  EXPECT_TRUE(results.ok()) << results.status();
+  if (!results.ok()) return out;
+  for (const v1::StoredAnalysis& a : results->analyses()) {
+    if (a.kind() == kind) out.push_back(json::parse(a.json(), nullptr, false));
+  }
+  return out;
+}
+
+// What the finished study stored, checked against the in-process reference.
+void ExpectStoredLikeTheReference(const std::string& study_id) {
+  const id::IdentificationResult& reference = Reference();
+  ASSERT_FALSE(reference.steps.empty());
+  ASSERT_EQ(reference.effects, std::vector<std::string>{"bump_stop"});
+
+  const std::vector<json> result = Analyses(study_id, "identification");
+  ASSERT_EQ(result.size(), 1u);
+  // Stored through PostgreSQL's jsonb and back: equal as JSON values, series included.
+  EXPECT_TRUE(result[0] == id::ResultToJson(reference, true))
+      << result[0].dump().substr(0, 400) << "\nvs\n"
+      << id::ResultToJson(reference, true).dump().substr(0, 400);
+
+  const std::vector<json> steps = Analyses(study_id, "identification_step");
+  ASSERT_EQ(steps.size(), reference.steps.size());
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    EXPECT_EQ(steps[i]["effect"], reference.steps[i].effect) << "step " << i;
+    EXPECT_EQ(steps[i]["validation_error"].get<double>(),
+              reference.steps[i].fit.validation_error)
+        << "step " << i;
+  }
+
+  // Every evaluation the loop made, once, with its errors; the front is the best fit.
+  absl::StatusOr<testing::StoredEvaluations> stored =
+      testing::ReadStoredEvaluations(Cluster()->db(), study_id);
+  ASSERT_TRUE(stored.ok()) << stored.status();
+  EXPECT_EQ(stored->rows, reference.evaluations);
+  EXPECT_EQ(static_cast<int64_t>(stored->ids.size()), stored->rows);
+  EXPECT_EQ(stored->workers.size(), 2u);
+  absl::StatusOr<std::vector<v1::StoredEvaluation>> evaluations =
+      Cluster()->client().Evaluations(study_id);
+  ASSERT_TRUE(evaluations.ok()) << evaluations.status();
+  double best = INFINITY;
+  int64_t best_id = -1;
+  for (const v1::StoredEvaluation& e : *evaluations) {
+    if (e.status() != "ok") continue;
+    ASSERT_EQ(e.objectives_size(), 1);
+    EXPECT_EQ(e.objectives(0), e.metrics().at("fit_error"));
+    EXPECT_TRUE(e.metrics().contains("validation_error"));
+    EXPECT_TRUE(e.params().contains("ks"));
+    if (e.objectives(0) < best) best = e.objectives(0), best_id = e.eval_id();
+  }
+  // The final fitted point was evaluated and stored, so the best stored fit is at least as good.
+  EXPECT_LE(best, reference.steps.back().fit.fit_error);
+  absl::StatusOr<v1::ParetoFront> front = Cluster()->client().Front(study_id);
+  ASSERT_TRUE(front.ok()) << front.status();
+  ASSERT_EQ(front->points_size(), 1);
+  EXPECT_EQ(front->points(0).eval_id(), best_id);
+}
+
+TEST(IdentificationStudy, StoresEveryEvaluationAndTheResultOfTheInProcessLoopExactly) {
+  ASSERT_NE(Cluster(), nullptr);
+  absl::StatusOr<v1::Study> study = Cluster()->client().Create(Study(BumpStopSpec()));
+  ASSERT_TRUE(study.ok()) << study.status();
+  EXPECT_GT(study->evaluations_total(), 0);
+  testing::WatchRecorder watch(Cluster()->coordinator()->address(), study->id(), kStudyTimeout);
+  ASSERT_TRUE(watch.Join().ok());
+  absl::StatusOr<v1::Study> done =
+      testing::WaitUntilFinished(Cluster()->client(), study->id(), kStudyTimeout);
+  ASSERT_TRUE(done.ok()) << done.status();
+  ASSERT_EQ(done->state(), v1::COMPLETED) << done->message();
+
+  // Watchable like any study: running events name the step and phase, the last is COMPLETED.
+  ASSERT_FALSE(watch.events().empty());
+  EXPECT_EQ(watch.events().back().state(), v1::COMPLETED);
+  bool saw_screening = false, saw_refit = false;
+  for (const v1::ProgressEvent& e : watch.events()) {
+    saw_screening = saw_screening || e.message().find("step 1: screen bump_stop") == 0;
+    saw_refit = saw_refit || e.message().find("step 1: refit bump_stop") == 0;
+  }
+  EXPECT_TRUE(saw_screening);
+  EXPECT_TRUE(saw_refit);
+  EXPECT_EQ(done->evaluations_done(), Reference().evaluations);
+  ExpectStoredLikeTheReference(study->id());
+  std::printf("evaluations %d (estimate %lld), %zu progress events, validation %.4f -> %.4f\n",
+              Reference().evaluations, static_cast<long long>(study->evaluations_total()),
+              watch.events().size(), Reference().initial_validation_error,
+              Reference().final_validation_error);
+}
+
+TEST(IdentificationStudy, AKilledCoordinatorResumesAndStoresTheSameResultOnce) {
+  ASSERT_NE(Cluster(), nullptr);
+  absl::StatusOr<v1::Study> study = Cluster()->client().Create(Study(BumpStopSpec()));
+  ASSERT_TRUE(study.ok()) << study.status();
+  // Mid-run: past the global search, before the end.
+  absl::StatusOr<v1::Study> midway = testing::WaitForStudy(
+      Cluster()->client(), study->id(),
+      [](const v1::Study& s) { return s.evaluations_done() >= 40; }, kStudyTimeout);
+  ASSERT_TRUE(midway.ok()) << midway.status();
+  ASSERT_NE(midway->state(), v1::COMPLETED) << "the study ended before it could be hurt";
+  ASSERT_TRUE(Cluster()->KillCoordinator().ok());
+  ASSERT_TRUE(Cluster()->StartCoordinator().ok());
+  absl::StatusOr<v1::Study> done =
+      testing::WaitUntilFinished(Cluster()->client(), study->id(), kStudyTimeout);
+  ASSERT_TRUE(done.ok()) << done.status();
+  ASSERT_EQ(done->state(), v1::COMPLETED) << done->message();
+  ExpectStoredLikeTheReference(study->id());
+}
+
+TEST(IdentificationStudy, ACancelledStudyStopsWithoutAResult) {
+  ASSERT_NE(Cluster(), nullptr);
+  absl::StatusOr<v1::Study> study = Cluster()->client().Create(Study(BumpStopSpec()));
+  ASSERT_TRUE(study.ok()) << study.status();
+  ASSERT_TRUE(testing::WaitForStudy(Cluster()->client(), study->id(),
+                                    [](const v1::Study& s) { return s.evaluations_done() > 0; },
+                                    kStudyTimeout)
+                  .ok());
+  ASSERT_TRUE(Cluster()->client().Cancel(study->id()).ok());
+  absl::StatusOr<v1::Study> done =
+      testing::WaitUntilFinished(Cluster()->client(), study->id(), kStudyTimeout);
+  ASSERT_TRUE(done.ok()) << done.status();
+  EXPECT_EQ(done->state(), v1::CANCELLED);
+  EXPECT_LT(done->evaluations_done(), Reference().evaluations);
+  EXPECT_TRUE(Analyses(study->id(), "identification").empty());
+}
+
+TEST(IdentificationStudy, BadSpecsAreRefusedNamingTheFieldAndNothingIsStored) {
+  ASSERT_NE(Cluster(), nullptr);
+  absl::StatusOr<std::vector<v1::Study>> before = Cluster()->client().List();
+  ASSERT_TRUE(before.ok()) << before.status();
+  struct Case {
+    std::string field;
+    std::function<void(v1::StudySpec*)> spoil;
+  };
+  const std::vector<Case> cases = {
+      {"algorithm.identification.records[0].csv",
+       [](v1::StudySpec* s) {
+         s->mutable_algorithm()->mutable_identification()->mutable_records(0)->set_csv("a.csv");
+       }},
+      {"variables", [](v1::StudySpec* s) { s->add_variables()->set_name("ks"); }},
+      {"algorithm.identification.parameters[1]",
+       [](v1::StudySpec* s) {
+         s->mutable_algorithm()->mutable_identification()->mutable_parameters(1)->set_lower(9e9);
+       }},
+      {"algorithm.identification.outputs[0]",
+       [](v1::StudySpec* s) {
+         s->mutable_algorithm()->mutable_identification()->mutable_outputs(0)->set_column("nope");
+       }},
+  };
+  for (const Case& c : cases) {
+    v1::StudySpec spec = Study(BumpStopSpec());
+    c.spoil(&spec);
+    absl::StatusOr<v1::Study> s = Cluster()->client().Create(spec);
+    ASSERT_FALSE(s.ok()) << c.field;
+    EXPECT_TRUE(absl::IsInvalidArgument(s.status())) << s.status();
+    EXPECT_THAT(std::string(s.status().message()), HasSubstr(c.field));
+  }
+  absl::StatusOr<std::vector<v1::Study>> after = Cluster()->client().List();
+  ASSERT_TRUE(after.ok()) << after.status();
+  EXPECT_EQ(after->size(), before->size());
+}
+
+}  // namespace
+}  // namespace sprung
