@@ -96,3 +96,8 @@ add_dependencies(sprung_security_process_test sprung sprung-coordinator sprung-w
 sprung_test(sprung_identification_study_test SOURCES identification_study_test.cc
   LIBS sprung_reliability_support sprung_identification sprung_dispatch nlohmann_json::nlohmann_json)
 add_dependencies(sprung_identification_study_test sprung sprung-coordinator sprung-worker)
+
+# `sprung identify` offline on the example spec and its independent record.
+sprung_test(sprung_cli_identify_test SOURCES cli_identify_test.cc
+  LIBS sprung_test_support nlohmann_json::nlohmann_json)
+add_dependencies(sprung_cli_identify_test sprung)
