@@ -193,6 +193,7 @@ struct FitOutcome {
   Eigen::VectorXd x;
   FitSummary summary;
   PointResponse response;  // with series
+  double cost = 0.0;       // least-squares cost at x (data and constraint penalties)
   int evaluations = 0;
 };
 
@@ -223,6 +224,20 @@ absl::StatusOr<FitOutcome> FitAll(const IdentificationProblem& problem, ModelUnd
   out.x = lm.x;
   out.summary = Summarise(out.sim->model(), lm, out.response.validation_error,
                           static_cast<int>(lm.residual.size()));
+  out.cost = lm.cost;
+  // With constraints the least-squares cost carries their penalties; the fit error is the data's.
+  if (!problem.constraints.empty()) out.summary.fit_error = out.response.fit_error;
+  for (std::size_t c = 0; c < problem.constraints.size(); ++c) {
+    const OutputLimit& limit = problem.constraints[c];
+    LimitCheck check{LimitName(limit), out.response.limit_values[c], limit.bound, limit.at_least,
+                     out.response.limit_violations[c]};
+    if (check.violation > 0.0) {
+      out.summary.warnings.push_back(absl::StrFormat(
+          "constraint %s violated: %.6g %s %.6g", check.name, check.value,
+          limit.at_least ? "<" : ">", check.bound));
+    }
+    out.summary.constraints.push_back(std::move(check));
+  }
   out.evaluations = objective.evaluations();
   return out;
 }
@@ -299,6 +314,18 @@ MotionScales Scales(const IdentificationProblem& problem, const Diagnosis& d,
     }
   }
   return s;
+}
+
+// Empty when `refit` keeps every constraint at least as well as `current`; else which not.
+std::string WorseLimit(const FitSummary& current, const FitSummary& refit) {
+  for (std::size_t c = 0; c < refit.constraints.size(); ++c) {
+    const LimitCheck& now = refit.constraints[c];
+    if (now.violation > current.constraints[c].violation * (1.0 + 1e-9)) {
+      return absl::StrFormat("violates constraint %s: %.6g %s %.6g", now.name, now.value,
+                             now.at_least ? "<" : ">", now.bound);
+    }
+  }
+  return "";
 }
 
 // Empty when the effect's strength parameters are significant; else why not.
@@ -387,7 +414,7 @@ absl::StatusOr<IdentificationResult> Identify(const IdentificationProblem& probl
         may_add ? BuildLibrary(problem.sites, Scales(problem, step.diagnosis, fit.response),
                                problem.sites.damping_parameter)
                 : std::vector<Effect>{};
-    const double cost = fit.summary.fit_error * fit.summary.fit_error;
+    const double cost = fit.cost;
     for (const Effect& effect : library) {
       if (std::find(result.effects.begin(), result.effects.end(), effect.name) != result.effects.end()) {
         continue;
@@ -477,7 +504,9 @@ absl::StatusOr<IdentificationResult> Identify(const IdentificationProblem& probl
       c.validation_error = refit->summary.validation_error;
       c.delta_bic = refit->summary.bic - fit.summary.bic;
       const double gain = 1.0 - c.validation_error / fit.summary.validation_error;
-      if (gain < problem.acceptance.min_validation_gain) {
+      if (const std::string worse = WorseLimit(fit.summary, refit->summary); !worse.empty()) {
+        c.verdict = worse;
+      } else if (gain < problem.acceptance.min_validation_gain) {
         c.verdict = absl::StrFormat("validation error gain %.2f %% below %.2f %%", 100 * gain,
                                     100 * problem.acceptance.min_validation_gain);
       } else if (const std::string weak = Insignificant(library, c.effect, refit->summary,

@@ -29,10 +29,20 @@ struct ParameterEstimate {
   double upper = 0.0;
 };
 
+// A constraint at the fitted point.
+struct LimitCheck {
+  std::string name;
+  double value = 0.0;      // worst over the records
+  double bound = 0.0;
+  bool at_least = false;
+  double violation = 0.0;  // 0: kept
+};
+
 struct FitSummary {
   std::vector<ParameterEstimate> parameters;
   std::vector<std::vector<double>> correlation;
   std::vector<std::string> warnings;
+  std::vector<LimitCheck> constraints;
   double fit_error = 0.0;         // normalised (see simulation.h)
   double validation_error = 0.0;
   double bic = 0.0;               // n ln(RSS / n) + k ln n on the fit residual

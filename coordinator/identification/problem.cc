@@ -8,6 +8,7 @@
 #include "common/status_macros.h"
 #include "coordinator/identification/effects.h"
 #include "worker/sim/excitation/csv_channels.h"
+#include "worker/sim/metrics/metric.h"
 #include "worker/sim/models/compiled_model.h"
 
 namespace sprung::coordinator::identification {
@@ -210,6 +211,30 @@ absl::Status ValidateProblem(const IdentificationProblem& p) {
                         absl::StrCat("unknown effect '", p.sites.effects[i], "'"));
     }
   }
+  std::set<std::string> limit_names;
+  for (std::size_t i = 0; i < p.constraints.size(); ++i) {
+    const OutputLimit& c = p.constraints[i];
+    const std::string f = absl::StrCat("constraints[", i, "]");
+    if (model->OutputIndex(c.metric.output) < 0) {
+      return FieldError(f + ".metric.output",
+                        absl::StrCat("unknown output '", c.metric.output, "' of model ",
+                                     p.model.topology));
+    }
+    const Record* fit = nullptr;
+    for (const Record& r : p.records) {
+      if (r.name == p.fit.record) fit = &r;
+    }
+    if (fit != nullptr && fit->time.size() >= 2) {
+      const double duration = fit->time.back() - fit->time.front();
+      SPRUNG_RETURN_IF_ERROR(sim::ValidateMetric(
+          c.metric, static_cast<double>(fit->time.size() - 1) / duration, duration, f + ".metric"));
+    }
+    if (!std::isfinite(c.bound)) return FieldError(f + ".bound", "must be finite");
+    if (!std::isfinite(c.weight) || c.weight <= 0.0) return FieldError(f + ".weight", "must be > 0");
+    if (!limit_names.insert(LimitName(c)).second) {
+      return FieldError(f + ".name", absl::StrCat("'", LimitName(c), "' repeated"));
+    }
+  }
   const FitBudget& b = p.budget;
   if (b.islands < 1 || b.island_size < 2 || b.generations < 0 || b.lm_iterations < 1 ||
       b.screen_lm_iterations < 1 || b.max_effects < 0 || b.batch_size < 1 || b.max_refits < 1 ||
@@ -220,6 +245,11 @@ absl::Status ValidateProblem(const IdentificationProblem& p) {
                                 "0 <= min_explained < 1");
   }
   return absl::OkStatus();
+}
+
+std::string LimitName(const OutputLimit& limit) {
+  return limit.name.empty() ? absl::StrCat(limit.metric.output, " ", limit.metric.kind)
+                            : limit.name;
 }
 
 absl::StatusOr<Record> ParseRecordCsv(const std::string& text, const std::string& name,

@@ -107,6 +107,19 @@ struct Acceptance {
   double min_z = 3.0;
 };
 
+// A limit the identified model must keep on the records it is fitted to (a mount's travel
+// limit): a worker metric of one output, e.g. max_abs of mount_travel <= 0.02 m, over every
+// simulated record (metric.scenario is ignored). A violation adds the penalty residual
+// weight * violation / |bound| (bound 0: the violation itself) to the least squares, and a
+// candidate effect whose refit violates a limit more than the current fit does is refused.
+struct OutputLimit {
+  std::string name;        // empty: "<output> <kind>"
+  sim::MetricSpec metric;
+  bool at_least = false;   // false: metric <= bound; true: metric >= bound
+  double bound = 0.0;
+  double weight = 10.0;
+};
+
 struct IdentificationProblem {
   std::string name;
   sim::ModelSpec model;
@@ -120,6 +133,7 @@ struct IdentificationProblem {
   double f_low = 0.0;   // frequency domain band (Hz); f_high 0 = Nyquist
   double f_high = 0.0;
   EffectSites sites;
+  std::vector<OutputLimit> constraints;
   FitBudget budget;
   Acceptance acceptance;
 };
@@ -128,6 +142,9 @@ struct IdentificationProblem {
 // ragged or non-uniform records, non-finite samples, lower > upper, empty windows, ...
 // Compiles the model (sim layer) to check targets and channels.
 absl::Status ValidateProblem(const IdentificationProblem& problem);
+
+// The limit's name in reports: its name, or "<output> <kind>".
+std::string LimitName(const OutputLimit& limit);
 
 // Loads CSV text into a Record keeping only `columns` (in model units after scale/offset are
 // applied later). Tolerates quoted header names and one trailing comma per line (spreadsheet

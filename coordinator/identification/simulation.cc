@@ -118,7 +118,14 @@ absl::StatusOr<std::unique_ptr<Simulation>> Simulation::Create(
     }
     input->scenarios.push_back(std::move(scenario));
     for (const std::string& o : outputs) input->series.push_back({r.name, o});
+    for (std::size_t c = 0; c < problem.constraints.size(); ++c) {
+      sim::MetricSpec m = problem.constraints[c].metric;
+      m.name = absl::StrCat("constraint ", c, " on ", r.name);
+      m.scenario = r.name;
+      input->metrics.push_back(std::move(m));
+    }
   }
+  s->records_ = static_cast<int>(records.size());
   // Prepare once here so that a model the effects broke is refused before any evaluation.
   SPRUNG_RETURN_IF_ERROR(sim::Prepare(*input).status());
   s->input_ = std::move(input);
@@ -142,7 +149,34 @@ absl::StatusOr<std::unique_ptr<Simulation>> Simulation::Create(
   return s;
 }
 
+bool Simulation::Limits(const sim::CandidateResult& r, PointResponse* p) const {
+  const std::size_t data = static_cast<std::size_t>(p->residual.size());
+  p->residual.conservativeResize(static_cast<int>(data + problem_->constraints.size()));
+  for (std::size_t c = 0; c < problem_->constraints.size(); ++c) {
+    const OutputLimit& limit = problem_->constraints[c];
+    // The worst record decides: the largest value for an upper limit, the smallest for a lower.
+    double worst = limit.at_least ? INFINITY : -INFINITY;
+    for (int sc = 0; sc < records_; ++sc) {
+      const auto it = r.metrics.find(
+          absl::StrCat("constraint ", c, " on ", input_->scenarios[sc].name));
+      if (it == r.metrics.end() || !std::isfinite(it->second)) return false;
+      worst = limit.at_least ? std::min(worst, it->second) : std::max(worst, it->second);
+    }
+    const double violation =
+        limit.at_least ? std::max(0.0, limit.bound - worst) : std::max(0.0, worst - limit.bound);
+    const double scale = limit.bound != 0.0 ? std::abs(limit.bound) : 1.0;
+    p->limit_values.push_back(worst);
+    p->limit_violations.push_back(violation);
+    p->residual[static_cast<int>(data + c)] = limit.weight * violation / scale;
+  }
+  return true;
+}
+
 int Simulation::residual_size() const {
+  return DataSize() + static_cast<int>(problem_->constraints.size());
+}
+
+int Simulation::DataSize() const {
   const Window& w = windows_[0];
   if (problem_->domain == FitDomain::kTime) {
     return static_cast<int>(w.measured.size()) * (w.end - w.begin);
@@ -240,6 +274,10 @@ absl::StatusOr<std::vector<PointResponse>> Simulation::Run(
     p.validation_error = Score(windows_[1], val, nullptr);
     p.ok = std::isfinite(p.fit_error) && std::isfinite(p.validation_error);
     if (!p.ok) p.message = "non-finite error";
+    if (p.ok && !problem_->constraints.empty()) {
+      p.ok = Limits(r, &p);
+      if (!p.ok) p.message = "a constraint's metric is not finite";
+    }
     if (keep_series) {
       if (deflection_series_ >= 0) p.deflection = windows[0][deflection_series_];
       if (force_series_ >= 0) p.force = windows[0][force_series_];

@@ -3,6 +3,9 @@
 // (what least squares minimises), the fit and validation errors, and (on request) the series
 // behind them for diagnosis and plots.
 //
+// Constraints (problem.h OutputLimit) are worker metrics on every simulated record; their
+// penalty entries follow the data entries in the fit residual, and fit_error is the data's.
+//
 // Time domain: error^2 = sum_o w_o MSE_o / var_o / sum_o w_o over the window (the normalised
 // RMS error: 0 perfect, 1 no better than the measured mean). Frequency domain: the RMS over
 // outputs and band bins of log10 PSD_sim - log10 PSD_measured (seed 001's log-PSD least
@@ -34,6 +37,9 @@ struct PointResponse {
   Eigen::VectorXd residual;      // fit residual, sum of squares = fit_error^2
   double fit_error = 0.0;
   double validation_error = 0.0;
+  // Per problem constraint: its worst value over the simulated records, and the violation
+  // (0 when kept) the penalty entries at the end of `residual` were made from.
+  std::vector<double> limit_values, limit_violations;
   std::string worker;            // where it ran
   double sim_seconds = 0.0;
   // With keep_series: per mapped output, simulated (delayed) over the fit and validation
@@ -61,7 +67,7 @@ class Simulation {
   const ModelUnderTest& model() const { return model_; }
   const Window& fit_window() const { return windows_[0]; }
   const Window& validation_window() const { return windows_[1]; }
-  // Number of residual entries (the n of the information criterion).
+  // Number of residual entries (the n of the information criterion): data and constraints.
   int residual_size() const;
 
   // One response per point (values in model().parameters order). Errors: the evaluator's
@@ -76,6 +82,10 @@ class Simulation {
   // Error and (fit only) residual entries of one window from its simulated outputs.
   double Score(const Window& w, const std::vector<std::vector<double>>& simulated,
                Eigen::VectorXd* residual) const;
+  // The constraints' values, violations and penalty entries (appended to p->residual);
+  // false when a constraint's metric is missing or not finite.
+  bool Limits(const sim::CandidateResult& r, PointResponse* p) const;
+  int DataSize() const;
 
   const IdentificationProblem* problem_ = nullptr;
   ModelUnderTest model_;
@@ -86,6 +96,7 @@ class Simulation {
   int deflection_series_ = -1;           // offset within a scenario's series, or -1
   int force_series_ = -1;
   int delay_parameter_ = -1;
+  int records_ = 0;                      // simulated records (scenarios)
 };
 
 }  // namespace sprung::coordinator::identification

@@ -105,6 +105,10 @@ absl::StatusOr<IdentificationProblem> ProblemFromSpec(const v1::IdentificationSp
   p.sites.friction_velocity = s.friction_velocity();
   p.sites.damping_parameter = s.damping_parameter();
   p.sites.effects.assign(s.effects().begin(), s.effects().end());
+  for (const v1::OutputLimit& c : spec.constraints()) {
+    p.constraints.push_back({c.name(), worker::ToSim(c.metric()), c.at_least(), c.bound(),
+                             c.weight() == 0.0 ? 10.0 : c.weight()});
+  }
   const v1::IdentificationBudget& b = spec.budget();
   if (b.islands() != 0) p.budget.islands = b.islands();
   if (b.island_size() != 0) p.budget.island_size = b.island_size();
