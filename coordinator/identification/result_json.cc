@@ -1,6 +1,9 @@
 #include "coordinator/identification/result_json.h"
 
 #include <cmath>
+#include <map>
+
+#include "absl/strings/str_cat.h"
 
 namespace sprung::coordinator::identification {
 namespace {
@@ -23,7 +26,9 @@ nlohmann::json ModelJson(const sim::ModelSpec& m) {
   return {{"topology", m.topology}, {"connections", connections}, {"parameters", m.parameters}};
 }
 
-nlohmann::json StepJson(const Step& s, bool with_series) {
+}  // namespace
+
+nlohmann::json StepToJson(const Step& s, bool with_series) {
   nlohmann::json parameters = nlohmann::json::array();
   for (const ParameterEstimate& p : s.fit.parameters) {
     parameters.push_back({{"name", p.name},
@@ -81,22 +86,254 @@ nlohmann::json StepJson(const Step& s, bool with_series) {
                       {"residual_psd", d.residual_psd},
                       {"measured_psd", d.measured_psd},
                       {"deflection", d.deflection},
-                      {"velocity", d.velocity}};
+                      {"velocity", d.velocity},
+                      {"validation_measured", d.validation_measured},
+                      {"validation_simulated", d.validation_simulated}};
   }
   return j;
 }
 
-}  // namespace
-
 nlohmann::json ResultToJson(const IdentificationResult& result, bool with_series) {
   nlohmann::json steps = nlohmann::json::array();
-  for (const Step& s : result.steps) steps.push_back(StepJson(s, with_series));
+  for (const Step& s : result.steps) steps.push_back(StepToJson(s, with_series));
   return {{"name", result.name},
           {"effects", result.effects},
           {"initial_validation_error", Number(result.initial_validation_error)},
           {"final_validation_error", Number(result.final_validation_error)},
           {"evaluations", result.evaluations},
           {"steps", steps}};
+}
+
+namespace {
+
+// Reads ResultToJson's keys back, keeping the first error as "<path>: <what>" (paths like
+// "steps[2].parameters[0].value"); later reads return defaults so the parse reads straight.
+class JsonReader {
+ public:
+  absl::Status status() const { return status_; }
+
+  // The member `key` of `obj` (which must be an object), or nullptr after recording why not.
+  const nlohmann::json* Member(const nlohmann::json& obj, const std::string& path,
+                               const std::string& key) {
+    if (!obj.is_object()) {
+      Fail(path, "not an object");
+      return nullptr;
+    }
+    const auto it = obj.find(key);
+    if (it == obj.end()) {
+      Fail(Join(path, key), "missing");
+      return nullptr;
+    }
+    return &*it;
+  }
+
+  // null (what Number() writes for NaN and infinities) reads back as NaN.
+  double Double(const nlohmann::json& v, const std::string& path) {
+    if (v.is_null()) return std::nan("");
+    if (v.is_number()) return v.get<double>();
+    Fail(path, "not a number");
+    return 0.0;
+  }
+  int Int(const nlohmann::json& v, const std::string& path) {
+    if (v.is_number_integer()) return v.get<int>();
+    Fail(path, "not an integer");
+    return 0;
+  }
+  bool Bool(const nlohmann::json& v, const std::string& path) {
+    if (v.is_boolean()) return v.get<bool>();
+    Fail(path, "not a boolean");
+    return false;
+  }
+  std::string String(const nlohmann::json& v, const std::string& path) {
+    if (v.is_string()) return v.get<std::string>();
+    Fail(path, "not a string");
+    return "";
+  }
+
+  // The same on a member.
+  double Double(const nlohmann::json& obj, const std::string& path, const char* key) {
+    const nlohmann::json* v = Member(obj, path, key);
+    return v ? Double(*v, Join(path, key)) : 0.0;
+  }
+  int Int(const nlohmann::json& obj, const std::string& path, const char* key) {
+    const nlohmann::json* v = Member(obj, path, key);
+    return v ? Int(*v, Join(path, key)) : 0;
+  }
+  bool Bool(const nlohmann::json& obj, const std::string& path, const char* key) {
+    const nlohmann::json* v = Member(obj, path, key);
+    return v ? Bool(*v, Join(path, key)) : false;
+  }
+  std::string String(const nlohmann::json& obj, const std::string& path, const char* key) {
+    const nlohmann::json* v = Member(obj, path, key);
+    return v ? String(*v, Join(path, key)) : "";
+  }
+
+  // Calls read(element, "<path>[i]") for every element of the array member `key`.
+  template <typename F>
+  void Array(const nlohmann::json& obj, const std::string& path, const char* key, F read) {
+    const nlohmann::json* v = Member(obj, path, key);
+    if (v == nullptr) return;
+    const std::string at = Join(path, key);
+    if (!v->is_array()) return Fail(at, "not an array");
+    for (std::size_t i = 0; i < v->size() && status_.ok(); ++i) {
+      read((*v)[i], absl::StrCat(at, "[", i, "]"));
+    }
+  }
+  std::vector<double> Doubles(const nlohmann::json& v, const std::string& path) {
+    std::vector<double> out;
+    if (!v.is_array()) {
+      Fail(path, "not an array");
+      return out;
+    }
+    for (std::size_t i = 0; i < v.size() && status_.ok(); ++i) {
+      out.push_back(Double(v[i], absl::StrCat(path, "[", i, "]")));
+    }
+    return out;
+  }
+  std::vector<double> Doubles(const nlohmann::json& obj, const std::string& path,
+                              const char* key) {
+    const nlohmann::json* v = Member(obj, path, key);
+    return v ? Doubles(*v, Join(path, key)) : std::vector<double>();
+  }
+  std::vector<std::string> Strings(const nlohmann::json& obj, const std::string& path,
+                                   const char* key) {
+    std::vector<std::string> out;
+    Array(obj, path, key, [&](const nlohmann::json& v, const std::string& at) {
+      out.push_back(String(v, at));
+    });
+    return out;
+  }
+  // An object member of numbers ({name: value}), in key order.
+  std::vector<std::pair<std::string, double>> NumberMap(const nlohmann::json& obj,
+                                                        const std::string& path,
+                                                        const char* key) {
+    std::vector<std::pair<std::string, double>> out;
+    const nlohmann::json* v = Member(obj, path, key);
+    if (v == nullptr) return out;
+    const std::string at = Join(path, key);
+    if (!v->is_object()) {
+      Fail(at, "not an object");
+      return out;
+    }
+    for (const auto& [name, value] : v->items()) {
+      out.emplace_back(name, Double(value, Join(at, name)));
+    }
+    return out;
+  }
+
+ private:
+  static std::string Join(const std::string& path, const std::string& key) {
+    return path.empty() ? key : absl::StrCat(path, ".", key);
+  }
+  void Fail(const std::string& path, const std::string& what) {
+    if (status_.ok()) status_ = absl::InvalidArgumentError(absl::StrCat(path, ": ", what));
+  }
+
+  absl::Status status_;
+};
+
+std::map<std::string, double> ToMap(const std::vector<std::pair<std::string, double>>& pairs) {
+  return {pairs.begin(), pairs.end()};
+}
+
+sim::ModelSpec ModelFromJson(JsonReader& in, const nlohmann::json& j, const std::string& path) {
+  sim::ModelSpec m;
+  m.topology = in.String(j, path, "topology");
+  in.Array(j, path, "connections", [&](const nlohmann::json& c, const std::string& at) {
+    sim::ConnectionSpec connection;
+    connection.name = in.String(c, at, "name");
+    connection.replace_defaults = in.Bool(c, at, "replace_defaults");
+    in.Array(c, at, "elements", [&](const nlohmann::json& e, const std::string& e_at) {
+      connection.elements.push_back({in.String(e, e_at, "type"), in.String(e, e_at, "name"),
+                                     ToMap(in.NumberMap(e, e_at, "parameters"))});
+    });
+    m.connections.push_back(std::move(connection));
+  });
+  m.parameters = ToMap(in.NumberMap(j, path, "parameters"));
+  return m;
+}
+
+Step StepFromJson(JsonReader& in, const nlohmann::json& j, const std::string& path) {
+  Step s;
+  s.index = in.Int(j, path, "index");
+  s.effect = in.String(j, path, "effect");
+  s.description = in.String(j, path, "description");
+  s.fit.fit_error = in.Double(j, path, "fit_error");
+  s.fit.validation_error = in.Double(j, path, "validation_error");
+  s.fit.bic = in.Double(j, path, "bic");
+  s.delta_bic = in.Double(j, path, "delta_bic");
+  s.fit.n = in.Int(j, path, "n");
+  s.fit.k = in.Int(j, path, "k");
+  s.fit.condition = in.Double(j, path, "condition");
+  s.fit.lm_iterations = in.Int(j, path, "lm_iterations");
+  s.evaluations = in.Int(j, path, "evaluations");
+  in.Array(j, path, "parameters", [&](const nlohmann::json& p, const std::string& at) {
+    ParameterEstimate e;
+    e.name = in.String(p, at, "name");
+    e.value = in.Double(p, at, "value");
+    e.std_error = in.Double(p, at, "std_error");
+    e.lower = in.Double(p, at, "lower");
+    e.upper = in.Double(p, at, "upper");
+    s.fit.parameters.push_back(std::move(e));
+  });
+  in.Array(j, path, "correlation", [&](const nlohmann::json& row, const std::string& at) {
+    s.fit.correlation.push_back(in.Doubles(row, at));
+  });
+  s.fit.warnings = in.Strings(j, path, "warnings");
+  s.moved = in.NumberMap(j, path, "moved");
+  if (const nlohmann::json* model = in.Member(j, path, "model")) {
+    s.model = ModelFromJson(in, *model, absl::StrCat(path, ".model"));
+  }
+  in.Array(j, path, "candidates", [&](const nlohmann::json& c, const std::string& at) {
+    CandidateScore score;
+    score.effect = in.String(c, at, "effect");
+    score.description = in.String(c, at, "description");
+    score.screened_error = in.Double(c, at, "screened_error");
+    score.explained = in.Double(c, at, "explained");
+    score.refitted = in.Bool(c, at, "refitted");
+    score.fit_error = in.Double(c, at, "fit_error");
+    score.validation_error = in.Double(c, at, "validation_error");
+    score.delta_bic = in.Double(c, at, "delta_bic");
+    score.accepted = in.Bool(c, at, "accepted");
+    score.verdict = in.String(c, at, "verdict");
+    s.candidates.push_back(std::move(score));
+  });
+  // Series are there only when written with_series.
+  if (j.is_object() && j.contains("diagnosis")) {
+    const nlohmann::json& d = j["diagnosis"];
+    const std::string at = absl::StrCat(path, ".diagnosis");
+    Diagnosis& out = s.diagnosis;
+    out.sample_rate = in.Double(d, at, "sample_rate");
+    out.measured = in.Doubles(d, at, "measured");
+    out.simulated = in.Doubles(d, at, "simulated");
+    out.residual = in.Doubles(d, at, "residual");
+    out.frequency = in.Doubles(d, at, "frequency");
+    out.residual_psd = in.Doubles(d, at, "residual_psd");
+    out.measured_psd = in.Doubles(d, at, "measured_psd");
+    out.deflection = in.Doubles(d, at, "deflection");
+    out.velocity = in.Doubles(d, at, "velocity");
+    out.validation_measured = in.Doubles(d, at, "validation_measured");
+    out.validation_simulated = in.Doubles(d, at, "validation_simulated");
+  }
+  return s;
+}
+
+}  // namespace
+
+absl::StatusOr<IdentificationResult> ResultFromJson(const nlohmann::json& j) {
+  JsonReader in;
+  IdentificationResult r;
+  if (!j.is_object()) return absl::InvalidArgumentError("result: not an object");
+  r.name = in.String(j, "", "name");
+  r.effects = in.Strings(j, "", "effects");
+  r.initial_validation_error = in.Double(j, "", "initial_validation_error");
+  r.final_validation_error = in.Double(j, "", "final_validation_error");
+  r.evaluations = in.Int(j, "", "evaluations");
+  in.Array(j, "", "steps", [&](const nlohmann::json& s, const std::string& at) {
+    r.steps.push_back(StepFromJson(in, s, at));
+  });
+  if (!in.status().ok()) return in.status();
+  return r;
 }
 
 }  // namespace sprung::coordinator::identification

@@ -6,17 +6,31 @@
 //             "model": {"topology", "connections", "parameters"} (fixed values),
 //             "candidates": [{"effect", "description", "screened_error", "explained",
 //             "refitted", "fit_error", "validation_error", "delta_bic", "accepted",
-//             "verdict"}]}]}
-// Series (diagnosis) are left out unless `with_series`. Pure; thread-safe.
+//             "verdict"}],
+//             "diagnosis": {"sample_rate", "measured", "simulated", "residual", "frequency",
+//             "residual_psd", "measured_psd", "deflection", "velocity", "validation_measured",
+//             "validation_simulated"}}]}
+// Series (diagnosis) are left out unless `with_series`. Non-finite numbers are null. Pure;
+// thread-safe.
 #ifndef SPRUNG_COORDINATOR_IDENTIFICATION_RESULT_JSON_H_
 #define SPRUNG_COORDINATOR_IDENTIFICATION_RESULT_JSON_H_
 
+#include "absl/status/statusor.h"
 #include "coordinator/identification/identify.h"
 #include "nlohmann/json.hpp"
 
 namespace sprung::coordinator::identification {
 
 nlohmann::json ResultToJson(const IdentificationResult& result, bool with_series = false);
+
+// One step's object of "steps" (the coordinator stores it after every completed step).
+nlohmann::json StepToJson(const Step& step, bool with_series);
+
+// The inverse of ResultToJson(result, true), for reports and the CLI's output of a result
+// stored by the coordinator: null numbers read back as NaN, "moved" comes back in key order,
+// and a step without "diagnosis" (written without series) gets empty series.
+// INVALID_ARGUMENT naming the path: "steps[2].fit_error: missing".
+absl::StatusOr<IdentificationResult> ResultFromJson(const nlohmann::json& j);
 
 }  // namespace sprung::coordinator::identification
 

@@ -60,7 +60,33 @@ absl::StatusOr<Record> LoadRecord(const v1::MeasuredRecord& r, const std::set<st
   return record;
 }
 
+// The record columns the mappings read (a CSV record loads only these).
+std::set<std::string> MappedColumns(const v1::IdentificationSpec& spec) {
+  std::set<std::string> columns;
+  for (const v1::ChannelMapping& m : spec.inputs()) columns.insert(m.column());
+  for (const v1::ChannelMapping& m : spec.outputs()) columns.insert(m.column());
+  return columns;
+}
+
 }  // namespace
+
+absl::StatusOr<v1::IdentificationSpec> InlineRecords(const v1::IdentificationSpec& spec,
+                                                     const std::string& base_dir) {
+  v1::IdentificationSpec out = spec;
+  const std::set<std::string> columns = MappedColumns(spec);
+  for (int i = 0; i < spec.records_size(); ++i) {
+    SPRUNG_ASSIGN_OR_RETURN(Record r, LoadRecord(spec.records(i), columns, base_dir,
+                                                 absl::StrCat("records[", i, "]")));
+    v1::MeasuredRecord& inlined = *out.mutable_records(i);
+    inlined.Clear();
+    inlined.set_name(spec.records(i).name());
+    inlined.mutable_time()->Assign(r.time.begin(), r.time.end());
+    for (const auto& [name, values] : r.columns) {
+      (*inlined.mutable_columns())[name].mutable_values()->Assign(values.begin(), values.end());
+    }
+  }
+  return out;
+}
 
 absl::StatusOr<IdentificationProblem> ProblemFromSpec(const v1::IdentificationSpec& spec,
                                                       const std::string& base_dir) {
@@ -69,9 +95,7 @@ absl::StatusOr<IdentificationProblem> ProblemFromSpec(const v1::IdentificationSp
   p.model = worker::ToSim(spec.model());
   for (const v1::ChannelMapping& m : spec.inputs()) p.inputs.push_back(Map(m));
   for (const v1::ChannelMapping& m : spec.outputs()) p.outputs.push_back(Map(m));
-  std::set<std::string> columns;
-  for (const ChannelMap& m : p.inputs) columns.insert(m.column);
-  for (const ChannelMap& m : p.outputs) columns.insert(m.column);
+  const std::set<std::string> columns = MappedColumns(spec);
   for (int i = 0; i < spec.records_size(); ++i) {
     SPRUNG_ASSIGN_OR_RETURN(Record r, LoadRecord(spec.records(i), columns, base_dir,
                                                  absl::StrCat("records[", i, "]")));

@@ -16,6 +16,13 @@ namespace sprung::coordinator::identification {
 absl::StatusOr<IdentificationProblem> ProblemFromSpec(const v1::IdentificationSpec& spec,
                                                       const std::string& base_dir);
 
+// `spec` with every record inline (time + columns, as the coordinator needs them: it reads no
+// client files): CSV records are loaded as ProblemFromSpec loads them (resample_hz and t_max
+// applied, only the mapped columns), inline ones are cut to t_max; csv, time_column,
+// resample_hz and t_max come back cleared. Errors as ProblemFromSpec's for the records.
+absl::StatusOr<v1::IdentificationSpec> InlineRecords(const v1::IdentificationSpec& spec,
+                                                     const std::string& base_dir);
+
 }  // namespace sprung::coordinator::identification
 
 #endif  // SPRUNG_COORDINATOR_IDENTIFICATION_SPEC_PROTO_H_

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "cli/client/proto_file.h"
 #include "google/protobuf/text_format.h"
 #include "gtest/gtest.h"
 
@@ -51,6 +52,57 @@ TEST(SpecProtoTest, RefusesAnUnknownDomainAndAMissingCsvNamingTheField) {
   spec.mutable_records(0)->clear_columns();
   spec.mutable_records(0)->set_csv("no/such/file.csv");
   s = ProblemFromSpec(spec, "/nonexistent").status();
+  EXPECT_TRUE(absl::IsNotFound(s)) << s;
+  EXPECT_NE(s.message().find("records[0].csv"), std::string::npos) << s;
+}
+
+// The records ProblemFromSpec makes from the inlined spec, read with no base directory, are
+// bit for bit those it makes from the CSV: as given, and resampled and cut.
+TEST(SpecProtoTest, InlinedRecordsAreTheRecordsTheCsvGives) {
+  const std::string examples = SPRUNG_IDENTIFICATION_EXAMPLES;
+  v1::IdentificationSpec spec;
+  ASSERT_TRUE(
+      cli::ReadMessageFile(examples + "/identify-quarter-car-bump-stop.yaml", &spec).ok());
+  v1::IdentificationSpec resampled = spec;
+  resampled.mutable_records(0)->set_resample_hz(40.0);
+  resampled.mutable_records(0)->set_t_max(3.31);
+  resampled.mutable_fit()->set_t_end(2.0);  // both windows inside the cut record
+  resampled.mutable_validation()->set_t_start(2.0);
+  for (const v1::IdentificationSpec& s : {spec, resampled}) {
+    absl::StatusOr<IdentificationProblem> from_csv = ProblemFromSpec(s, examples);
+    ASSERT_TRUE(from_csv.ok()) << from_csv.status();
+    absl::StatusOr<v1::IdentificationSpec> inlined = InlineRecords(s, examples);
+    ASSERT_TRUE(inlined.ok()) << inlined.status();
+    const v1::MeasuredRecord& r = inlined->records(0);
+    EXPECT_TRUE(r.csv().empty());
+    EXPECT_TRUE(r.time_column().empty());
+    EXPECT_EQ(r.resample_hz(), 0.0);
+    EXPECT_EQ(r.t_max(), 0.0);
+    absl::StatusOr<IdentificationProblem> from_inline = ProblemFromSpec(*inlined, "");
+    ASSERT_TRUE(from_inline.ok()) << from_inline.status();
+    ASSERT_EQ(from_inline->records.size(), 1u);
+    const Record& a = from_csv->records[0];
+    const Record& b = from_inline->records[0];
+    EXPECT_EQ(b.name, "drive");
+    EXPECT_EQ(b.time, a.time);  // vector ==: every sample equal
+    EXPECT_EQ(b.columns, a.columns);
+    EXPECT_EQ(b.columns.size(), 3u);  // road, body_acc, susp_travel (not t)
+    const absl::Status valid = ValidateProblem(*from_inline);
+    EXPECT_TRUE(valid.ok()) << valid;
+  }
+  // 800 samples at 100 Hz as given; 40 Hz up to 3.31 s after resampling.
+  absl::StatusOr<v1::IdentificationSpec> inlined = InlineRecords(resampled, examples);
+  ASSERT_TRUE(inlined.ok());
+  EXPECT_EQ(inlined->records(0).time_size(), 133);
+  EXPECT_EQ(InlineRecords(spec, examples)->records(0).time_size(), 800);
+}
+
+TEST(SpecProtoTest, InliningAMissingCsvNamesTheRecord) {
+  v1::IdentificationSpec spec = Spec(kBase);
+  spec.mutable_records(0)->clear_time();
+  spec.mutable_records(0)->clear_columns();
+  spec.mutable_records(0)->set_csv("no/such/file.csv");
+  absl::Status s = InlineRecords(spec, "/nonexistent").status();
   EXPECT_TRUE(absl::IsNotFound(s)) << s;
   EXPECT_NE(s.message().find("records[0].csv"), std::string::npos) << s;
 }
