@@ -9,14 +9,13 @@
 
 #include "cli/client/proto_file.h"
 #include "cli/client/studies_client.h"
+#include "cli/study_follow.h"
 #include "cli/study_output.h"
 #include "cli/study_results_output.h"
 #include "cli/verbs.h"
 
 namespace sprung::cli {
 namespace {
-
-constexpr absl::Duration kWatchTimeout = absl::Hours(24 * 7);
 
 struct StudyFlags {
   std::string coordinator;
@@ -38,23 +37,15 @@ void AddCoordinatorFlag(CLI::App* cmd, StudyFlags& f) {
 // Follows a study to its end: a live line on a terminal, one line per event otherwise, JSON
 // lines with --json. Exit 0 when it completed, 1 when it failed or was cancelled.
 int Follow(const char* verb, StudiesClient& client, const std::string& id, bool json) {
-  const bool tty = !json && isatty(STDOUT_FILENO);
-  v1::ProgressEvent last;
-  absl::Status s = client.Watch(id, kWatchTimeout, [&](const v1::ProgressEvent& e) {
-    last = e;
-    if (json) {
-      std::cout << ProgressToJson(e).dump() << std::endl;
-    } else if (tty) {
-      std::cout << "\r\033[K" << ProgressLine(e) << std::flush;
-    } else {
-      std::cout << ProgressLine(e) << std::endl;
-    }
-  });
-  if (tty) std::cout << "\n";
-  if (!s.ok()) return Fail(verb, s, kExitFailure);
-  if (last.state() != v1::COMPLETED) {
-    std::cerr << "sprung " << verb << ": study " << id << " ended " << StateName(last.state())
-              << ": " << last.message() << "\n";
+  FollowOutput output;
+  output.out = &std::cout;
+  output.json = json;
+  output.live = !json && isatty(STDOUT_FILENO);
+  absl::StatusOr<v1::ProgressEvent> last = FollowStudy(client, id, output);
+  if (!last.ok()) return Fail(verb, last.status(), kExitFailure);
+  if (last->state() != v1::COMPLETED) {
+    std::cerr << "sprung " << verb << ": study " << id << " ended " << StateName(last->state())
+              << ": " << last->message() << "\n";
     return kExitFailure;
   }
   return kExitOk;

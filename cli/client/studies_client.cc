@@ -15,10 +15,17 @@ absl::Status FromGrpc(const grpc::Status& s) {
 
 constexpr absl::Duration kUnaryDeadline = absl::Seconds(60);
 
+// Stored identification results carry their series (tens of MiB for long records); gRPC's
+// client default is 4 MiB.
+constexpr int kMaxReceiveBytes = 256 << 20;
+
 }  // namespace
 
 StudiesClient::StudiesClient(const std::string& address) {
-  security::ClientCredentials credentials = security::ClientChannelFromEnvironment(address);
+  grpc::ChannelArguments arguments;
+  arguments.SetMaxReceiveMessageSize(kMaxReceiveBytes);
+  security::ClientCredentials credentials =
+      security::ClientChannelFromEnvironment(address, arguments);
   setup_ = credentials.setup;
   stub_ = v1::Studies::NewStub(credentials.channel);
 }
