@@ -4,6 +4,8 @@
 #include <vector>
 
 #include "absl/strings/str_format.h"
+#include "absl/strings/str_join.h"
+#include "coordinator/identification/result_json.h"
 
 namespace sprung::cli {
 namespace {
@@ -176,6 +178,37 @@ json ResultsToJson(const v1::StudyResults& results) {
   return out;
 }
 
+namespace {
+
+// One line per stored identification step, and a summary of the result: the series it carries
+// are for `sprung identify --study` and its report, not for this listing.
+void PrintIdentificationStep(const json& step, std::ostream& out) {
+  const json effect = step.is_object() ? step.value("effect", json()) : json();
+  out << "identification step " << (step.is_object() ? Num(step.value("index", json())) : "*")
+      << " " << (effect.is_string() && !effect.get<std::string>().empty()
+                     ? effect.get<std::string>() : "(nominal)")
+      << ": fit error " << (step.is_object() ? Num(step.value("fit_error", json())) : "*")
+      << ", validation error "
+      << (step.is_object() ? Num(step.value("validation_error", json())) : "*") << "\n";
+}
+
+void PrintIdentification(const json& j, std::ostream& out) {
+  absl::StatusOr<coordinator::identification::IdentificationResult> r =
+      coordinator::identification::ResultFromJson(j);
+  if (!r.ok()) {
+    out << "identification: unreadable (" << r.status().message() << ")\n";
+    return;
+  }
+  out << absl::StrFormat(
+      "identification: validation error %.5f -> %.5f; effects: %s; %d steps, %d evaluations "
+      "(sprung identify --study ID prints the table and writes the report)\n",
+      r->initial_validation_error, r->final_validation_error,
+      r->effects.empty() ? "none" : absl::StrJoin(r->effects, ", "),
+      static_cast<int>(r->steps.size()), r->evaluations);
+}
+
+}  // namespace
+
 void PrintResults(const v1::StudyResults& results, std::ostream& out) {
   for (const auto& a : results.analyses()) {
     const json j = json::parse(a.json());
@@ -188,6 +221,10 @@ void PrintResults(const v1::StudyResults& results, std::ostream& out) {
       PrintSweep(j, out);
     } else if (a.kind() == "validation") {
       PrintValidation(j, out);
+    } else if (a.kind() == "identification_step") {
+      PrintIdentificationStep(j, out);
+    } else if (a.kind() == "identification") {
+      PrintIdentification(j, out);
     } else {
       out << a.kind() << ": " << j.dump() << "\n";
     }
