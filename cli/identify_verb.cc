@@ -127,9 +127,10 @@ int RunOffline(const IdentifyFlags& flags, const v1::IdentificationSpec& spec) {
 }
 
 // A finished identification study's stored result, printed as offline. Fails (exit 1) while
-// it runs, when it failed or was cancelled, and when it stored no result.
+// it runs, when it failed or was cancelled, and when it stored no result. `spec_file` (empty
+// when not known) goes into the report's note.
 int PrintStudyResult(const IdentifyFlags& flags, StudiesClient& client,
-                     const std::string& study_id) {
+                     const std::string& study_id, const std::string& spec_file) {
   absl::StatusOr<v1::Study> study = client.Get(study_id);
   if (!study.ok()) return Fail(kVerb, study.status(), kExitFailure);
   if (!IsTerminal(study->state())) {
@@ -176,8 +177,10 @@ int PrintStudyResult(const IdentifyFlags& flags, StudiesClient& client,
   }
   const v1::IdentificationSpec& spec = study->spec().algorithm().identification();
   const std::string label = spec.outputs_size() > 0 ? spec.outputs(0).target() : "output";
-  return PrintResult(flags, *result, label, absl::StrCat("Study ", study_id),
-                     spec.model().topology());
+  const std::string source = spec_file.empty()
+                                 ? absl::StrCat("Study ", study_id)
+                                 : absl::StrCat("Spec ", spec_file, ", study ", study_id);
+  return PrintResult(flags, *result, label, source, spec.model().topology());
 }
 
 // Submits the spec as a study with its records inline, after the checks the offline path
@@ -206,7 +209,7 @@ int RunOnCoordinator(const IdentifyFlags& flags, const v1::IdentificationSpec& s
   progress.out = flags.quiet ? nullptr : &std::cerr;
   absl::StatusOr<v1::ProgressEvent> last = FollowStudy(client, study->id(), progress);
   if (!last.ok()) return Fail(kVerb, last.status(), kExitFailure);
-  return PrintStudyResult(flags, client, study->id());
+  return PrintStudyResult(flags, client, study->id(), flags.spec);
 }
 
 int RunIdentify(const IdentifyFlags& flags) {
@@ -224,7 +227,7 @@ int RunIdentify(const IdentifyFlags& flags) {
     StudiesClient client(flags.coordinator.empty()
                              ? EnvOr("SPRUNG_COORDINATOR", "127.0.0.1:7070")
                              : flags.coordinator);
-    return PrintStudyResult(flags, client, flags.study);
+    return PrintStudyResult(flags, client, flags.study, "");
   }
   v1::IdentificationSpec spec;
   if (absl::Status s = ReadMessageFile(flags.spec, &spec); !s.ok()) {
