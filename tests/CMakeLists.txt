@@ -79,7 +79,8 @@ add_dependencies(sprung_reliability_load_test sprung-coordinator sprung-worker)
 
 # The HTTP port, the dashboard in headless Chromium and `sprung report` (docs/dashboard.md).
 sprung_test(sprung_dashboard_test SOURCES dashboard_test.cc
-  LIBS sprung_reliability_support sprung_study_view sprung_storage_postgres)
+  LIBS sprung_reliability_support sprung_study_view sprung_storage_postgres
+  sprung_identification)
 add_dependencies(sprung_dashboard_test sprung-coordinator sprung-worker sprung sprung_web)
 
 # The study types of issue 5 (weighting, DOE, sweep + TOPSIS, validation) on one cluster.

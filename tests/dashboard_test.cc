@@ -3,6 +3,9 @@
 // dashboard loaded in headless Chromium (Debian's chromium) while a study runs; and
 // `sprung report` checked for being self-contained and rendered by Chromium from a file.
 // Artifacts (a screenshot, the report) are kept in <build>/test-artifacts/.
+#include <algorithm>
+#include <cctype>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -15,8 +18,10 @@
 
 #include "absl/strings/numbers.h"
 #include "absl/strings/str_cat.h"
+#include "absl/strings/str_format.h"
 #include "absl/strings/str_split.h"
 #include "cli/client/proto_file.h"
+#include "coordinator/identification/synthetic.h"
 #include "coordinator/http/view/http_fetch.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
@@ -32,6 +37,7 @@ namespace sprung {
 namespace {
 
 namespace fs = std::filesystem;
+namespace id = coordinator::identification;
 using ::testing::HasSubstr;
 using testing::StudyCluster;
 using view::HttpGet;
@@ -114,6 +120,203 @@ std::string Attribute(const std::string& dom, const std::string& element_id,
   const std::regex re(absl::StrCat("id=\"", element_id, "\"[^>]*", attribute, "=\"([^\"]*)\""));
   std::smatch m;
   return std::regex_search(dom, m, re) ? m[1].str() : "";
+}
+
+// The quarter car with a hidden progressive bump stop of tests/identification_study_test.cc
+// (BumpStopSpec there, copied): a short global search and at most one effect, so the study
+// takes a few hundred evaluations and about 10 s on two workers.
+v1::IdentificationSpec BumpStopSpec() {
+  constexpr double kRate = 100.0;
+  sim::ModelSpec truth{"quarter_car", {}, {{"ks", 29300.0}, {"cs", 3000.0}}};
+  truth.connections.push_back(
+      {"suspension", false,
+       {{"bump_stop", "stop",
+         {{"gap_compression", 0.012}, {"gap_rebound", 10.0}, {"k", 4.0e7}, {"exponent", 2.0}}}}});
+  const int n = static_cast<int>(5 * kRate);
+  id::SyntheticOptions options;
+  options.sample_rate = kRate;
+  absl::StatusOr<id::Record> record = id::SimulateRecord(
+      truth, {{"road", id::BandLimitedNoise(n, kRate, 0.5, 15.0, 0.015, 3)}},
+      {"body_acc", "susp_travel"}, options, "drive");
+  EXPECT_TRUE(record.ok()) << record.status();
+
+  v1::IdentificationSpec spec;
+  spec.set_name("bump stop through the coordinator");
+  spec.mutable_model()->set_topology("quarter_car");
+  v1::MeasuredRecord* r = spec.add_records();
+  r->set_name("drive");
+  if (record.ok()) {
+    r->mutable_time()->Add(record->time.begin(), record->time.end());
+    for (const auto& [name, values] : record->columns) {
+      (*r->mutable_columns())[name].mutable_values()->Add(values.begin(), values.end());
+    }
+  }
+  v1::ChannelMapping* road = spec.add_inputs();
+  road->set_column("road");
+  road->set_target("road");
+  for (const char* output : {"body_acc", "susp_travel"}) {
+    v1::ChannelMapping* o = spec.add_outputs();
+    o->set_column(output);
+    o->set_target(output);
+  }
+  auto parameter = [&](const char* name, double lower, double upper, double initial) {
+    v1::IdentifiedParameter* p = spec.add_parameters();
+    p->set_name(name);
+    p->set_lower(lower);
+    p->set_upper(upper);
+    p->set_initial(initial);
+  };
+  parameter("ks", 10000.0, 60000.0, 20000.0);
+  parameter("cs", 500.0, 8000.0, 2000.0);
+  spec.mutable_fit()->set_record("drive");
+  spec.mutable_fit()->set_t_end(3.0);
+  spec.mutable_validation()->set_record("drive");
+  spec.mutable_validation()->set_t_start(3.0);
+  v1::EffectSites* sites = spec.mutable_sites();
+  sites->add_connections("suspension");
+  sites->set_deflection_output("susp_travel");
+  sites->set_force_output("susp_force");
+  sites->set_damping_parameter("cs");
+  v1::IdentificationBudget* budget = spec.mutable_budget();
+  budget->set_islands(2);
+  budget->set_island_size(6);
+  budget->set_generations(2);
+  budget->set_lm_iterations(25);
+  budget->set_max_effects(1);
+  budget->set_batch_size(8);
+  return spec;
+}
+
+// A number as web/src/dashboard.js's fmt() writes it: integers as they are, below 1e-3 or
+// from 1e6 on as toExponential(4) ("1.2345e-4"), else six significant digits without
+// trailing zeros.
+std::string DashboardNumber(double v) {
+  if (v == std::floor(v) && std::abs(v) < 1e15) return absl::StrCat(static_cast<int64_t>(v));
+  const double a = std::abs(v);
+  if (a < 1e-3 || a >= 1e6) {
+    const std::string s = absl::StrFormat("%.4e", v);
+    const size_t e = s.find('e');
+    const int exponent = std::stoi(s.substr(e + 1));
+    return absl::StrCat(s.substr(0, e), "e", exponent < 0 ? "-" : "+", std::abs(exponent));
+  }
+  return absl::StrFormat("%.6g", v);
+}
+
+// `html` without its <script> elements (a report inlines its data and Chart.js there).
+std::string WithoutScripts(const std::string& html) {
+  std::string out;
+  size_t at = 0;
+  while (true) {
+    const size_t open = html.find("<script", at);
+    out += html.substr(at, open == std::string::npos ? std::string::npos : open - at);
+    if (open == std::string::npos) break;
+    const size_t close = html.find("</script>", open);
+    if (close == std::string::npos) break;
+    at = close + std::string("</script>").size();
+  }
+  return out;
+}
+
+// The most numbers `text` has in one run separated by commas ("1, 2.5, -3e-4" is 3).
+int LongestNumberRun(const std::string& text) {
+  const auto digit = [](char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; };
+  const auto in_number = [&](char c) {
+    return digit(c) || c == '.' || c == '-' || c == '+' || c == 'e' || c == 'E';
+  };
+  int longest = 0, run = 0;
+  bool after_comma = false;
+  size_t i = 0;
+  while (i < text.size()) {
+    const char c = text[i];
+    const bool starts = (digit(c) || ((c == '-' || c == '.') && i + 1 < text.size() &&
+                                      digit(text[i + 1]))) &&
+                        (i == 0 || !std::isalnum(static_cast<unsigned char>(text[i - 1])));
+    if (!starts) {
+      after_comma = false;
+      ++i;
+      continue;
+    }
+    size_t j = i;
+    while (j < text.size() && in_number(text[j])) ++j;
+    run = after_comma ? run + 1 : 1;
+    longest = std::max(longest, run);
+    size_t k = j;
+    while (k < text.size() && text[k] == ' ') ++k;
+    after_comma = k < text.size() && text[k] == ',';
+    if (after_comma) {
+      ++k;
+      while (k < text.size() && text[k] == ' ') ++k;
+      i = k;
+    } else {
+      i = j;
+    }
+  }
+  return longest;
+}
+
+// From `<tag ... id="element_id"` to the matching `</tag>` (no nesting of the same tag in
+// the dashboard's sections and tables); empty when absent.
+std::string Element(const std::string& dom, const std::string& tag, const std::string& element_id) {
+  const std::regex re(absl::StrCat("<", tag, "[^>]*id=\"", element_id, "\""));
+  std::smatch m;
+  if (!std::regex_search(dom, m, re)) return "";
+  const size_t start = static_cast<size_t>(m.position(0));
+  const size_t end = dom.find(absl::StrCat("</", tag, ">"), start);
+  return dom.substr(start, end == std::string::npos ? std::string::npos : end - start);
+}
+
+// Body rows of a rendered table.
+int TableRows(const std::string& table) {
+  const size_t body = table.find("<tbody>");
+  int rows = 0;
+  for (size_t at = table.find("<tr>", body); body != std::string::npos && at != std::string::npos;
+       at = table.find("<tr>", at + 1)) {
+    ++rows;
+  }
+  return rows;
+}
+
+// Chart.js sizes a canvas it drew into with an inline style; an undrawn one has none.
+bool ChartDrawn(const std::string& dom, const std::string& canvas_id) {
+  return std::regex_search(dom, std::regex(absl::StrCat("<canvas id=\"", canvas_id,
+                                                        "\"[^>]*style=\"[^\"]*width")));
+}
+
+// What the identification section of a rendered dashboard or report must show of the stored
+// result `r` (the "identification" analysis): every step in the step table with the effect
+// it added and its validation error, the final validation error, the final parameters, each
+// step's candidates, the three charts drawn, and no series printed as numbers.
+void ExpectIdentificationView(const std::string& dom, const nlohmann::json& r,
+                              const std::string& where) {
+  SCOPED_TRACE(where);
+  // The series (hundreds of samples per step) are drawn, not printed; the generic view of
+  // any other analysis summarises long arrays.
+  EXPECT_LE(LongestNumberRun(WithoutScripts(dom)), 50);
+  EXPECT_THAT(Element(dom, "section", "progress"), HasSubstr("objective fit_error (min)"));
+  const std::string section = Element(dom, "section", "identification");
+  ASSERT_FALSE(section.empty()) << dom.substr(0, 3000);
+  EXPECT_EQ(Attribute(dom, "identification", "data-complete"), "yes");
+  const std::string steps = Element(section, "table", "ident-steps");
+  ASSERT_EQ(TableRows(steps), static_cast<int>(r["steps"].size())) << steps;
+  EXPECT_THAT(steps, HasSubstr("<td>bump_stop</td>"));
+  for (const auto& step : r["steps"]) {
+    EXPECT_THAT(steps, HasSubstr(absl::StrCat("<td>", DashboardNumber(step["validation_error"]), "</td>")));
+  }
+  const std::string final_validation = DashboardNumber(r["final_validation_error"].get<double>());
+  EXPECT_THAT(steps, HasSubstr(absl::StrCat("<td>", final_validation, "</td>")));
+  EXPECT_THAT(section, HasSubstr(absl::StrCat("id=\"ident-final-validation\">", final_validation, "<")));
+  const std::string parameters = Element(section, "table", "ident-parameters");
+  for (const auto& p : r["steps"].back()["parameters"]) {
+    EXPECT_THAT(parameters, HasSubstr(absl::StrCat("<td>", p["name"].get<std::string>(), "</td>")));
+    EXPECT_THAT(parameters, HasSubstr(absl::StrCat("<td>", DashboardNumber(p["std_error"]), "</td>")));
+  }
+  EXPECT_THAT(Element(section, "table", "ident-moves"), HasSubstr("<td>ks</td>"));
+  for (const auto& c : r["steps"][0]["candidates"]) {
+    EXPECT_THAT(section, HasSubstr(absl::StrCat("<td>", c["effect"].get<std::string>(), "</td>")));
+  }
+  for (const char* canvas : {"ident-overlay", "ident-psd", "ident-restoring"}) {
+    EXPECT_TRUE(ChartDrawn(dom, canvas)) << canvas << " was not drawn";
+  }
 }
 
 class DashboardTest : public ::testing::Test {
@@ -421,6 +624,83 @@ TEST_F(DashboardTest, ReportIsSelfContainedAndCarriesTheStudysFigures) {
   EXPECT_THAT(*dom, HasSubstr("k_s"));
   nlohmann::json printed = nlohmann::json::parse(run->stdout_text);
   EXPECT_EQ(printed["front_points"].get<size_t>(), stored.size());
+}
+
+TEST_F(DashboardTest, AnIdentificationStudyShowsItsStepsChartsAndParametersNotItsSeries) {
+  v1::StudySpec spec;
+  spec.set_name("bump stop on the dashboard");
+  *spec.mutable_algorithm()->mutable_identification() = BumpStopSpec();
+  auto study = cluster_->client().Create(spec);
+  ASSERT_TRUE(study.ok()) << study.status();
+  auto done = testing::WaitUntilFinished(cluster_->client(), study->id(), absl::Minutes(3));
+  ASSERT_TRUE(done.ok()) << done.status();
+  ASSERT_EQ(done->state(), v1::COMPLETED) << done->message();
+
+  // The stored result, as the API gives it.
+  auto results = cluster_->client().Results(study->id());
+  ASSERT_TRUE(results.ok()) << results.status();
+  nlohmann::json result, first_step;
+  for (const v1::StoredAnalysis& a : results->analyses()) {
+    if (a.kind() == "identification") result = nlohmann::json::parse(a.json());
+    if (a.kind() == "identification_step" && first_step.is_null()) {
+      first_step = nlohmann::json::parse(a.json());
+    }
+  }
+  ASSERT_TRUE(result.is_object());
+  ASSERT_EQ(result["effects"], nlohmann::json::array({"bump_stop"}));
+  ASSERT_EQ(result["steps"].size(), 2u);
+  ASSERT_GT(result["steps"][0]["diagnosis"]["measured"].size(), 50u);  // series worth hiding
+  std::cout << "identification " << study->id() << ": " << done->evaluations_done()
+            << " evaluations, validation error " << result["initial_validation_error"] << " -> "
+            << result["final_validation_error"] << "\n";
+
+  const std::string url = absl::StrCat("http://", *http_, "/#/study/", study->id());
+  auto dom = Chromium(url, "--dump-dom", 3000);
+  ASSERT_TRUE(dom.ok()) << dom.status();
+  ExpectIdentificationView(*dom, result, "dashboard");
+  EXPECT_EQ(Attribute(*dom, "progress", "data-state"), "completed");
+  auto front = cluster_->client().Front(study->id());
+  ASSERT_TRUE(front.ok()) << front.status();
+  ASSERT_EQ(front->points_size(), 1);
+  EXPECT_EQ(FrontIdsInDom(*dom), std::set<int64_t>{front->points(0).eval_id()});
+  const std::string shot = ArtifactDir() + "/dashboard-identification.png";
+  fs::remove(shot);
+  auto screenshot = Chromium(url, "--screenshot=" + shot, 3000);
+  ASSERT_TRUE(screenshot.ok()) << screenshot.status();
+  EXPECT_GT(fs::file_size(shot), 20000u);
+  std::cout << "identification screenshot: " << shot << "\n";
+
+  const std::string out = ArtifactDir() + "/report-identification.html";
+  fs::remove(out);
+  auto run = testing::RunSprung({"report", study->id(), "--out", out, "--coordinator",
+                                 cluster_->coordinator()->address(), "--http", *http_});
+  ASSERT_TRUE(run.ok()) << run.status();
+  ASSERT_TRUE(run->exit.success()) << run->stderr_text;
+  auto report = Chromium("file://" + out, "--dump-dom", 3000);
+  ASSERT_TRUE(report.ok()) << report.status();
+  ExpectIdentificationView(*report, result, "report");
+
+  // While a study runs only its steps so far are stored: the step table shows them, without
+  // charts (they need the final result's series). A second study, cancelled at its start,
+  // given the first step exactly as the runner stored it, is such a state, frozen.
+  auto partial = cluster_->client().Create(spec);
+  ASSERT_TRUE(partial.ok()) << partial.status();
+  ASSERT_TRUE(cluster_->client().Cancel(partial->id()).ok());
+  ASSERT_TRUE(testing::WaitUntilFinished(cluster_->client(), partial->id(), absl::Seconds(30)).ok());
+  auto store = storage::PostgresStudyStore::Connect(cluster_->db(), {});
+  ASSERT_TRUE(store.ok()) << store.status();
+  ASSERT_TRUE((*store)->SaveAnalysis(partial->id(), "identification_step", first_step.dump()).ok());
+  auto partial_dom = Chromium(absl::StrCat("http://", *http_, "/#/study/", partial->id()),
+                              "--dump-dom", 3000);
+  ASSERT_TRUE(partial_dom.ok()) << partial_dom.status();
+  EXPECT_EQ(Attribute(*partial_dom, "identification", "data-complete"), "no");
+  const std::string partial_steps = Element(*partial_dom, "table", "ident-steps");
+  EXPECT_GE(TableRows(partial_steps), 1);
+  EXPECT_THAT(partial_steps, HasSubstr(absl::StrCat(
+                                 "<td>", DashboardNumber(first_step["validation_error"]), "</td>")));
+  EXPECT_THAT(Element(*partial_dom, "table", "ident-parameters"), HasSubstr("<td>cs</td>"));
+  EXPECT_EQ(partial_dom->find("id=\"ident-overlay\""), std::string::npos);
+  EXPECT_LE(LongestNumberRun(*partial_dom), 50);
 }
 
 TEST_F(DashboardTest, ReportRefusesAnUnknownStudyAndWritesNothing) {
