@@ -393,7 +393,7 @@
       decisions.map((d) => '<h3>decision: ' + esc(d.method) + '</h3>' + renderJson({ asked: d.spec, ranking: d.ranking }, 0)).join('') +
       '</section>';
     const frontTitle = cols.identification ?
-      'Best fit so far: batch ' + front.generation + (front.points.length ? ', evaluation ' + front.points[0].eval_id : ', none yet') :
+      (['completed', 'failed', 'cancelled'].includes(p.state) ? 'Best fit: batch ' : 'Best fit so far: batch ') + front.generation + (front.points.length ? ', evaluation ' + front.points[0].eval_id : ', none yet') :
       'Front: generation ' + front.generation + ', ' + front.points.length + ' points, hypervolume ' + fmt(front.hypervolume);
     app.innerHTML =
       '<h1 id="study-title" data-study-id="' + esc(s.id) + '">' + esc(s.name) + ' <span class="muted">' + esc(s.id) + '</span> ' + stateSpan(p.state) + '</h1>' +
