@@ -266,7 +266,7 @@
         (r.final_validation_error > 0 ? ' (÷ ' + fmt(r.initial_validation_error / r.final_validation_error) + ')' : '') +
         ' · ' + fmt(r.evaluations) + ' evaluations</p>' :
       '<p class="ident-summary">' + steps.length + ' step' + (steps.length === 1 ? '' : 's') + ' completed so far (' + esc(state) +
-        ') · validation error ' + fmt(first.validation_error) + ' → ' + fmt(last.validation_error) +
+        ') · validation error ' + fmt(first.validation_error) + (last !== first ? ' → ' + fmt(last.validation_error) : '') +
         '<br><span class="muted">The charts appear with the whole result when the study completes.</span></p>';
     const charts = r && hasSeries(first) && hasSeries(last);
     const overlay = charts ? overlaySeries(last.diagnosis) : null;
