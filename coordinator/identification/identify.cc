@@ -356,13 +356,16 @@ int64_t EstimatedEvaluations(const IdentificationProblem& problem) {
   const int64_t library = static_cast<int64_t>(
       BuildLibrary(problem.sites, MotionScales{}, problem.sites.damping_parameter).size());
   const int64_t k = static_cast<int64_t>(problem.parameters.size());
-  // A least-squares fit: a Jacobian (k + 1 points) per iteration, then the fitted point.
-  auto fit = [&](int64_t params) { return b.lm_iterations * (params + 1) + 1; };
+  // Levenberg-Marquardt (levenberg_marquardt.cc): the start, per iteration a Jacobian (one
+  // point per parameter) and three dampings (one attempt), then the final Jacobian and the
+  // fitted point with its series.
+  auto fit = [&](int64_t params) { return 2 + params + b.lm_iterations * (params + 3); };
   int64_t total = fit(k);
   if (b.generations > 0) total += static_cast<int64_t>(b.islands) * b.island_size * b.generations + 1;
   for (int s = 1; s <= b.max_effects; ++s) {
     const int64_t before = k + 2 * (s - 1);  // an effect brings about two parameters
-    total += (library - (s - 1)) * b.screen_lm_iterations * 3;
+    // Screening: the start and, per iteration, an effect's own (at most three) parameters.
+    total += (library - (s - 1)) * (1 + b.screen_lm_iterations * 6);
     total += std::min<int64_t>(b.max_refits, library) * fit(before + 2);
   }
   return total;
@@ -405,7 +408,7 @@ absl::StatusOr<IdentificationResult> Identify(const IdentificationProblem& probl
     if (control.cancelled != nullptr && control.cancelled->load()) {
       return absl::CancelledError("identification cancelled");
     }
-    // Screen every candidate: its own parameters fitted, the rest held at the current fit.
+    // Screen every candidate: a short fit of the model with it, from the current fit.
     std::vector<CandidateScore> scores;
     std::vector<ModelUnderTest> models;
     std::vector<Eigen::VectorXd> starts;
@@ -425,7 +428,6 @@ absl::StatusOr<IdentificationResult> Identify(const IdentificationProblem& probl
       }
       ModelUnderTest m = fit.sim->model();
       std::vector<double> values(fit.x.data(), fit.x.data() + fit.x.size());
-      const int before = static_cast<int>(m.parameters.size());
       ApplyEffect(effect, problem.sites, problem.sites.damping_parameter, &m.model, &m.parameters, &values);
       Eigen::VectorXd full = Eigen::Map<Eigen::VectorXd>(values.data(), values.size());
       CandidateScore score;
@@ -439,13 +441,11 @@ absl::StatusOr<IdentificationResult> Identify(const IdentificationProblem& probl
         starts.push_back(full);
         continue;
       }
-      std::vector<int> own = Range(before, static_cast<int>(m.parameters.size()));
-      if (effect.takes_over_damping) {
-        for (std::size_t i = 0; i < m.parameters.size(); ++i) {
-          if (m.parameters[i].name == problem.sites.damping_parameter) own.push_back(static_cast<int>(i));
-        }
-      }
-      Objective objective(**sim, evaluator, problem, control, own, full, s,
+      // Every parameter is free, not only the effect's: the fit without the effect has partly
+      // absorbed it (a hidden cubic term stiffened the fitted ks by 26 %), and with the base
+      // held there the right effect explains little and ranks below imitations.
+      Objective objective(**sim, evaluator, problem, control,
+                          Range(0, static_cast<int>(m.parameters.size())), full, s,
                           absl::StrCat("screen ", effect.name));
       LmOptions options;
       options.max_iterations = problem.budget.screen_lm_iterations;

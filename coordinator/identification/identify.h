@@ -1,6 +1,6 @@
 // The identification loop: fit (MIGA global search, then Levenberg-Marquardt), diagnose the
-// residual, screen every candidate effect of the library (its own parameters fitted with the
-// rest held), refit the best ones with everything free, accept one only if it lowers both the
+// residual, screen every candidate effect of the library (a short fit of the model with it, all
+// parameters free), refit the best ones longer, accept one only if it lowers both the
 // held-out validation error and the BIC, and repeat until none is accepted
 // (docs/identification.md). Runs through an Evaluator, so the same engine runs in-process or
 // on a worker pool; a step callback reports progress and a cancellation flag stops it.
@@ -64,7 +64,7 @@ struct Diagnosis {
 struct CandidateScore {
   std::string effect;
   std::string description;
-  double screened_error = 0.0;   // fit error with only its own parameters fitted
+  double screened_error = 0.0;   // fit error after the short screening fit
   double explained = 0.0;        // fraction of the residual's sum of squares it removes
   bool refitted = false;
   double fit_error = 0.0;        // after the full refit

@@ -87,7 +87,7 @@ struct FitBudget {
   int island_size = 10;
   int generations = 6;
   int lm_iterations = 30;
-  int screen_lm_iterations = 4;  // per candidate effect, own parameters only
+  int screen_lm_iterations = 4;  // per candidate effect (every parameter free)
   // Candidates refitted with everything free: the best-ranked ones that explain at least
   // min_explained of the residual's sum of squares in screening, at most max_refits.
   int max_refits = 3;

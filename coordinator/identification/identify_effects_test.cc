@@ -1,0 +1,116 @@
+// The loop across the library on a quarter car (seed 004 corner, ks 29300 N/m, cs 3000 N s/m)
+// whose truth carries one effect the nominal model lacks, 1 % measurement noise: each must be
+// named, the validation error at least halved and the truth recovered within 5 %. The truths
+// use other element types than the library where one exists (a digressive damper for the
+// asymmetry, Berg friction), so the library's parametrisation is checked, not echoed.
+#include <cmath>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "coordinator/dispatch/in_process_evaluator.h"
+#include "coordinator/identification/identify.h"
+#include "coordinator/identification/synthetic.h"
+#include "gtest/gtest.h"
+
+namespace sprung::coordinator::identification {
+namespace {
+
+constexpr double kRate = 100.0;
+
+struct HiddenEffect {
+  std::string label;
+  sim::ElementSpec truth;               // added to the suspension connection
+  std::string effect;                   // the library effect that must be named
+  std::map<std::string, double> expect; // fitted parameter -> truth value
+};
+
+IdentificationResult IdentifyWithHidden(const HiddenEffect& h) {
+  sim::ModelSpec truth{"quarter_car", {}, {{"ks", 29300.0}, {"cs", 3000.0}}};
+  truth.connections.push_back({"suspension", false, {h.truth}});
+  SyntheticOptions options;
+  options.sample_rate = kRate;
+  absl::StatusOr<Record> record = SimulateRecord(
+      truth, {{"road", BandLimitedNoise(static_cast<int>(5 * kRate), kRate, 0.5, 15.0, 0.015, 3)}},
+      {"body_acc", "susp_travel"}, options, "drive");
+  EXPECT_TRUE(record.ok()) << record.status();
+  IdentificationProblem p;
+  p.name = h.label;
+  p.model = {"quarter_car", {}, {}};
+  p.records = {*record};
+  p.inputs = {{"road", "road"}};
+  p.outputs = {{"body_acc", "body_acc"}, {"susp_travel", "susp_travel"}};
+  p.parameters = {{"ks", {}, 10000.0, 60000.0, 20000.0}, {"cs", {}, 500.0, 8000.0, 2000.0}};
+  p.fit = {"drive", 0.0, 3.0};
+  p.validation = {"drive", 3.0, 0.0};
+  p.sites.connections = {"suspension"};
+  p.sites.deflection_output = "susp_travel";
+  p.sites.force_output = "susp_force";
+  p.sites.damping_parameter = "cs";
+  p.budget.generations = 3;
+  p.budget.lm_iterations = 50;
+  InProcessEvaluator evaluator(2);
+  absl::StatusOr<IdentificationResult> r = Identify(p, evaluator);
+  EXPECT_TRUE(r.ok()) << r.status();
+  return r.ok() ? *r : IdentificationResult{};
+}
+
+class HiddenEffectTest : public ::testing::TestWithParam<HiddenEffect> {};
+
+TEST_P(HiddenEffectTest, IsNamedHalvesTheValidationErrorAndRecoversTheTruthWithin5Percent) {
+  const HiddenEffect& h = GetParam();
+  const IdentificationResult r = IdentifyWithHidden(h);
+  ASSERT_FALSE(r.steps.empty());
+  ASSERT_EQ(r.effects, std::vector<std::string>{h.effect});
+  EXPECT_LT(r.final_validation_error, 0.5 * r.initial_validation_error);
+  const Step& last = r.steps.back();
+  std::printf("%s: validation %.4f -> %.4f, %d evaluations\n", h.label.c_str(),
+              r.initial_validation_error, r.final_validation_error, r.evaluations);
+  for (const auto& [name, value] : h.expect) {
+    bool found = false;
+    for (const ParameterEstimate& e : last.fit.parameters) {
+      if (e.name != name) continue;
+      found = true;
+      std::printf("  %-26s %.6g (truth %.6g, %+.2f %%)\n", name.c_str(), e.value, value,
+                  100.0 * (e.value / value - 1.0));
+      EXPECT_NEAR(e.value, value, 0.05 * std::abs(value)) << name;
+    }
+    EXPECT_TRUE(found) << name;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    QuarterCar, HiddenEffectTest,
+    ::testing::Values(
+        // A hardening spring the linear fit absorbs into ks (+26 % there).
+        HiddenEffect{"cubic",
+                     {"polynomial_spring", "hidden", {{"k1", 0.0}, {"k2", 0.0}, {"k3", 1.0e7}}},
+                     "cubic_stiffness",
+                     {{"ks", 29300.0}, {"cs", 3000.0}, {"cubic_stiffness.k3", 1.0e7}}},
+        // Rebound 1500, compression 300 N s/m on top of cs: symmetric part 900, asymmetry 600.
+        HiddenEffect{"digressive",
+                     {"digressive_damper",
+                      "hidden",
+                      {{"c_low_compression", 300.0},
+                       {"c_high_compression", 300.0},
+                       {"c_low_rebound", 1500.0},
+                       {"c_high_rebound", 1500.0},
+                       {"v_knee", 0.1}}},
+                     "asymmetric_damping",
+                     {{"ks", 29300.0}, {"cs", 3900.0}, {"asymmetric_damping.d", 600.0}}},
+        HiddenEffect{"berg",
+                     {"berg_friction", "hidden", {{"ffr_max", 200.0}, {"x_fr", 0.001}}},
+                     "berg_friction",
+                     {{"ks", 29300.0}, {"cs", 3000.0}, {"berg_friction.ffr_max", 200.0}}},
+        // Degressive power-law damping, which friction imitates (n = 0.4 is near 0).
+        HiddenEffect{"power_law",
+                     {"power_damper", "hidden", {{"cp", 1500.0}, {"n", 0.4}, {"v_eps", 0.005}}},
+                     "power_law_damping",
+                     {{"ks", 29300.0},
+                      {"cs", 3000.0},
+                      {"power_law_damping.cp", 1500.0},
+                      {"power_law_damping.n", 0.4}}}),
+    [](const ::testing::TestParamInfo<HiddenEffect>& info) { return info.param.label; });
+
+}  // namespace
+}  // namespace sprung::coordinator::identification
