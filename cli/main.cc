@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
       AddDoeVerb(app),
       AddSweepVerb(app),
       AddIdentifyVerb(app),
+      AddIterateVerb(app),
   };
   try {
     app.parse(argc, argv);

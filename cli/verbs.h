@@ -28,6 +28,7 @@ Verb AddTopsisVerb(CLI::App& app);  // cli/topsis_verb.cc: rank a CSV decision m
 Verb AddDoeVerb(CLI::App& app);     // cli/doe_verb.cc: design and analyze experiments
 Verb AddSweepVerb(CLI::App& app);   // cli/sweep_verb.cc: one-at-a-time sweeps, in-process
 Verb AddIdentifyVerb(CLI::App& app);  // cli/identify_verb.cc: identification from measurements
+Verb AddIterateVerb(CLI::App& app);   // cli/iterate_verb.cc: virtual iteration of inputs
 
 }  // namespace sprung::cli
 

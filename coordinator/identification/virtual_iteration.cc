@@ -109,7 +109,8 @@ VirtualIterationStep Errors(int iteration, const std::vector<std::vector<double>
 
 absl::StatusOr<VirtualIterationResult> VirtualIteration(const VirtualIterationProblem& p,
                                                         Evaluator& evaluator,
-                                                        const EvaluateControl& control) {
+                                                        const EvaluateControl& control,
+                                                        const VirtualIterationObserver& on_step) {
   if (p.inputs.empty()) return absl::InvalidArgumentError("inputs: at least one channel");
   if (p.outputs.empty() || p.targets.size() != p.outputs.size()) {
     return absl::InvalidArgumentError("targets: one series per output is needed");
@@ -149,6 +150,7 @@ absl::StatusOr<VirtualIterationResult> VirtualIteration(const VirtualIterationPr
   for (int it = 0;; ++it) {
     SPRUNG_ASSIGN_OR_RETURN(std::vector<std::vector<double>> y, Run(p, result.inputs, evaluator, control));
     result.steps.push_back(Errors(it, p.targets, y));
+    if (on_step) on_step(result.steps.back());
     if (it == p.iterations) break;
     std::vector<std::vector<Complex>> e(p.outputs.size());
     for (std::size_t o = 0; o < p.outputs.size(); ++o) {

@@ -8,6 +8,7 @@
 #define SPRUNG_COORDINATOR_IDENTIFICATION_VIRTUAL_ITERATION_H_
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -44,10 +45,14 @@ struct VirtualIterationResult {
   std::vector<VirtualIterationStep> steps;
 };
 
+// Told each step's errors as soon as its run is back (progress); may be empty.
+using VirtualIterationObserver = std::function<void(const VirtualIterationStep&)>;
+
 // INVALID_ARGUMENT naming the field for empty or ragged targets, unknown channels or outputs.
 absl::StatusOr<VirtualIterationResult> VirtualIteration(const VirtualIterationProblem& problem,
                                                         Evaluator& evaluator,
-                                                        const EvaluateControl& control = {});
+                                                        const EvaluateControl& control = {},
+                                                        const VirtualIterationObserver& on_step = {});
 
 }  // namespace sprung::coordinator::identification
 
