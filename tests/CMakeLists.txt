@@ -101,3 +101,8 @@ add_dependencies(sprung_identification_study_test sprung sprung-coordinator spru
 sprung_test(sprung_cli_identify_test SOURCES cli_identify_test.cc
   LIBS sprung_test_support nlohmann_json::nlohmann_json)
 add_dependencies(sprung_cli_identify_test sprung)
+
+# `sprung iterate` offline on the example spec and its independent record.
+sprung_test(sprung_cli_iterate_test SOURCES cli_iterate_test.cc
+  LIBS sprung_test_support nlohmann_json::nlohmann_json)
+add_dependencies(sprung_cli_iterate_test sprung)

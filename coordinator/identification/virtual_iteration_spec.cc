@@ -7,7 +7,10 @@
 #include <set>
 #include <sstream>
 
+#include "absl/strings/ascii.h"
 #include "absl/strings/str_cat.h"
+#include "absl/strings/str_join.h"
+#include "absl/strings/str_split.h"
 #include "common/status_macros.h"
 #include "coordinator/identification/problem.h"
 #include "worker/service/convert.h"
@@ -20,9 +23,23 @@ absl::Status FieldError(const std::string& field, const std::string& message) {
   return absl::InvalidArgumentError(absl::StrCat(field, ": ", message));
 }
 
+// The column names of a CSV header (what ParseRecordCsv accepts: quotes and one trailing comma
+// dropped, fields trimmed), so a mapping to a missing column can be named by its field.
+std::vector<std::string> HeaderNames(const std::string& text) {
+  std::string line = text.substr(0, text.find('\n'));
+  line.erase(std::remove(line.begin(), line.end(), '"'), line.end());
+  std::vector<std::string> names;
+  for (absl::string_view name : absl::StrSplit(line, ',')) {
+    names.emplace_back(absl::StripAsciiWhitespace(name));
+  }
+  if (names.size() > 1 && names.back().empty()) names.pop_back();
+  return names;
+}
+
 // The record with only `columns` kept; CSV through ParseRecordCsv (the identify loader's rules),
 // inline arrays as given. Uniformity is checked by the caller.
 absl::StatusOr<Record> LoadRecord(const v1::MeasuredRecord& r, const std::vector<std::string>& columns,
+                                  const std::vector<std::string>& column_fields,
                                   const std::string& base_dir) {
   if (!std::isfinite(r.resample_hz()) || r.resample_hz() < 0) {
     return FieldError("record.resample_hz", "must be >= 0");
@@ -39,6 +56,14 @@ absl::StatusOr<Record> LoadRecord(const v1::MeasuredRecord& r, const std::vector
     if (!in) return absl::NotFoundError(absl::StrCat("record.csv: cannot open ", path));
     std::ostringstream text;
     text << in.rdbuf();
+    const std::vector<std::string> header = HeaderNames(text.str());
+    for (std::size_t c = 0; c < columns.size(); ++c) {
+      if (std::find(header.begin(), header.end(), columns[c]) == header.end()) {
+        return FieldError(column_fields[c], absl::StrCat("unknown column '", columns[c], "' of ",
+                                                         path, " (has: ", absl::StrJoin(header, ", "),
+                                                         ")"));
+      }
+    }
     absl::StatusOr<Record> parsed =
         ParseRecordCsv(text.str(), r.name(), r.time_column(), columns, r.resample_hz(), path);
     if (!parsed.ok()) return FieldError("record.csv", std::string(parsed.status().message()));
@@ -110,7 +135,7 @@ absl::StatusOr<VirtualIterationSetup> VirtualIterationFromSpec(const v1::Virtual
   }
 
   if (spec.outputs().empty()) return FieldError("outputs", "at least one measured output");
-  std::vector<std::string> columns;
+  std::vector<std::string> columns, column_fields;
   for (int i = 0; i < spec.outputs_size(); ++i) {
     const v1::ChannelMapping& m = spec.outputs(i);
     const std::string field = absl::StrCat("outputs[", i, "]");
@@ -129,10 +154,11 @@ absl::StatusOr<VirtualIterationSetup> VirtualIterationFromSpec(const v1::Virtual
     p.outputs.push_back(m.target());
     if (std::find(columns.begin(), columns.end(), m.column()) == columns.end()) {
       columns.push_back(m.column());
+      column_fields.push_back(field + ".column");
     }
   }
 
-  SPRUNG_ASSIGN_OR_RETURN(Record record, LoadRecord(spec.record(), columns, base_dir));
+  SPRUNG_ASSIGN_OR_RETURN(Record record, LoadRecord(spec.record(), columns, column_fields, base_dir));
   SPRUNG_ASSIGN_OR_RETURN(p.sample_rate, UniformRate(record.time));
   setup.t_start = record.time.front();
   for (int i = 0; i < spec.outputs_size(); ++i) {
