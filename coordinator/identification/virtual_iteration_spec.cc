@@ -4,7 +4,6 @@
 #include <cmath>
 #include <fstream>
 #include <memory>
-#include <set>
 #include <sstream>
 
 #include "absl/strings/ascii.h"
