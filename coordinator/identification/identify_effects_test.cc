@@ -5,6 +5,7 @@
 // asymmetry, Berg friction), so the library's parametrisation is checked, not echoed.
 #include <cmath>
 #include <map>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -54,6 +55,9 @@ IdentificationResult IdentifyWithHidden(const HiddenEffect& h) {
   EXPECT_TRUE(r.ok()) << r.status();
   return r.ok() ? *r : IdentificationResult{};
 }
+
+// ctest names show the label, not the bytes of the struct.
+void PrintTo(const HiddenEffect& h, std::ostream* os) { *os << h.label; }
 
 class HiddenEffectTest : public ::testing::TestWithParam<HiddenEffect> {};
 

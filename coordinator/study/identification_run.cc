@@ -43,12 +43,6 @@ class StudyJobs : public Evaluator {
   std::string study_id_;
 };
 
-std::string StepJson(const id::Step& step) {
-  id::IdentificationResult one;
-  one.steps.push_back(step);
-  return id::ResultToJson(one)["steps"][0].dump();
-}
-
 }  // namespace
 
 absl::Status StudyRunner::RunIdentification() {
@@ -134,7 +128,7 @@ absl::Status StudyRunner::RunIdentification() {
   };
   control.on_step = [&](const id::Step& step) {
     if (++steps_done <= steps_saved || !step_status.ok()) return;
-    const std::string json = StepJson(step);
+    const std::string json = id::StepToJson(step, /*with_series=*/false).dump();
     step_status = StoreWithRetry(
         [&] { return store_->SaveAnalysis(plan_.study_id, kStepAnalysis, json); });
   };
