@@ -8,6 +8,8 @@
 // nothing stored.
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <functional>
 #include <memory>
 #include <string>
@@ -24,6 +26,8 @@
 #include "nlohmann/json.hpp"
 #include "tests/support/reliability/study_checks.h"
 #include "tests/support/reliability/study_cluster.h"
+#include "tests/support/binaries.h"
+#include "tests/support/sprung_cli.h"
 
 namespace sprung {
 namespace {
@@ -298,6 +302,95 @@ TEST(IdentificationStudy, BadSpecsAreRefusedNamingTheFieldAndNothingIsStored) {
   }
   absl::StatusOr<std::vector<v1::Study>> after = Cluster()->client().List();
   ASSERT_TRUE(after.ok()) << after.status();
+  EXPECT_EQ(after->size(), before->size());
+}
+
+// The example's CSV record (an independent scipy simulation) with a small budget, as a file.
+std::string CsvSpecFile() {
+  const json spec = {
+      {"name", "bump stop from a CSV"},
+      {"model", {{"topology", "quarter_car"}}},
+      {"records",
+       {{{"name", "drive"},
+         {"csv", testing::SourceDir().value() + "/examples/data/quarter-car-bump-stop.csv"},
+         {"time_column", "t"},
+         {"t_max", 6.0}}}},
+      {"inputs", {{{"column", "road"}, {"target", "road"}}}},
+      {"outputs", {{{"column", "body_acc"}, {"target", "body_acc"}},
+                   {{"column", "susp_travel"}, {"target", "susp_travel"}}}},
+      {"parameters", {{{"name", "ks"}, {"lower", 10000}, {"upper", 60000}, {"initial", 20000}},
+                      {{"name", "cs"}, {"lower", 500}, {"upper", 8000}, {"initial", 2000}}}},
+      {"fit", {{"record", "drive"}, {"t_end", 4}}},
+      {"validation", {{"record", "drive"}, {"t_start", 4}}},
+      {"sites", {{"connections", {"suspension"}}, {"deflection_output", "susp_travel"},
+                 {"force_output", "susp_force"}, {"damping_parameter", "cs"}}},
+      {"budget", {{"islands", 2}, {"island_size", 6}, {"generations", 2}, {"lm_iterations", 25},
+                  {"max_effects", 1}, {"batch_size", 8}}}};
+  const std::string path = ::testing::TempDir() + "identify-csv-spec.json";
+  std::ofstream(path) << spec.dump(2);
+  return path;
+}
+
+TEST(IdentificationStudy, TheCliOnTheCoordinatorPrintsWhatItPrintsOfflineAndFetchesItAgain) {
+  ASSERT_NE(Cluster(), nullptr);
+  const std::string spec = CsvSpecFile();
+  const std::string address = Cluster()->coordinator()->address();
+  absl::StatusOr<testing::CommandResult> offline =
+      testing::RunSprung({"identify", spec, "--json", "--quiet"});
+  ASSERT_TRUE(offline.ok()) << offline.status();
+  ASSERT_EQ(offline->exit.code, 0) << offline->stderr_text;
+  const json result = json::parse(offline->stdout_text, nullptr, false);
+  ASSERT_TRUE(result.is_object());
+  EXPECT_EQ(result["effects"], json::array({"bump_stop"}));
+
+  // Submitted (the CSV read by the CLI and sent inline), followed, printed: the same bytes.
+  absl::StatusOr<testing::CommandResult> remote =
+      testing::RunSprung({"identify", spec, "--json", "--coordinator", address});
+  ASSERT_TRUE(remote.ok()) << remote.status();
+  ASSERT_EQ(remote->exit.code, 0) << remote->stderr_text;
+  EXPECT_EQ(remote->stdout_text, offline->stdout_text);
+  EXPECT_THAT(remote->stderr_text, HasSubstr("step 1: screen bump_stop"));  // progress lines
+  const std::size_t at = remote->stderr_text.find("study ");
+  ASSERT_NE(at, std::string::npos) << remote->stderr_text;
+  const std::string id = remote->stderr_text.substr(
+      at + 6, remote->stderr_text.find_first_of(" \n", at + 6) - at - 6);
+
+  // Fetched again later, with the HTML report: the same result.
+  const std::string report = ::testing::TempDir() + "identify-study-report.html";
+  absl::StatusOr<testing::CommandResult> again = testing::RunSprung(
+      {"identify", "--study", id, "--coordinator", address, "--json", "--report", report});
+  ASSERT_TRUE(again.ok()) << again.status();
+  ASSERT_EQ(again->exit.code, 0) << again->stderr_text;
+  EXPECT_EQ(again->stdout_text, offline->stdout_text);
+  EXPECT_GT(std::filesystem::file_size(report), 10000u);
+  std::filesystem::remove(report);
+
+  // Detached: the id on stdout, the study runs on without the CLI.
+  absl::StatusOr<testing::CommandResult> detached =
+      testing::RunSprung({"identify", spec, "--detach", "--coordinator", address});
+  ASSERT_TRUE(detached.ok()) << detached.status();
+  ASSERT_EQ(detached->exit.code, 0) << detached->stderr_text;
+  std::string detached_id = detached->stdout_text;
+  while (!detached_id.empty() && detached_id.back() == '\n') detached_id.pop_back();
+  absl::StatusOr<v1::Study> done =
+      testing::WaitUntilFinished(Cluster()->client(), detached_id, kStudyTimeout);
+  ASSERT_TRUE(done.ok()) << done.status();
+  EXPECT_EQ(done->state(), v1::COMPLETED) << done->message();
+
+  // A bad spec fails before anything is sent.
+  absl::StatusOr<std::vector<v1::Study>> before = Cluster()->client().List();
+  ASSERT_TRUE(before.ok());
+  json bad = json::parse(std::ifstream(spec), nullptr, false);
+  bad["outputs"][0]["target"] = "seat_acc";
+  const std::string bad_path = ::testing::TempDir() + "identify-bad-spec.json";
+  std::ofstream(bad_path) << bad.dump();
+  absl::StatusOr<testing::CommandResult> refused =
+      testing::RunSprung({"identify", bad_path, "--coordinator", address});
+  ASSERT_TRUE(refused.ok()) << refused.status();
+  EXPECT_EQ(refused->exit.code, 2);
+  EXPECT_THAT(refused->stderr_text, HasSubstr("outputs[0].target"));
+  absl::StatusOr<std::vector<v1::Study>> after = Cluster()->client().List();
+  ASSERT_TRUE(after.ok());
   EXPECT_EQ(after->size(), before->size());
 }
 
