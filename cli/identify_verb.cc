@@ -56,6 +56,12 @@ void PrintText(const id::IdentificationResult& r) {
     for (const id::ParameterEstimate& p : last.fit.parameters) {
       std::cout << absl::StrFormat("  %-30s %14.6g +- %-10.3g\n", p.name, p.value, p.std_error);
     }
+    if (!last.fit.constraints.empty()) std::cout << "constraints (final):\n";
+    for (const id::LimitCheck& c : last.fit.constraints) {
+      std::cout << absl::StrFormat("  %-30s %14.6g %s %-10.6g %s\n", c.name, c.value,
+                                   c.at_least ? ">=" : "<=", c.bound,
+                                   c.violation > 0 ? "violated" : "kept");
+    }
     for (const std::string& w : last.fit.warnings) std::cout << "  warning: " << w << "\n";
   }
   std::cout << absl::StrFormat("\nvalidation error %.5f -> %.5f; effects: %s\n",

@@ -188,6 +188,17 @@ std::string ReportHtml(const IdentificationResult& r, const std::string& label,
                             Escape(p.name), p.value, p.std_error, p.lower, p.upper, moved);
     }
     html += "</table>\n";
+    if (!s.fit.constraints.empty()) {
+      html += "<table><tr><th>constraint</th><th>value</th><th>bound</th><th>violation</th></tr>\n";
+      for (const LimitCheck& c : s.fit.constraints) {
+        absl::StrAppendFormat(&html,
+                              "<tr><td class=l>%s</td><td>%.6g</td><td>%s %.6g</td><td>%.3g</td>"
+                              "</tr>\n",
+                              Escape(c.name), c.value, c.at_least ? "&ge;" : "&le;", c.bound,
+                              c.violation);
+      }
+      html += "</table>\n";
+    }
     for (const std::string& w : s.fit.warnings) html += absl::StrCat("<p>&#9888; ", Escape(w), "</p>\n");
     if (s.candidates.empty()) continue;
     html += "<table><tr><th>candidate</th><th>explained</th><th>refit fit error</th><th>"

@@ -58,6 +58,14 @@ nlohmann::json StepToJson(const Step& s, bool with_series) {
                           {"accepted", c.accepted},
                           {"verdict", c.verdict}});
   }
+  nlohmann::json constraints = nlohmann::json::array();
+  for (const LimitCheck& c : s.fit.constraints) {
+    constraints.push_back({{"name", c.name},
+                           {"value", Number(c.value)},
+                           {"bound", Number(c.bound)},
+                           {"at_least", c.at_least},
+                           {"violation", Number(c.violation)}});
+  }
   nlohmann::json j = {{"index", s.index},
                       {"effect", s.effect},
                       {"description", s.description},
@@ -73,6 +81,7 @@ nlohmann::json StepToJson(const Step& s, bool with_series) {
                       {"parameters", parameters},
                       {"correlation", correlation},
                       {"warnings", s.fit.warnings},
+                      {"constraints", constraints},
                       {"moved", moved},
                       {"model", ModelJson(s.model)},
                       {"candidates", candidates}};
@@ -280,6 +289,14 @@ Step StepFromJson(JsonReader& in, const nlohmann::json& j, const std::string& pa
     s.fit.correlation.push_back(in.Doubles(row, at));
   });
   s.fit.warnings = in.Strings(j, path, "warnings");
+  // Results stored before constraints existed have none.
+  if (j.is_object() && j.contains("constraints")) {
+    in.Array(j, path, "constraints", [&](const nlohmann::json& c, const std::string& at) {
+      s.fit.constraints.push_back({in.String(c, at, "name"), in.Double(c, at, "value"),
+                                   in.Double(c, at, "bound"), in.Bool(c, at, "at_least"),
+                                   in.Double(c, at, "violation")});
+    });
+  }
   s.moved = in.NumberMap(j, path, "moved");
   if (const nlohmann::json* model = in.Member(j, path, "model")) {
     s.model = ModelFromJson(in, *model, absl::StrCat(path, ".model"));

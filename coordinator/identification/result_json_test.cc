@@ -28,6 +28,7 @@ IdentificationResult FullResult() {
                         {"cs", 3000.0 + i / 7.0, i == 0 ? std::nan("") : 4.25, 500, 8000}};
     s.fit.correlation = {{1.0, -0.42 - i}, {-0.42 - i, 1.0}};
     s.fit.warnings = {"cs near its bound"};
+    s.fit.constraints = {{"travel", 0.0213, 0.02, false, 0.0013}};
     s.fit.fit_error = 0.05 / (i + 1);
     s.fit.validation_error = 0.06 / (i + 1);
     s.fit.bic = -1234.5678 - 100 * i;

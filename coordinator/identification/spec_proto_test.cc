@@ -41,6 +41,31 @@ TEST(SpecProtoTest, AppliesDefaultsAndKeepsInlineRecords) {
   EXPECT_EQ(p->budget.max_effects, FitBudget{}.max_effects);
 }
 
+TEST(SpecProtoTest, ConstraintsCarryTheirMetricBoundSenseAndDefaultWeight) {
+  absl::StatusOr<IdentificationProblem> p = ProblemFromSpec(
+      Spec(std::string(kBase) + R"pb(
+        constraints {
+          name: "travel"
+          metric { output: "susp_travel" kind: "max_abs" t_start: 0.5 }
+          bound: 0.02
+        }
+        constraints { metric { output: "body_acc" kind: "rms" } at_least: true bound: 0.1 weight: 3 }
+      )pb"),
+      "");
+  ASSERT_TRUE(p.ok()) << p.status();
+  ASSERT_EQ(p->constraints.size(), 2u);
+  EXPECT_EQ(p->constraints[0].name, "travel");
+  EXPECT_EQ(p->constraints[0].metric.output, "susp_travel");
+  EXPECT_EQ(p->constraints[0].metric.kind, "max_abs");
+  EXPECT_EQ(p->constraints[0].metric.t_start, 0.5);
+  EXPECT_FALSE(p->constraints[0].at_least);
+  EXPECT_EQ(p->constraints[0].bound, 0.02);
+  EXPECT_EQ(p->constraints[0].weight, 10.0);  // unset weight means 10
+  EXPECT_TRUE(p->constraints[1].at_least);
+  EXPECT_EQ(p->constraints[1].weight, 3.0);
+  EXPECT_EQ(LimitName(p->constraints[1]), "body_acc rms");
+}
+
 TEST(SpecProtoTest, RefusesAnUnknownDomainAndAMissingCsvNamingTheField) {
   v1::IdentificationSpec spec = Spec(kBase);
   spec.set_domain("wavelet");
