@@ -5,7 +5,7 @@
 // offline, and can be handed on.
 //
 // The data comes from the coordinator's Studies API (--coordinator), or, with --http, from
-// its HTTP API's bundle, which adds the stored analyses and decisions.
+// its HTTP API's bundle; both include the stored analyses and decisions.
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -62,6 +62,12 @@ absl::StatusOr<nlohmann::json> BundleFromStudiesApi(const ReportFlags& f) {
   const size_t shown = std::min(evaluations->size(), static_cast<size_t>(f.evaluation_rows));
   data.newest_evaluations.assign(evaluations->end() - static_cast<std::ptrdiff_t>(shown),
                                  evaluations->end());
+  auto results = client.Results(f.id);
+  if (!results.ok()) return results.status();
+  for (const v1::StoredAnalysis& a : results->analyses()) data.analyses.emplace_back(a.kind(), a.json());
+  for (const v1::StoredDecision& d : results->decisions()) {
+    data.decisions.push_back({d.method(), d.spec_json(), d.ranking_json()});
+  }
   return view::StudyBundle(data);
 }
 

@@ -679,6 +679,16 @@ TEST_F(DashboardTest, AnIdentificationStudyShowsItsStepsChartsAndParametersNotIt
   auto report = Chromium("file://" + out, "--dump-dom", 3000);
   ASSERT_TRUE(report.ok()) << report.status();
   ExpectIdentificationView(*report, result, "report");
+  // Over gRPC alone (GetStudyResults brings the analyses) the report is the same.
+  const std::string grpc_out = ArtifactDir() + "/report-identification-grpc.html";
+  fs::remove(grpc_out);
+  auto grpc_run = testing::RunSprung(
+      {"report", study->id(), "--out", grpc_out, "--coordinator", cluster_->coordinator()->address()});
+  ASSERT_TRUE(grpc_run.ok()) << grpc_run.status();
+  ASSERT_TRUE(grpc_run->exit.success()) << grpc_run->stderr_text;
+  auto grpc_report = Chromium("file://" + grpc_out, "--dump-dom", 3000);
+  ASSERT_TRUE(grpc_report.ok()) << grpc_report.status();
+  ExpectIdentificationView(*grpc_report, result, "report over gRPC");
 
   // While a study runs only its steps so far are stored: the step table shows them, without
   // charts (they need the final result's series). A second study, cancelled at its start,

@@ -21,6 +21,14 @@ const char* AlgorithmName(const v1::AlgorithmSpec& a) {
       return "nsga2";
     case v1::AlgorithmSpec::kMiga:
       return "miga";
+    case v1::AlgorithmSpec::kWeighting:
+      return "weighting";
+    case v1::AlgorithmSpec::kDoe:
+      return "doe";
+    case v1::AlgorithmSpec::kSweep:
+      return "sweep";
+    case v1::AlgorithmSpec::kIdentification:
+      return "identification";
     default:
       return "";
   }
