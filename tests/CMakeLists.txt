@@ -43,9 +43,10 @@ add_dependencies(sprung_study_integration_test sprung-coordinator sprung-worker)
 # Fault injection (docs/reliability.md): each test starts its own PostgreSQL, workers and
 # coordinator through tests/support/reliability, and hurts them.
 add_library(sprung_reliability_support STATIC
-  support/reliability/study_cluster.cc support/reliability/study_checks.cc)
+  support/reliability/study_cluster.cc support/reliability/study_checks.cc
+  support/reliability/identification_specs.cc)
 target_link_libraries(sprung_reliability_support PUBLIC sprung_test_support sprung_cli_client
-  sprung_proto sprung_storage_postgres sprung_pg_testing)
+  sprung_proto sprung_storage_postgres sprung_pg_testing sprung_identification)
 
 sprung_test(sprung_reliability_worker_faults_test SOURCES reliability_worker_faults_test.cc
   LIBS sprung_reliability_support)
@@ -79,8 +80,7 @@ add_dependencies(sprung_reliability_load_test sprung-coordinator sprung-worker)
 
 # The HTTP port, the dashboard in headless Chromium and `sprung report` (docs/dashboard.md).
 sprung_test(sprung_dashboard_test SOURCES dashboard_test.cc
-  LIBS sprung_reliability_support sprung_study_view sprung_storage_postgres
-  sprung_identification)
+  LIBS sprung_reliability_support sprung_study_view sprung_storage_postgres)
 add_dependencies(sprung_dashboard_test sprung-coordinator sprung-worker sprung sprung_web)
 
 # The study types of issue 5 (weighting, DOE, sweep + TOPSIS, validation) on one cluster.

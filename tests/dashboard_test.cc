@@ -21,7 +21,6 @@
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_split.h"
 #include "cli/client/proto_file.h"
-#include "coordinator/identification/synthetic.h"
 #include "coordinator/http/view/http_fetch.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
@@ -29,6 +28,7 @@
 #include "storage/postgres/postgres_study_store.h"
 #include "tests/support/binaries.h"
 #include "tests/support/child_process.h"
+#include "tests/support/reliability/identification_specs.h"
 #include "tests/support/reliability/study_checks.h"
 #include "tests/support/reliability/study_cluster.h"
 #include "tests/support/sprung_cli.h"
@@ -37,7 +37,6 @@ namespace sprung {
 namespace {
 
 namespace fs = std::filesystem;
-namespace id = coordinator::identification;
 using ::testing::HasSubstr;
 using testing::StudyCluster;
 using view::HttpGet;
@@ -120,71 +119,6 @@ std::string Attribute(const std::string& dom, const std::string& element_id,
   const std::regex re(absl::StrCat("id=\"", element_id, "\"[^>]*", attribute, "=\"([^\"]*)\""));
   std::smatch m;
   return std::regex_search(dom, m, re) ? m[1].str() : "";
-}
-
-// The quarter car with a hidden progressive bump stop of tests/identification_study_test.cc
-// (BumpStopSpec there, copied): a short global search and at most one effect, so the study
-// takes a few hundred evaluations and about 10 s on two workers.
-v1::IdentificationSpec BumpStopSpec() {
-  constexpr double kRate = 100.0;
-  sim::ModelSpec truth{"quarter_car", {}, {{"ks", 29300.0}, {"cs", 3000.0}}};
-  truth.connections.push_back(
-      {"suspension", false,
-       {{"bump_stop", "stop",
-         {{"gap_compression", 0.012}, {"gap_rebound", 10.0}, {"k", 4.0e7}, {"exponent", 2.0}}}}});
-  const int n = static_cast<int>(5 * kRate);
-  id::SyntheticOptions options;
-  options.sample_rate = kRate;
-  absl::StatusOr<id::Record> record = id::SimulateRecord(
-      truth, {{"road", id::BandLimitedNoise(n, kRate, 0.5, 15.0, 0.015, 3)}},
-      {"body_acc", "susp_travel"}, options, "drive");
-  EXPECT_TRUE(record.ok()) << record.status();
-
-  v1::IdentificationSpec spec;
-  spec.set_name("bump stop through the coordinator");
-  spec.mutable_model()->set_topology("quarter_car");
-  v1::MeasuredRecord* r = spec.add_records();
-  r->set_name("drive");
-  if (record.ok()) {
-    r->mutable_time()->Add(record->time.begin(), record->time.end());
-    for (const auto& [name, values] : record->columns) {
-      (*r->mutable_columns())[name].mutable_values()->Add(values.begin(), values.end());
-    }
-  }
-  v1::ChannelMapping* road = spec.add_inputs();
-  road->set_column("road");
-  road->set_target("road");
-  for (const char* output : {"body_acc", "susp_travel"}) {
-    v1::ChannelMapping* o = spec.add_outputs();
-    o->set_column(output);
-    o->set_target(output);
-  }
-  auto parameter = [&](const char* name, double lower, double upper, double initial) {
-    v1::IdentifiedParameter* p = spec.add_parameters();
-    p->set_name(name);
-    p->set_lower(lower);
-    p->set_upper(upper);
-    p->set_initial(initial);
-  };
-  parameter("ks", 10000.0, 60000.0, 20000.0);
-  parameter("cs", 500.0, 8000.0, 2000.0);
-  spec.mutable_fit()->set_record("drive");
-  spec.mutable_fit()->set_t_end(3.0);
-  spec.mutable_validation()->set_record("drive");
-  spec.mutable_validation()->set_t_start(3.0);
-  v1::EffectSites* sites = spec.mutable_sites();
-  sites->add_connections("suspension");
-  sites->set_deflection_output("susp_travel");
-  sites->set_force_output("susp_force");
-  sites->set_damping_parameter("cs");
-  v1::IdentificationBudget* budget = spec.mutable_budget();
-  budget->set_islands(2);
-  budget->set_island_size(6);
-  budget->set_generations(2);
-  budget->set_lm_iterations(25);
-  budget->set_max_effects(1);
-  budget->set_batch_size(8);
-  return spec;
 }
 
 // A number as web/src/dashboard.js's fmt() writes it: integers as they are, below 1e-3 or
@@ -629,7 +563,7 @@ TEST_F(DashboardTest, ReportIsSelfContainedAndCarriesTheStudysFigures) {
 TEST_F(DashboardTest, AnIdentificationStudyShowsItsStepsChartsAndParametersNotItsSeries) {
   v1::StudySpec spec;
   spec.set_name("bump stop on the dashboard");
-  *spec.mutable_algorithm()->mutable_identification() = BumpStopSpec();
+  *spec.mutable_algorithm()->mutable_identification() = testing::BumpStopIdentificationSpec();
   auto study = cluster_->client().Create(spec);
   ASSERT_TRUE(study.ok()) << study.status();
   auto done = testing::WaitUntilFinished(cluster_->client(), study->id(), absl::Minutes(3));

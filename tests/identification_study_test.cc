@@ -20,10 +20,10 @@
 #include "coordinator/identification/identify.h"
 #include "coordinator/identification/result_json.h"
 #include "coordinator/identification/spec_proto.h"
-#include "coordinator/identification/synthetic.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "nlohmann/json.hpp"
+#include "tests/support/reliability/identification_specs.h"
 #include "tests/support/reliability/study_checks.h"
 #include "tests/support/reliability/study_cluster.h"
 #include "tests/support/binaries.h"
@@ -37,71 +37,7 @@ using nlohmann::json;
 using ::testing::HasSubstr;
 using testing::StudyCluster;
 
-constexpr double kRate = 100.0;
 const absl::Duration kStudyTimeout = absl::Minutes(5);
-
-// The quarter car of identify_test.cc with a small budget: a short global search and at most
-// one effect, so a study takes a few hundred evaluations.
-v1::IdentificationSpec BumpStopSpec() {
-  sim::ModelSpec truth{"quarter_car", {}, {{"ks", 29300.0}, {"cs", 3000.0}}};
-  truth.connections.push_back(
-      {"suspension", false,
-       {{"bump_stop", "stop",
-         {{"gap_compression", 0.012}, {"gap_rebound", 10.0}, {"k", 4.0e7}, {"exponent", 2.0}}}}});
-  const int n = static_cast<int>(5 * kRate);
-  id::SyntheticOptions options;
-  options.sample_rate = kRate;
-  absl::StatusOr<id::Record> record = id::SimulateRecord(
-      truth, {{"road", id::BandLimitedNoise(n, kRate, 0.5, 15.0, 0.015, 3)}},
-      {"body_acc", "susp_travel"}, options, "drive");
-  EXPECT_TRUE(record.ok()) << record.status();
-
-  v1::IdentificationSpec spec;
-  spec.set_name("bump stop through the coordinator");
-  spec.mutable_model()->set_topology("quarter_car");
-  v1::MeasuredRecord* r = spec.add_records();
-  r->set_name("drive");
-  if (record.ok()) {
-    r->mutable_time()->Add(record->time.begin(), record->time.end());
-    for (const auto& [name, values] : record->columns) {
-      (*r->mutable_columns())[name].mutable_values()->Add(values.begin(), values.end());
-    }
-  }
-  v1::ChannelMapping* road = spec.add_inputs();
-  road->set_column("road");
-  road->set_target("road");
-  for (const char* output : {"body_acc", "susp_travel"}) {
-    v1::ChannelMapping* o = spec.add_outputs();
-    o->set_column(output);
-    o->set_target(output);
-  }
-  auto parameter = [&](const char* name, double lower, double upper, double initial) {
-    v1::IdentifiedParameter* p = spec.add_parameters();
-    p->set_name(name);
-    p->set_lower(lower);
-    p->set_upper(upper);
-    p->set_initial(initial);
-  };
-  parameter("ks", 10000.0, 60000.0, 20000.0);
-  parameter("cs", 500.0, 8000.0, 2000.0);
-  spec.mutable_fit()->set_record("drive");
-  spec.mutable_fit()->set_t_end(3.0);
-  spec.mutable_validation()->set_record("drive");
-  spec.mutable_validation()->set_t_start(3.0);
-  v1::EffectSites* sites = spec.mutable_sites();
-  sites->add_connections("suspension");
-  sites->set_deflection_output("susp_travel");
-  sites->set_force_output("susp_force");
-  sites->set_damping_parameter("cs");
-  v1::IdentificationBudget* budget = spec.mutable_budget();
-  budget->set_islands(2);
-  budget->set_island_size(6);
-  budget->set_generations(2);
-  budget->set_lm_iterations(25);
-  budget->set_max_effects(1);
-  budget->set_batch_size(8);
-  return spec;
-}
 
 v1::StudySpec Study(const v1::IdentificationSpec& identification) {
   v1::StudySpec spec;
@@ -113,7 +49,8 @@ v1::StudySpec Study(const v1::IdentificationSpec& identification) {
 // The same loop in this process: the reference the study must reproduce.
 const id::IdentificationResult& Reference() {
   static const auto* reference = [] {
-    absl::StatusOr<id::IdentificationProblem> problem = id::ProblemFromSpec(BumpStopSpec(), "");
+    absl::StatusOr<id::IdentificationProblem> problem =
+        id::ProblemFromSpec(testing::BumpStopIdentificationSpec(), "");
     EXPECT_TRUE(problem.ok()) << problem.status();
     coordinator::InProcessEvaluator evaluator(2);
     absl::StatusOr<id::IdentificationResult> r = id::Identify(*problem, evaluator);
@@ -205,7 +142,7 @@ void ExpectStoredLikeTheReference(const std::string& study_id) {
 
 TEST(IdentificationStudy, StoresEveryEvaluationAndTheResultOfTheInProcessLoopExactly) {
   ASSERT_NE(Cluster(), nullptr);
-  absl::StatusOr<v1::Study> study = Cluster()->client().Create(Study(BumpStopSpec()));
+  absl::StatusOr<v1::Study> study = Cluster()->client().Create(Study(testing::BumpStopIdentificationSpec()));
   ASSERT_TRUE(study.ok()) << study.status();
   EXPECT_GT(study->evaluations_total(), 0);
   testing::WatchRecorder watch(Cluster()->coordinator()->address(), study->id(), kStudyTimeout);
@@ -235,7 +172,7 @@ TEST(IdentificationStudy, StoresEveryEvaluationAndTheResultOfTheInProcessLoopExa
 
 TEST(IdentificationStudy, AKilledCoordinatorResumesAndStoresTheSameResultOnce) {
   ASSERT_NE(Cluster(), nullptr);
-  absl::StatusOr<v1::Study> study = Cluster()->client().Create(Study(BumpStopSpec()));
+  absl::StatusOr<v1::Study> study = Cluster()->client().Create(Study(testing::BumpStopIdentificationSpec()));
   ASSERT_TRUE(study.ok()) << study.status();
   // Mid-run: past the global search, before the end.
   absl::StatusOr<v1::Study> midway = testing::WaitForStudy(
@@ -254,7 +191,7 @@ TEST(IdentificationStudy, AKilledCoordinatorResumesAndStoresTheSameResultOnce) {
 
 TEST(IdentificationStudy, ACancelledStudyStopsWithoutAResult) {
   ASSERT_NE(Cluster(), nullptr);
-  absl::StatusOr<v1::Study> study = Cluster()->client().Create(Study(BumpStopSpec()));
+  absl::StatusOr<v1::Study> study = Cluster()->client().Create(Study(testing::BumpStopIdentificationSpec()));
   ASSERT_TRUE(study.ok()) << study.status();
   ASSERT_TRUE(testing::WaitForStudy(Cluster()->client(), study->id(),
                                     [](const v1::Study& s) { return s.evaluations_done() > 0; },
@@ -293,7 +230,7 @@ TEST(IdentificationStudy, BadSpecsAreRefusedNamingTheFieldAndNothingIsStored) {
        }},
   };
   for (const Case& c : cases) {
-    v1::StudySpec spec = Study(BumpStopSpec());
+    v1::StudySpec spec = Study(testing::BumpStopIdentificationSpec());
     c.spoil(&spec);
     absl::StatusOr<v1::Study> s = Cluster()->client().Create(spec);
     ASSERT_FALSE(s.ok()) << c.field;

@@ -7,31 +7,15 @@
 #include "coordinator/dispatch/in_process_evaluator.h"
 #include "coordinator/identification/identify.h"
 #include "coordinator/identification/simulation.h"
-#include "coordinator/identification/synthetic.h"
+#include "coordinator/identification/testing_quarter_car.h"
 #include "gtest/gtest.h"
 
 namespace sprung::coordinator::identification {
 namespace {
 
-constexpr double kRate = 100.0;
-
-// The linear quarter car of identify_test.cc's control record (no hidden effect).
+// The linear quarter car (no hidden effect), its nominal fit only.
 IdentificationProblem QuarterCar() {
-  const sim::ModelSpec truth{"quarter_car", {}, {{"ks", 29300.0}, {"cs", 3000.0}}};
-  SyntheticOptions options;
-  options.sample_rate = kRate;
-  absl::StatusOr<Record> record = SimulateRecord(
-      truth, {{"road", BandLimitedNoise(static_cast<int>(5 * kRate), kRate, 0.5, 15.0, 0.015, 3)}},
-      {"body_acc", "susp_travel"}, options, "drive");
-  EXPECT_TRUE(record.ok()) << record.status();
-  IdentificationProblem p;
-  p.model = {"quarter_car", {}, {}};
-  p.records = {*record};
-  p.inputs = {{"road", "road"}};
-  p.outputs = {{"body_acc", "body_acc"}, {"susp_travel", "susp_travel"}};
-  p.parameters = {{"ks", {}, 10000.0, 60000.0, 20000.0}, {"cs", {}, 500.0, 8000.0, 2000.0}};
-  p.fit = {"drive", 0.0, 3.0};
-  p.validation = {"drive", 3.0, 0.0};
+  IdentificationProblem p = testing::QuarterCarProblem({});
   p.budget.generations = 0;
   p.budget.max_effects = 0;
   p.budget.lm_iterations = 40;

@@ -11,13 +11,11 @@
 
 #include "coordinator/dispatch/in_process_evaluator.h"
 #include "coordinator/identification/identify.h"
-#include "coordinator/identification/synthetic.h"
+#include "coordinator/identification/testing_quarter_car.h"
 #include "gtest/gtest.h"
 
 namespace sprung::coordinator::identification {
 namespace {
-
-constexpr double kRate = 100.0;
 
 struct HiddenEffect {
   std::string label;
@@ -27,29 +25,8 @@ struct HiddenEffect {
 };
 
 IdentificationResult IdentifyWithHidden(const HiddenEffect& h) {
-  sim::ModelSpec truth{"quarter_car", {}, {{"ks", 29300.0}, {"cs", 3000.0}}};
-  truth.connections.push_back({"suspension", false, {h.truth}});
-  SyntheticOptions options;
-  options.sample_rate = kRate;
-  absl::StatusOr<Record> record = SimulateRecord(
-      truth, {{"road", BandLimitedNoise(static_cast<int>(5 * kRate), kRate, 0.5, 15.0, 0.015, 3)}},
-      {"body_acc", "susp_travel"}, options, "drive");
-  EXPECT_TRUE(record.ok()) << record.status();
-  IdentificationProblem p;
+  IdentificationProblem p = testing::QuarterCarProblem({h.truth});
   p.name = h.label;
-  p.model = {"quarter_car", {}, {}};
-  p.records = {*record};
-  p.inputs = {{"road", "road"}};
-  p.outputs = {{"body_acc", "body_acc"}, {"susp_travel", "susp_travel"}};
-  p.parameters = {{"ks", {}, 10000.0, 60000.0, 20000.0}, {"cs", {}, 500.0, 8000.0, 2000.0}};
-  p.fit = {"drive", 0.0, 3.0};
-  p.validation = {"drive", 3.0, 0.0};
-  p.sites.connections = {"suspension"};
-  p.sites.deflection_output = "susp_travel";
-  p.sites.force_output = "susp_force";
-  p.sites.damping_parameter = "cs";
-  p.budget.generations = 3;
-  p.budget.lm_iterations = 50;
   InProcessEvaluator evaluator(2);
   absl::StatusOr<IdentificationResult> r = Identify(p, evaluator);
   EXPECT_TRUE(r.ok()) << r.status();

@@ -8,6 +8,7 @@
 #include "coordinator/dispatch/in_process_evaluator.h"
 #include "coordinator/identification/result_json.h"
 #include "coordinator/identification/synthetic.h"
+#include "coordinator/identification/testing_quarter_car.h"
 #include "gtest/gtest.h"
 
 namespace sprung::coordinator::identification {
@@ -39,40 +40,13 @@ void PrintSteps(const IdentificationResult& r) {
   }
 }
 
-// Quarter car (seed 004 corner) on a random road; the truth has a progressive compression
-// bump stop 12 mm from the ride position.
+// The quarter car whose truth has a progressive compression bump stop 12 mm from the ride
+// position (or none).
 IdentificationProblem QuarterCarProblem(bool hidden_stop) {
-  sim::ModelSpec truth{"quarter_car", {}, {{"ks", 29300.0}, {"cs", 3000.0}}};
-  if (hidden_stop) {
-    truth.connections.push_back(
-        {"suspension", false,
-         {{"bump_stop", "stop",
-           {{"gap_compression", 0.012}, {"gap_rebound", 10.0}, {"k", 4.0e7}, {"exponent", 2.0}}}}});
-  }
-  const int n = static_cast<int>(5 * kRate);
-  SyntheticOptions options;
-  options.sample_rate = kRate;
-  options.noise = 0.01;
-  absl::StatusOr<Record> record = SimulateRecord(
-      truth, {{"road", BandLimitedNoise(n, kRate, 0.5, 15.0, 0.015, 3)}},
-      {"body_acc", "susp_travel"}, options, "drive");
-  EXPECT_TRUE(record.ok()) << record.status();
-  IdentificationProblem p;
-  p.name = "quarter car";
-  p.model = {"quarter_car", {}, {}};
-  p.records = {*record};
-  p.inputs = {{"road", "road"}};
-  p.outputs = {{"body_acc", "body_acc"}, {"susp_travel", "susp_travel"}};
-  p.parameters = {{"ks", {}, 10000.0, 60000.0, 20000.0}, {"cs", {}, 500.0, 8000.0, 2000.0}};
-  p.fit = {"drive", 0.0, 3.0};
-  p.validation = {"drive", 3.0, 0.0};
-  p.sites.connections = {"suspension"};
-  p.sites.deflection_output = "susp_travel";
-  p.sites.force_output = "susp_force";
-  p.sites.damping_parameter = "cs";
-  p.budget.generations = 3;
-  p.budget.lm_iterations = 50;
-  return p;
+  if (!hidden_stop) return testing::QuarterCarProblem({});
+  return testing::QuarterCarProblem(
+      {{"bump_stop", "stop",
+        {{"gap_compression", 0.012}, {"gap_rebound", 10.0}, {"k", 4.0e7}, {"exponent", 2.0}}}});
 }
 
 TEST(IdentifyTest, FindsTheHiddenBumpStopOfAQuarterCarAndRecoversTheTruth) {
