@@ -25,6 +25,7 @@
 #include "nlohmann/json.hpp"
 #include "tests/support/reliability/identification_specs.h"
 #include "tests/support/reliability/study_checks.h"
+#include "tests/support/reliability/shared_cluster.h"
 #include "tests/support/reliability/study_cluster.h"
 #include "tests/support/binaries.h"
 #include "tests/support/sprung_cli.h"
@@ -60,23 +61,9 @@ const id::IdentificationResult& Reference() {
   return *reference;
 }
 
-// One cluster for the file, started on the main thread before the tests.
-class ClusterEnvironment : public ::testing::Environment {
- public:
-  static std::unique_ptr<StudyCluster>& Get() {
-    static auto* cluster = new std::unique_ptr<StudyCluster>();
-    return *cluster;
-  }
-  void SetUp() override {
-    auto c = StudyCluster::Start({});
-    ASSERT_TRUE(c.ok()) << c.status();
-    Get() = std::move(*c);
-  }
-  void TearDown() override { Get().reset(); }
-};
-const auto* const kCluster = ::testing::AddGlobalTestEnvironment(new ClusterEnvironment);
+const auto* const kCluster = ::testing::AddGlobalTestEnvironment(new testing::SharedCluster);
 
-StudyCluster* Cluster() { return ClusterEnvironment::Get().get(); }
+StudyCluster* Cluster() { return testing::SharedCluster::Get(); }
 
 // The study's stored analyses of `kind`, parsed.
 std::vector<json> Analyses(const std::string& study_id, const std::string& kind) {

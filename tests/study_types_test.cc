@@ -17,6 +17,7 @@
 #include "gtest/gtest.h"
 #include "nlohmann/json.hpp"
 #include "tests/support/reliability/study_checks.h"
+#include "tests/support/reliability/shared_cluster.h"
 #include "tests/support/reliability/study_cluster.h"
 #include "tests/support/sprung_cli.h"
 
@@ -27,24 +28,9 @@ using nlohmann::json;
 using ::testing::HasSubstr;
 using testing::StudyCluster;
 
-// One cluster for the file (its members are stateless between studies), started on the main
-// thread before the tests and stopped after them.
-class ClusterEnvironment : public ::testing::Environment {
- public:
-  static std::unique_ptr<StudyCluster>& Get() {
-    static auto* cluster = new std::unique_ptr<StudyCluster>();
-    return *cluster;
-  }
-  void SetUp() override {
-    auto c = StudyCluster::Start({});
-    ASSERT_TRUE(c.ok()) << c.status();
-    Get() = std::move(*c);
-  }
-  void TearDown() override { Get().reset(); }
-};
-const auto* const kCluster = ::testing::AddGlobalTestEnvironment(new ClusterEnvironment);
+const auto* const kCluster = ::testing::AddGlobalTestEnvironment(new testing::SharedCluster);
 
-StudyCluster* Cluster() { return ClusterEnvironment::Get().get(); }
+StudyCluster* Cluster() { return testing::SharedCluster::Get(); }
 
 std::string WriteSpec(const std::string& name, const json& spec) {
   const std::string path = ::testing::TempDir() + name + ".json";
