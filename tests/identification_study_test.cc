@@ -211,6 +211,13 @@ TEST(IdentificationStudy, BadSpecsAreRefusedNamingTheFieldAndNothingIsStored) {
        [](v1::StudySpec* s) {
          s->mutable_algorithm()->mutable_identification()->mutable_parameters(1)->set_lower(9e9);
        }},
+      {"algorithm.identification.budget: implies up to",
+       [](v1::StudySpec* s) {
+         v1::IdentificationBudget* b = s->mutable_algorithm()->mutable_identification()->mutable_budget();
+         b->set_islands(2000000000);
+         b->set_island_size(2000000000);
+         b->set_generations(2000000000);
+       }},
       {"algorithm.identification.outputs[0]",
        [](v1::StudySpec* s) {
          s->mutable_algorithm()->mutable_identification()->mutable_outputs(0)->set_column("nope");

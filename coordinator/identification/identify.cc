@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <memory>
 
 #include "absl/strings/str_cat.h"
@@ -353,22 +354,25 @@ std::string Insignificant(const std::vector<Effect>& library, const std::string&
 
 int64_t EstimatedEvaluations(const IdentificationProblem& problem) {
   const FitBudget& b = problem.budget;
-  const int64_t library = static_cast<int64_t>(
+  // In double, saturated: a spec's budget fields may be anything up to INT32_MAX each.
+  const double library = static_cast<double>(
       BuildLibrary(problem.sites, MotionScales{}, problem.sites.damping_parameter).size());
-  const int64_t k = static_cast<int64_t>(problem.parameters.size());
+  const double k = static_cast<double>(problem.parameters.size());
   // Levenberg-Marquardt (levenberg_marquardt.cc): the start, per iteration a Jacobian (one
   // point per parameter) and three dampings (one attempt), then the final Jacobian and the
   // fitted point with its series.
-  auto fit = [&](int64_t params) { return 2 + params + b.lm_iterations * (params + 3); };
-  int64_t total = fit(k);
-  if (b.generations > 0) total += static_cast<int64_t>(b.islands) * b.island_size * b.generations + 1;
-  for (int s = 1; s <= b.max_effects; ++s) {
-    const int64_t before = k + 2 * (s - 1);  // an effect brings about two parameters
-    // Screening: the start and, per iteration, an effect's own (at most three) parameters.
-    total += (library - (s - 1)) * (1 + b.screen_lm_iterations * 6);
-    total += std::min<int64_t>(b.max_refits, library) * fit(before + 2);
+  auto fit = [&](double params) { return 2 + params + b.lm_iterations * (params + 3); };
+  double total = fit(k);
+  if (b.generations > 0) total += static_cast<double>(b.islands) * b.island_size * b.generations + 1;
+  // Each effect is added at most once, so the loop has at most `library` steps that add one.
+  const int steps = static_cast<int>(std::min<double>(b.max_effects, library));
+  for (int s = 1; s <= steps; ++s) {
+    const double with = k + 2 * s;  // an effect brings about two parameters
+    // Screening: the start and, per iteration, a Jacobian of every parameter and 3 dampings.
+    total += (library - (s - 1)) * (1 + b.screen_lm_iterations * (with + 3));
+    total += std::min<double>(b.max_refits, library) * fit(with);
   }
-  return total;
+  return total >= 9.2e18 ? INT64_MAX : static_cast<int64_t>(total);
 }
 
 absl::StatusOr<IdentificationResult> Identify(const IdentificationProblem& problem,
