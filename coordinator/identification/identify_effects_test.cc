@@ -93,5 +93,34 @@ INSTANTIATE_TEST_SUITE_P(
                       {"power_law_damping.n", 0.4}}}),
     [](const ::testing::TestParamInfo<HiddenEffect>& info) { return info.param.label; });
 
+// A sensor chain that records the response 30 ms late (3 samples): the outputs of a clean
+// truth shifted against the road. The loop must name the delay and measure it within 5 %.
+TEST(HiddenDelayTest, ARecordingLagIsNamedAsTimeDelayAndMeasuredWithin5Percent) {
+  IdentificationProblem p = testing::QuarterCarProblem({});
+  constexpr int kLag = 3;  // samples at 100 Hz
+  for (const char* output : {"body_acc", "susp_travel"}) {
+    std::vector<double>& y = p.records[0].columns.at(output);
+    std::vector<double> late(y.size(), 0.0);
+    for (std::size_t k = kLag; k < y.size(); ++k) late[k] = y[k - kLag];
+    y = late;
+  }
+  InProcessEvaluator evaluator(2);
+  absl::StatusOr<IdentificationResult> r = Identify(p, evaluator);
+  ASSERT_TRUE(r.ok()) << r.status();
+  ASSERT_EQ(r->effects, std::vector<std::string>{"time_delay"});
+  EXPECT_LT(r->final_validation_error, 0.5 * r->initial_validation_error);
+  double delay = NAN, ks = NAN, cs = NAN;
+  for (const ParameterEstimate& e : r->steps.back().fit.parameters) {
+    if (e.name == "time_delay.delay") delay = e.value;
+    if (e.name == "ks") ks = e.value;
+    if (e.name == "cs") cs = e.value;
+  }
+  std::printf("delay %.5f s, ks %.1f, cs %.1f; validation %.4f -> %.4f\n", delay, ks, cs,
+              r->initial_validation_error, r->final_validation_error);
+  EXPECT_NEAR(delay, 0.03, 0.05 * 0.03);
+  EXPECT_NEAR(ks, 29300.0, 0.05 * 29300.0);
+  EXPECT_NEAR(cs, 3000.0, 0.05 * 3000.0);
+}
+
 }  // namespace
 }  // namespace sprung::coordinator::identification
