@@ -32,6 +32,7 @@ sites:
   force_output: force
   command_output: command
   damping_parameter: c
+  lag_input: command      # the field follows the voltage with a lag (input_lag candidate)
 budget:
   islands: 4
   island_size: 10

@@ -11,7 +11,7 @@ std::vector<std::string> EffectNames() {
   return {"cubic_stiffness",   "quadratic_stiffness", "bump_stop",         "coulomb_friction",
           "berg_friction",     "asymmetric_damping",  "power_law_damping", "series_compliance",
           "maxwell",           "bouc_wen",            "input_friction",    "input_damping",
-          "input_bouc_wen",    "time_delay"};
+          "input_bouc_wen",    "time_delay",          "input_lag"};
 }
 
 std::vector<Effect> BuildLibrary(const EffectSites& sites, const MotionScales& s,
@@ -63,8 +63,12 @@ std::vector<Effect> BuildLibrary(const EffectSites& sites, const MotionScales& s
        "bouc_wen", true, false, false, {{"alpha", 0.0}, {"a", 1.0}, {"n", 1.0}},
        {{"k", 0.0, 1e3 * f / (u * x), 2 * f / (u * x), true}, {"beta", 0.0, 100 / x, 5 / x},
         {"gamma", -100 / x, 100 / x, 5 / x}}});
-  add({"time_delay", "a delay of the measured response (actuator or field lag)", "", false, true,
-       false, {}, {{"delay", -20 * s.sample_interval, 20 * s.sample_interval, 0.0, true}}});
+  add({"time_delay", "a delay of the measured response (actuator or field lag)",
+       kOutputDelayTarget, false, true, false, {},
+       {{"delay", -20 * s.sample_interval, 20 * s.sample_interval, 0.0, true}}});
+  add({"input_lag", "a first-order lag of the measured input the sites name (field build-up)",
+       kInputLagTarget, false, true, false, {},
+       {{"tau", 0.0, 50 * s.sample_interval, 2 * s.sample_interval, true}}});
 
   std::vector<Effect> out;
   for (Effect& e : all) {
@@ -73,6 +77,7 @@ std::vector<Effect> BuildLibrary(const EffectSites& sites, const MotionScales& s
       continue;
     }
     if (e.scaled && sites.scaled_connection.empty()) continue;
+    if (e.element_type == kInputLagTarget && sites.lag_input.empty()) continue;
     if (!e.scaled && !e.delay && sites.connections.empty()) continue;
     out.push_back(std::move(e));
   }
@@ -84,8 +89,8 @@ void ApplyEffect(const Effect& effect, const EffectSites& sites,
                  std::vector<FitParameter>* parameters, std::vector<double>* values) {
   if (effect.delay) {
     const EffectRole& r = effect.free[0];
-    parameters->push_back({absl::StrCat(effect.name, ".", r.role), {kOutputDelayTarget}, r.lower,
-                           r.upper, r.initial});
+    parameters->push_back({absl::StrCat(effect.name, ".", r.role), {effect.element_type},
+                           r.lower, r.upper, r.initial});
     values->push_back(r.initial);
     return;
   }

@@ -28,9 +28,11 @@ struct EffectRole {
 struct Effect {
   std::string name;         // e.g. "coulomb_friction"
   std::string description;  // what physics it stands for
-  std::string element_type; // empty for the output delay
+  // The element type; for an engine effect (delay) its reserved target instead
+  // (kOutputDelayTarget, kInputLagTarget).
+  std::string element_type;
   bool scaled = false;      // goes into the scaled connection (input-dependent term)
-  bool delay = false;       // the engine's output delay
+  bool delay = false;       // applied by the engine (output delay, input lag), not an element
   // series_compliance: the damper parameter it takes over (its old targets are fixed at 0).
   bool takes_over_damping = false;
   std::map<std::string, double> fixed;  // roles held at these values

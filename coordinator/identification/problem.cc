@@ -155,7 +155,7 @@ absl::Status ValidateProblem(const IdentificationProblem& p) {
     const std::vector<std::string> targets =
         fp.targets.empty() ? std::vector<std::string>{fp.name} : fp.targets;
     for (std::size_t t = 0; t < targets.size(); ++t) {
-      if (targets[t] != kOutputDelayTarget && model_parameters.count(targets[t]) == 0) {
+      if (!IsEngineTarget(targets[t]) && model_parameters.count(targets[t]) == 0) {
         return FieldError(absl::StrCat(field, ".targets[", t, "]"),
                           absl::StrCat("unknown parameter '", targets[t], "' of model ",
                                        model->name()));
@@ -197,6 +197,12 @@ absl::Status ValidateProblem(const IdentificationProblem& p) {
   if (!p.sites.damping_parameter.empty() && parameter_names.count(p.sites.damping_parameter) == 0) {
     return FieldError("sites.damping_parameter",
                       absl::StrCat("unknown parameter '", p.sites.damping_parameter, "'"));
+  }
+  if (!p.sites.lag_input.empty() &&
+      std::none_of(p.inputs.begin(), p.inputs.end(),
+                   [&](const ChannelMap& m) { return m.target == p.sites.lag_input; })) {
+    return FieldError("sites.lag_input",
+                      absl::StrCat("'", p.sites.lag_input, "' is not the target of any input"));
   }
   if (!std::isfinite(p.sites.friction_velocity) || p.sites.friction_velocity < 0.0) {
     return FieldError("sites.friction_velocity", "must be finite and >= 0");

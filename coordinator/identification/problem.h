@@ -45,6 +45,16 @@ struct Segment {
 // measurement, the "time delay" effect. It is applied by the engine, not the model.
 inline constexpr char kOutputDelayTarget[] = "output_delay";
 
+// Reserved target: the time constant (s) of a first-order lag applied to the measured series of
+// input channel EffectSites::lag_input before it drives the model, the "input_lag" effect (an
+// MR damper's field follows its command voltage with a lag). Applied by the engine.
+inline constexpr char kInputLagTarget[] = "input_lag";
+
+// True for kOutputDelayTarget and kInputLagTarget: the engine applies them, not the model.
+inline bool IsEngineTarget(const std::string& target) {
+  return target == kOutputDelayTarget || target == kInputLagTarget;
+}
+
 // One identified parameter. Its value is written to every target (model parameters or
 // "<element>.<role>"), which ties e.g. the four cab mount dampings to one value.
 struct FitParameter {
@@ -72,6 +82,9 @@ struct EffectSites {
   std::string force_output;
   // Model output reporting the scaling channel (the library's command scale); empty: 1.
   std::string command_output;
+  // Input channel the input_lag candidate filters (a mapped input's target, e.g. "command");
+  // empty: no input_lag candidate.
+  std::string lag_input;
   // Smoothing band of the friction candidates (m/s); 0: 2 % of the RMS velocity.
   double friction_velocity = 0.0;
   // Fit parameter holding the site connections' damping (series_compliance takes it over);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <thread>
 
 #include "absl/strings/str_cat.h"
 #include "common/status_macros.h"
@@ -71,6 +72,9 @@ absl::StatusOr<std::unique_ptr<Simulation>> Simulation::Create(
     const std::vector<std::string>& t = s->model_.parameters[i].targets;
     if (std::find(t.begin(), t.end(), kOutputDelayTarget) != t.end()) {
       s->delay_parameter_ = static_cast<int>(i);
+    }
+    if (std::find(t.begin(), t.end(), kInputLagTarget) != t.end()) {
+      s->lag_parameter_ = static_cast<int>(i);
     }
   }
   auto input = std::make_shared<sim::EvaluateInput>();
@@ -147,6 +151,64 @@ absl::StatusOr<std::unique_ptr<Simulation>> Simulation::Create(
     s->windows_.push_back(std::move(w));
   }
   return s;
+}
+
+std::shared_ptr<const sim::EvaluateInput> Simulation::LaggedInput(double tau) const {
+  if (!(tau > 0.0)) return input_;
+  auto lagged = std::make_shared<sim::EvaluateInput>(*input_);
+  for (sim::ScenarioSpec& scenario : lagged->scenarios) {
+    auto it = scenario.channels.find(problem_->sites.lag_input);
+    if (it == scenario.channels.end() || it->second.values.empty()) continue;
+    // First-order lag y' = (u - y) / tau from rest at the first sample, exact for u held over
+    // each sample interval.
+    std::vector<double>& u = it->second.values;
+    const std::vector<double>& t = it->second.time;
+    double y = u[0];
+    for (std::size_t k = 1; k < u.size(); ++k) {
+      const double a = std::exp(-(t[k] - t[k - 1]) / tau);
+      y = a * y + (1.0 - a) * u[k];
+      u[k] = y;
+    }
+  }
+  return lagged;
+}
+
+absl::StatusOr<std::vector<Outcome>> Simulation::Evaluate(
+    const std::vector<Eigen::VectorXd>& points, const std::vector<sim::Candidate>& candidates,
+    Evaluator& evaluator, const EvaluateControl& control) const {
+  if (lag_parameter_ < 0) return evaluator.Evaluate({"identification", input_}, candidates, control);
+  // The lag changes the input itself, so the points go in one job per distinct lag, the jobs
+  // evaluated concurrently (the evaluator shares its workers between them).
+  std::vector<double> lags;
+  std::vector<std::vector<std::size_t>> members;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const double tau = points[i][lag_parameter_];
+    std::size_t g = std::find(lags.begin(), lags.end(), tau) - lags.begin();
+    if (g == lags.size()) {
+      lags.push_back(tau);
+      members.emplace_back();
+    }
+    members[g].push_back(i);
+  }
+  std::vector<absl::StatusOr<std::vector<Outcome>>> results(lags.size(),
+                                                            absl::UnknownError("not run"));
+  std::vector<std::thread> threads;
+  for (std::size_t g = 0; g < lags.size(); ++g) {
+    threads.emplace_back([&, g] {
+      std::vector<sim::Candidate> group;
+      for (std::size_t i : members[g]) group.push_back(candidates[i]);
+      results[g] = evaluator.Evaluate({"identification", LaggedInput(lags[g])}, group, control);
+    });
+  }
+  for (std::thread& t : threads) t.join();
+  std::vector<Outcome> outcomes(points.size());
+  for (std::size_t g = 0; g < lags.size(); ++g) {
+    if (!results[g].ok()) return results[g].status();
+    for (std::size_t m = 0; m < members[g].size(); ++m) {
+      outcomes[members[g][m]] = std::move((*results[g])[m]);
+    }
+  }
+  return outcomes;
 }
 
 bool Simulation::Limits(const sim::CandidateResult& r, PointResponse* p) const {
@@ -226,14 +288,13 @@ absl::StatusOr<std::vector<PointResponse>> Simulation::Run(
     for (std::size_t j = 0; j < model_.parameters.size(); ++j) {
       const FitParameter& fp = model_.parameters[j];
       for (const std::string& t : fp.targets.empty() ? std::vector<std::string>{fp.name} : fp.targets) {
-        if (t != kOutputDelayTarget) c.parameters[t] = points[i][static_cast<int>(j)];
+        if (!IsEngineTarget(t)) c.parameters[t] = points[i][static_cast<int>(j)];
       }
     }
     candidates.push_back(std::move(c));
   }
-  EvaluationJob job{"identification", input_};
   SPRUNG_ASSIGN_OR_RETURN(std::vector<Outcome> outcomes,
-                          evaluator.Evaluate(job, candidates, control));
+                          Evaluate(points, candidates, evaluator, control));
   std::vector<PointResponse> out(points.size());
   for (std::size_t i = 0; i < points.size(); ++i) {
     const sim::CandidateResult& r = outcomes[i].result;

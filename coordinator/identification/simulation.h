@@ -86,6 +86,13 @@ class Simulation {
   // false when a constraint's metric is missing or not finite.
   bool Limits(const sim::CandidateResult& r, PointResponse* p) const;
   int DataSize() const;
+  // The input with sites.lag_input lagged by tau (the shared input itself for tau <= 0).
+  std::shared_ptr<const sim::EvaluateInput> LaggedInput(double tau) const;
+  // The evaluator's outcomes for the points' candidates, one job per distinct input lag.
+  absl::StatusOr<std::vector<Outcome>> Evaluate(const std::vector<Eigen::VectorXd>& points,
+                                                const std::vector<sim::Candidate>& candidates,
+                                                Evaluator& evaluator,
+                                                const EvaluateControl& control) const;
 
   const IdentificationProblem* problem_ = nullptr;
   ModelUnderTest model_;
@@ -96,6 +103,7 @@ class Simulation {
   int deflection_series_ = -1;           // offset within a scenario's series, or -1
   int force_series_ = -1;
   int delay_parameter_ = -1;
+  int lag_parameter_ = -1;
   int records_ = 0;                      // simulated records (scenarios)
 };
 

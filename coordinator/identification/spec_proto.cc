@@ -128,6 +128,7 @@ absl::StatusOr<IdentificationProblem> ProblemFromSpec(const v1::IdentificationSp
   p.sites.command_output = s.command_output();
   p.sites.friction_velocity = s.friction_velocity();
   p.sites.damping_parameter = s.damping_parameter();
+  p.sites.lag_input = s.lag_input();
   p.sites.effects.assign(s.effects().begin(), s.effects().end());
   for (const v1::OutputLimit& c : spec.constraints()) {
     p.constraints.push_back({c.name(), worker::ToSim(c.metric()), c.at_least(), c.bound(),
