@@ -40,4 +40,4 @@ budget:
   lm_iterations: 15
   screen_lm_iterations: 3
   max_refits: 2
-  max_effects: 3
+  max_effects: 6           # the loop stops by itself after five (no candidate accepted)
