@@ -67,14 +67,8 @@ absl::Status StudyRunner::RunIdentification() {
   absl::Status step_status;  // a step analysis the store refused
   id::RunControl control;
   control.cancelled = &stop_;
-  control.on_waiting = [&](bool waiting, const std::string& why) {
-    PublishProgress(waiting ? storage::StudyState::kWaiting : storage::StudyState::kRunning, why);
-    state_stale_ = !store_
-                        ->UpdateStudyState(plan_.study_id,
-                                           waiting ? storage::StudyState::kWaiting
-                                                   : storage::StudyState::kRunning,
-                                           why)
-                        .ok();
+  control.on_waiting = [this](bool waiting, const std::string& why) {
+    OnPoolWaiting(waiting, why);
   };
   control.on_evaluated = [&](const id::EvaluatedBatch& b) -> absl::Status {
     SPRUNG_RETURN_IF_ERROR(step_status);
@@ -113,10 +107,7 @@ absl::Status StudyRunner::RunIdentification() {
     commit.checkpoint.generation = batch;
     commit.checkpoint.state = absl::StrCat("identification step ", b.step, ": ", b.phase);
     SPRUNG_RETURN_IF_ERROR(CommitWithRetry(commit));
-    if (state_stale_ && store_->UpdateStudyState(plan_.study_id, storage::StudyState::kRunning,
-                                                 "running").ok()) {
-      state_stale_ = false;
-    }
+    MarkRunningIfStale();
     next_id += static_cast<int64_t>(b.points->size());
     done_ += batch_done;
     failed_ += batch_failed;

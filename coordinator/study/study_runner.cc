@@ -187,6 +187,29 @@ absl::Status StudyRunner::EvaluateNominal() {
   return absl::OkStatus();
 }
 
+void StudyRunner::OnPoolWaiting(bool waiting, const std::string& why) {
+  PublishProgress(waiting ? StudyState::kWaiting : StudyState::kRunning, why);
+  // The stored state follows, so `sprung show` tells why the study is not moving.
+  // PostgreSQL may be away as well (the store then gives up after its own retries): the
+  // stored state is stale until the next successful commit writes it again
+  // (MarkRunningIfStale). Without that, a study whose workers returned during a database
+  // outage went on running while GetStudy kept saying WAITING until it finished.
+  state_stale_ = !store_
+                      ->UpdateStudyState(plan_.study_id,
+                                         waiting ? StudyState::kWaiting : StudyState::kRunning,
+                                         why)
+                      .ok();
+}
+
+void StudyRunner::MarkRunningIfStale() {
+  // A batch was evaluated and stored, so the study is running, whatever the store last
+  // managed to record.
+  if (state_stale_ &&
+      store_->UpdateStudyState(plan_.study_id, StudyState::kRunning, "running").ok()) {
+    state_stale_ = false;
+  }
+}
+
 absl::Status StudyRunner::CommitWithRetry(const storage::GenerationCommit& commit) {
   auto delay = options_.store_retry_initial;
   bool waiting = false;
@@ -248,18 +271,8 @@ absl::Status StudyRunner::RunLoop() {
   EvaluateControl control;
   control.batch_size = plan_.batch_size;
   control.cancelled = &stop_;
-  control.on_waiting = [&](bool waiting, const std::string& why) {
-    PublishProgress(waiting ? StudyState::kWaiting : StudyState::kRunning, why);
-    // The stored state follows, so `sprung show` tells why the study is not moving.
-    // PostgreSQL may be away as well (the store then gives up after its own retries): the
-    // stored state is stale until the next successful commit writes it again, below.
-    // Without that, a study whose workers returned during a database outage went on
-    // running while GetStudy kept saying WAITING until it finished.
-    state_stale_ = !store_
-                        ->UpdateStudyState(plan_.study_id,
-                                           waiting ? StudyState::kWaiting : StudyState::kRunning,
-                                           why)
-                        .ok();
+  control.on_waiting = [this](bool waiting, const std::string& why) {
+    OnPoolWaiting(waiting, why);
   };
   const EvaluationJob job{plan_.study_id, plan_.input};
 
@@ -374,12 +387,7 @@ absl::Status StudyRunner::RunLoop() {
       if (Stopping()) break;
       return cs;
     }
-    // A generation was evaluated and stored, so the study is running, whatever the store
-    // last managed to record.
-    if (state_stale_ && store_->UpdateStudyState(plan_.study_id, StudyState::kRunning,
-                                                 "running").ok()) {
-      state_stale_ = false;
-    }
+    MarkRunningIfStale();
     done_ += static_cast<int64_t>(points.size());
     failed_ += generation_failed;
     PublishProgress(StudyState::kRunning, absl::StrCat("generation ", commit.generation));
