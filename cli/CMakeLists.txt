@@ -5,4 +5,4 @@ sprung_folder_library(sprung_cli LIBS sprung_cli_client sprung_worker_service sp
 # `sprung report` (cli/report_verb.cc) builds its page with the dashboard's view code.
 target_link_libraries(sprung_cli PUBLIC sprung_study_view)
 add_executable(sprung main.cc)
-target_link_libraries(sprung PRIVATE sprung_cli)
+target_link_libraries(sprung PRIVATE sprung_cli sprung_version)

@@ -3,10 +3,12 @@
 #include <vector>
 
 #include "cli/verbs.h"
+#include "common/version/version.h"
 
 int main(int argc, char** argv) {
   using namespace sprung::cli;
   CLI::App app{"sprung: suspension and ride-comfort optimisation"};
+  app.set_version_flag("--version", sprung::VersionLine("sprung"), "print the version and exit");
   app.require_subcommand(1);
   const std::vector<Verb> verbs = {
       AddModelsVerb(app),

@@ -63,7 +63,16 @@ sim::MetricSpec Spec(const std::string& kind, const MetricsFlags& f, const std::
   return m;
 }
 
-int RunMetrics(const MetricsFlags& f) {
+int RunMetrics(MetricsFlags f) {
+  // The flag is checked as itself, before the file is read, and then written the one way the
+  // metric specs and the output use.
+  absl::StatusOr<sim::Weighting> weighting = sim::ParseWeighting(f.weighting);
+  if (!weighting.ok()) {
+    return Fail("metrics",
+                absl::InvalidArgumentError(absl::StrCat("--weighting: ", std::string(weighting.status().message()))),
+                kExitUsage);
+  }
+  f.weighting = std::string(sim::WeightingName(*weighting));
   sim::CsvChannelsOptions options;
   options.time_column = f.time;
   options.channels = f.columns;
@@ -183,7 +192,7 @@ Verb AddMetricsVerb(CLI::App& app) {
   cmd->add_option("file", f->file, "CSV: a time column (s) and channels")->required();
   cmd->add_option("--time", f->time, "time column (default: the first column)");
   cmd->add_option("--column", f->columns, "channel to analyse (repeatable; default: all)");
-  cmd->add_option("--weighting", f->weighting, "wk, wd, wf, wc, we, wj or none (default wk)");
+  cmd->add_option("--weighting", f->weighting, absl::StrCat(std::string(sim::kKnownWeightings), ", any case (default Wk)"));
   cmd->add_option("--rate", f->rate, "resample to this rate in Hz (default: the file's own)");
   cmd->add_option("--band", f->bands, "PSD band LOW:HIGH in Hz (repeatable)");
   cmd->add_option("--t-start", f->t_start, "window start in s (default 0)");

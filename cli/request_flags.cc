@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "absl/strings/ascii.h"
 #include "absl/strings/numbers.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_split.h"
@@ -168,9 +169,10 @@ absl::StatusOr<v1::Metric> ParseMetricFlag(const std::string& text) {
   metric.set_output(parts[0]);
   metric.set_kind(parts[1]);
   if (parts.size() == 3) {
-    // ISO 2631-1 kinds take a weighting: body_acc:weighted_rms:wk. The sim checks the name.
+    // ISO 2631-1 kinds take a weighting: body_acc:weighted_rms:Wk. The sim checks the name,
+    // in any case; the metric's name spells it in lower case, so Wk and wk name one metric.
     metric.set_weighting(parts[2]);
-    metric.set_name(absl::StrCat(parts[0], "/", parts[1], "_", parts[2]));
+    metric.set_name(absl::StrCat(parts[0], "/", parts[1], "_", absl::AsciiStrToLower(parts[2])));
     return metric;
   }
   if (parts.size() == 4) {

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "absl/strings/ascii.h"
+#include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 
 namespace sprung::cli {
@@ -35,6 +36,11 @@ std::set<std::string> Keys(const Map& m) {
   std::set<std::string> out;
   for (const auto& [k, v] : m) out.insert(k);
   return out;
+}
+
+// A study's generation for people: -1 (none finished yet) is shown as "-".
+std::string GenerationText(int generation) {
+  return generation < 0 ? "-" : absl::StrCat(generation);
 }
 
 }  // namespace
@@ -112,10 +118,10 @@ void PrintStudyTable(const std::vector<v1::Study>& studies, std::ostream& out) {
   out << absl::StrFormat("%-20s %-10s %-24s %12s %6s\n", "ID", "STATE", "NAME", "EVALUATIONS",
                          "GEN");
   for (const auto& s : studies) {
-    out << absl::StrFormat("%-20s %-10s %-24s %12s %6d\n", s.id(), StateName(s.state()),
+    out << absl::StrFormat("%-20s %-10s %-24s %12s %6s\n", s.id(), StateName(s.state()),
                            s.name().substr(0, 24),
                            absl::StrFormat("%d/%d", s.evaluations_done(), s.evaluations_total()),
-                           s.generation());
+                           GenerationText(s.generation()));
   }
 }
 
@@ -127,7 +133,7 @@ void PrintStudyDetails(const v1::Study& s, std::ostream& out) {
       << "model        " << s.spec().model().topology() << "\n"
       << "evaluations  " << s.evaluations_done() << " of " << s.evaluations_total() << ", "
       << s.evaluations_failed() << " failed\n"
-      << "generation   " << s.generation() << "\n";
+      << "generation   " << GenerationText(s.generation()) << "\n";
   out << "variables   ";
   for (const auto& v : s.spec().variables()) {
     out << " " << v.name() << " [" << Num(v.lower()) << ", " << Num(v.upper()) << "]";
@@ -142,7 +148,8 @@ void PrintStudyDetails(const v1::Study& s, std::ostream& out) {
 
 std::string ProgressLine(const v1::ProgressEvent& e) {
   std::ostringstream line;
-  line << StateName(e.state()) << "  gen " << e.generation() << "  " << e.evaluations_done()
+  line << StateName(e.state()) << "  gen " << GenerationText(e.generation()) << "  "
+       << e.evaluations_done()
        << "/" << e.evaluations_total() << " evals";
   if (e.evaluations_failed() > 0) line << "  " << e.evaluations_failed() << " failed";
   if (e.has_best_objective()) line << "  best " << Num(e.best_objective());

@@ -26,7 +26,7 @@
 
 namespace sprung::cli {
 
-// Exit codes shared by every verb (DESIGN.md, CLI conventions).
+// Exit codes shared by every verb (docs/cli.md, "Conventions").
 enum ExitCode : int {
   kExitOk = 0,
   kExitFailure = 1,  // the work ran and failed (a refused request, a failed evaluation, I/O)

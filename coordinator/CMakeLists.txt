@@ -8,4 +8,4 @@ add_subdirectory(metrics)
 add_subdirectory(http)
 
 add_executable(sprung-coordinator main.cc)
-target_link_libraries(sprung-coordinator PRIVATE sprung_coordinator_service sprung_http)
+target_link_libraries(sprung-coordinator PRIVATE sprung_coordinator_service sprung_http sprung_version)

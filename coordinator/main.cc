@@ -27,6 +27,7 @@
 
 #include "CLI/CLI.hpp"
 #include "common/security/security_flags.h"
+#include "common/version/version.h"
 #include "coordinator/dispatch/grpc_evaluator.h"
 #include "coordinator/http/coordinator_metrics.h"
 #include "coordinator/http/dashboard_routes.h"
@@ -79,6 +80,8 @@ int main(int argc, char** argv) {
   std::string http_listen = Env("SPRUNG_HTTP_LISTEN");
   std::string web_root;
   CLI::App app{"sprung-coordinator: runs Sprung studies on sprung-worker processes"};
+  app.set_version_flag("--version", sprung::VersionLine("sprung-coordinator"),
+                       "print the version and exit");
   app.add_option("--listen", listen, "HOST:PORT to listen on; port 0 picks a free port");
   app.add_option("--db", db, "PostgreSQL URL or conninfo (env SPRUNG_DB)");
   app.add_option("--workers", workers,
@@ -103,7 +106,7 @@ int main(int argc, char** argv) {
                  "free port; empty: no HTTP (env SPRUNG_HTTP_LISTEN)");
   app.add_option("--web-root", web_root,
                  "directory of the dashboard's built files (default: $SPRUNG_WEB_ROOT, else "
-                 "<binary>/../web, else <binary>/../share/sprung/web)");
+                 "<binary>/../share/sprung/web, else /usr/share/sprung/web)");
   // docs/security.md: TLS and client tokens on the Studies port, credentials for the workers.
   sprung::security::ServerSecurityFlags server_security;
   server_security.Register(app);

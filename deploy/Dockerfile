@@ -21,7 +21,7 @@ RUN cmake -S . -B /build -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=OFF \
 FROM debian:bookworm-slim AS runtime
 RUN apt-get update \
  && apt-get install -y --no-install-recommends \
-      libgrpc++1.51 libprotobuf32 libabsl20220623 libpq5 libyaml-cpp0.7 ca-certificates \
+      libgrpc++1.51 libprotobuf32 libabsl20220623 libpq5 libyaml-cpp0.7 libspdlog1.10 ca-certificates \
  && rm -rf /var/lib/apt/lists/* \
  && useradd --system --uid 10001 --no-create-home --shell /usr/sbin/nologin sprung
 USER 10001:10001

@@ -1,5 +1,5 @@
 # Identification on real measurements: Dyke's MR damper white-noise test (NEES-2012-1158,
-# Experiment 3, DOI 10.4231/D3V11VM6X; /work/shared/data/mr-damper-dyke). The damper is mounted
+# Experiment 3, DOI 10.4231/D3V11VM6X; examples/data/mr-damper-dyke). The damper is mounted
 # on a component test rig: the measured displacement D (cm) is imposed, the force F (N) is the
 # output, the command voltage Y scales the "scaled" connection. Start from F = c V + k D + f0 and
 # let the loop find what is missing (docs/identification.md).
@@ -10,7 +10,7 @@ model:
   topology: component_test
 records:
   - name: ranran_50
-    csv: ../../shared/data/mr-damper-dyke/ranran_50.csv
+    csv: data/mr-damper-dyke/ranran_50.csv
     time_column: t
     resample_hz: 1000   # the file's time column is printed to 0.1 ms, so resample onto a grid
     t_max: 4

@@ -3,7 +3,7 @@
 #   q1..q3 PSD of body acceleration 0-20, 20-50, 50-80 Hz (ride), q4 PSD of the top-mount
 #   deflection (TMD) 0-80 Hz on an ISO 8608 class C road at 60 km/h; q5 peak-to-peak body
 #   acceleration and q6 peak-to-peak TMD over a 30 mm x 400 mm cleat (harshness).
-# Weight sets (REFERENCE.md 000): q4 = q6 = 1 always; ride q2 = q3 = q5 = 0, q1 in 0.2..1.0
+# Weight sets (docs/references.md, 000): q4 = q6 = 1 always; ride q2 = q3 = q5 = 0, q1 in 0.2..1.0
 # (the grid); harshness q1 = 0, q2 = q3 = q5 in 0.2..1.0; combined all 1. One MIGA each.
 #   sprung submit examples/seed000-weighting.yaml --watch && sprung show ID
 # Small settings (11 vectors x 2 islands x 5 x 5 = 550 evaluations, about a minute on two

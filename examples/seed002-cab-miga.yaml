@@ -4,8 +4,8 @@
 # roll < 1.5 deg, pitch < 1.2 deg and front travel within 40 mm; then the nominal and the
 # optimum are evaluated on all three roads (the seed's Tables 12-14).
 #   sprung submit examples/seed002-cab-miga.yaml --watch && sprung show ID
-# The seed's roads are measured frame inputs rebuilt by virtual iteration, which Sprung does
-# not have: ISO 8608 profiles stand in (general: class A, cobblestone: class B, Belgian pave:
+# The seed's roads are measured frame inputs rebuilt by virtual iteration; Sprung has virtual
+# iteration (`sprung iterate`) but not the seed's measured records: ISO 8608 profiles stand in (general: class A, cobblestone: class B, Belgian pave:
 # class C), left and right tracks independent, the rear axle on the front's track (the model
 # delays the rear channels by the wheelbase). A road profile at the cab mounts skips the
 # chassis that filters the seed's frame inputs, so absolute levels are far above the seed's

@@ -33,7 +33,7 @@ add_dependencies(sprung_worker_loopback_test sprung-worker)
 
 sprung_test(sprung_cli_process_test SOURCES cli_test.cc
   LIBS sprung_test_support sprung_worker_service nlohmann_json::nlohmann_json)
-add_dependencies(sprung_cli_process_test sprung sprung-worker)
+add_dependencies(sprung_cli_process_test sprung sprung-worker sprung-coordinator)
 
 # Studies end to end: real PostgreSQL, two real workers, the real coordinator.
 sprung_test(sprung_study_integration_test SOURCES study_integration_test.cc
@@ -97,6 +97,12 @@ add_dependencies(sprung_security_process_test sprung sprung-coordinator sprung-w
 sprung_test(sprung_identification_study_test SOURCES identification_study_test.cc
   LIBS sprung_reliability_support sprung_identification sprung_dispatch nlohmann_json::nlohmann_json)
 add_dependencies(sprung_identification_study_test sprung sprung-coordinator sprung-worker)
+# Once more as on a CPU without FMA and AVX2: glibc's libm then takes other code paths, and
+# the last bits of every simulation change (docs/reliability.md, "Determinism"). The study must
+# still equal the in-process loop run under the same libm.
+gtest_discover_tests(sprung_identification_study_test DISCOVERY_TIMEOUT 60
+  TEST_PREFIX "sprung_identification_study_test.no_fma."
+  PROPERTIES ENVIRONMENT "GLIBC_TUNABLES=glibc.cpu.hwcaps=-AVX2,-FMA")
 
 # `sprung identify` offline on the example spec and its independent record.
 sprung_test(sprung_cli_identify_test SOURCES cli_identify_test.cc
@@ -107,3 +113,19 @@ add_dependencies(sprung_cli_identify_test sprung)
 sprung_test(sprung_cli_iterate_test SOURCES cli_iterate_test.cc
   LIBS sprung_test_support nlohmann_json::nlohmann_json)
 add_dependencies(sprung_cli_iterate_test sprung)
+
+# The determinism contract (docs/reliability.md, "Determinism"): same bits on one machine, a
+# stated tolerance across CPU feature sets.
+sprung_test(sprung_determinism_test SOURCES determinism_test.cc
+  LIBS sprung_test_support nlohmann_json::nlohmann_json)
+add_dependencies(sprung_determinism_test sprung sprung-worker)
+
+# Every command README's "Using it" and docs/cli.md print, run as printed on a real cluster.
+sprung_test(sprung_doc_commands_test SOURCES doc_commands_test.cc
+  LIBS sprung_reliability_support)
+add_dependencies(sprung_doc_commands_test sprung sprung-worker sprung-coordinator sprung_web)
+
+# Every spec under examples/: loaded, its files resolved, the short ones run (the long ones
+# submitted and cancelled; their figures are in docs/).
+sprung_test(sprung_examples_test SOURCES examples_test.cc LIBS sprung_reliability_support yaml-cpp)
+add_dependencies(sprung_examples_test sprung sprung-worker sprung-coordinator)

@@ -1,5 +1,5 @@
 // The real `sprung identify` binary offline, where a user starts: the example spec on the
-// independent (scipy) record of a quarter car with a hidden progressive bump stop
+// independent (numpy RK4) record of a quarter car with a hidden progressive bump stop
 // (examples/data/quarter-car-bump-stop.py: ks 29300 N/m, cs 3000 N s/m, gap 12 mm, exponent 2,
 // 1 % noise). The loop must name the effect, at least halve the validation error and recover
 // the truth within 5 %; the report must be one self-contained page; bad specs are usage errors

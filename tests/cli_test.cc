@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <regex>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -180,6 +182,30 @@ TEST(CliEvaluate, UnreachableWorkerFailsWithExitCodeOne) {
       Sprung(Concat({"evaluate", "--worker", "127.0.0.1:1", "--deadline", "5"}, kRoadFlags));
   EXPECT_EQ(result.exit.code, 1) << result.exit.ToString();
   EXPECT_THAT(result.stderr_text, HasSubstr("127.0.0.1:1"));
+}
+
+// --version on the three binaries: one line naming the program, the project version, the
+// commit the build came from and the build type; the same commit and version in all three.
+TEST(Versions, EveryBinaryPrintsItsVersionCommitAndBuildTypeAndTheyAgree) {
+  const std::regex line(R"(^(sprung|sprung-worker|sprung-coordinator) ([0-9]+\.[0-9]+\.[0-9]+) )"
+                        R"(\(commit ([0-9a-f]{12}(-dirty)?|unknown), ([A-Za-z]+)\)\n$)");
+  std::set<std::string> builds;
+  for (const char* binary : {"cli/sprung", "worker/sprung-worker",
+                             "coordinator/sprung-coordinator"}) {
+    absl::StatusOr<std::string> path = testing::BuiltBinary(binary);
+    ASSERT_TRUE(path.ok()) << path.status();
+    testing::ChildProcessOptions options;
+    options.binary = *path;
+    options.args = {"--version"};
+    absl::StatusOr<testing::CommandResult> r = testing::RunCommand(options, absl::Seconds(30));
+    ASSERT_TRUE(r.ok()) << r.status();
+    EXPECT_EQ(r->exit.code, 0) << binary << ": " << r->exit.ToString() << r->stderr_text;
+    std::smatch m;
+    ASSERT_TRUE(std::regex_match(r->stdout_text, m, line)) << binary << ": " << r->stdout_text;
+    EXPECT_EQ(std::string(binary).substr(std::string(binary).find('/') + 1), m[1].str());
+    builds.insert(m[2].str() + " " + m[3].str() + " " + m[5].str());
+  }
+  EXPECT_EQ(builds.size(), 1u) << "the binaries disagree about their build";
 }
 
 }  // namespace

@@ -69,7 +69,7 @@ absl::StatusOr<std::string> Chromium(const std::string& url, const std::string& 
                                      int budget_ms = 6000) {
   if (!fs::exists(kChromium)) {
     return absl::FailedPreconditionError(
-        "chromium is not installed (scripts/packages.txt lists it; run scripts/bootstrap)");
+        "chromium is not installed (scripts/packages-test.txt lists it; run scripts/bootstrap --tests)");
   }
   const std::string profile = absl::StrCat(ArtifactDir(), "/chromium-profile-", ::getpid());
   testing::ChildProcessOptions options;

@@ -236,7 +236,7 @@ TEST(IdentificationStudy, BadSpecsAreRefusedNamingTheFieldAndNothingIsStored) {
   EXPECT_EQ(after->size(), before->size());
 }
 
-// The example's CSV record (an independent scipy simulation) with a small budget, as a file.
+// The example's CSV record (an independent numpy RK4 simulation) with a small budget, as a file.
 std::string CsvSpecFile() {
   const json spec = {
       {"name", "bump stop from a CSV"},

@@ -21,6 +21,7 @@
 
 #include "CLI/CLI.hpp"
 #include "common/security/security_flags.h"
+#include "common/version/version.h"
 #include "grpcpp/ext/proto_server_reflection_plugin.h"
 #include "grpcpp/grpcpp.h"
 #include "grpcpp/health_check_service_interface.h"
@@ -64,6 +65,8 @@ std::string WorkerName(const std::string& host, int port) {
 int main(int argc, char** argv) {
   Flags flags;
   CLI::App app{"sprung-worker: stateless Sprung simulation worker (gRPC sprung.v1.Simulator)"};
+  app.set_version_flag("--version", sprung::VersionLine("sprung-worker"),
+                       "print the version and exit");
   app.add_option("--listen", flags.listen, "HOST:PORT to listen on; port 0 picks a free port")
       ->required();
   app.add_option("--threads", flags.threads, "simulation threads (default: hardware concurrency)")

@@ -37,7 +37,8 @@ double MeanHypervolume(const std::string& name, const std::vector<double>& refer
   return sum / seeds;
 }
 
-// The yardstick of REFERENCE.md: optimum 120 + 2/3; pagmo2's NSGA-II reaches about 120.50
+// The yardstick (docs/references.md, Optimiser references): optimum 120 + 2/3 (121 minus the
+// 1/3 under f2 = 1 - sqrt(f1)); pagmo2's NSGA-II reaches about 120.50
 // with this budget (population 100, 10,000 evaluations).
 TEST(Nsga2, ReachesZdt1HypervolumeOf120Point4WithTenThousandEvaluations) {
   const double mean = MeanHypervolume("zdt1", {11.0, 11.0}, 5);
@@ -46,13 +47,14 @@ TEST(Nsga2, ReachesZdt1HypervolumeOf120Point4WithTenThousandEvaluations) {
   EXPECT_LE(mean, 120.0 + 2.0 / 3.0);
 }
 
-// ZDT2's front is concave: optimum 121 - 1/3 with reference (11, 11). A run that loses the
+// ZDT2's front is concave: optimum 121 - 2/3 with reference (11, 11) (the area under
+// f2 = 1 - f1^2 is 2/3). A run that loses the
 // front's extent and collapses onto (0, 1), NSGA-II's known failure here, scores 110; 119 is
 // within 1.1 % of the optimum (these seeds measure 119.78).
 TEST(Nsga2, ApproachesTheConcaveZdt2Front) {
   const double mean = MeanHypervolume("zdt2", {11.0, 11.0}, 3);
   EXPECT_GE(mean, 119.0);
-  EXPECT_LE(mean, 121.0 - 1.0 / 3.0);
+  EXPECT_LE(mean, 121.0 - 2.0 / 3.0);
 }
 
 // ZDT3's front is disconnected; its optimum with reference (11, 11) is about 128.78 (these

@@ -2,8 +2,8 @@
 //
 // Targets are a static list ("host:port,host:port", one channel each) or one pool target that
 // gRPC resolves to many addresses and balances with the round_robin policy: a DNS name
-// ("dns:///workers:7070", so a Kubernetes headless Service or `docker compose --scale
-// worker=N` spreads calls over every address) or an address list ("ipv4:10.0.0.1:7070,..."). Work is split into
+// ("dns:///worker:7071", so a Kubernetes headless Service or `docker compose --scale
+// worker=N` spreads calls over every address) or an address list ("ipv4:10.0.0.1:7071,..."). Work is split into
 // batches; each target has a bound on the batches in flight; every call has a deadline; a batch
 // that fails with UNAVAILABLE or DEADLINE_EXCEEDED is sent again (to the least loaded healthy
 // target) and the failing target backs off exponentially. Several studies share the pool: their

@@ -226,8 +226,10 @@ absl::StatusOr<FitOutcome> FitAll(const IdentificationProblem& problem, ModelUnd
   out.summary = Summarise(out.sim->model(), lm, out.response.validation_error,
                           static_cast<int>(lm.residual.size()));
   out.cost = lm.cost;
-  // With constraints the least-squares cost carries their penalties; the fit error is the data's.
-  if (!problem.constraints.empty()) out.summary.fit_error = out.response.fit_error;
+  // The fit error reported is the fitted point's own evaluation, the one stored with the
+  // study, not sqrt(lm.cost): that sum runs in another order (the last bits differ with the
+  // data), and with constraints it carries their penalties as well.
+  out.summary.fit_error = out.response.fit_error;
   for (std::size_t c = 0; c < problem.constraints.size(); ++c) {
     const OutputLimit& limit = problem.constraints[c];
     LimitCheck check{LimitName(limit), out.response.limit_values[c], limit.bound, limit.at_least,

@@ -1,4 +1,4 @@
-// Virtual iteration (seed 002, REFERENCE.md): reconstruct a model's input channels from
+// Virtual iteration (seed 002, docs/references.md): reconstruct a model's input channels from
 // measured responses by X_{n+1} = X_n + gain F^+ (Y_target - Y_n), with F the FRF matrix
 // (outputs x inputs) estimated from one simulated run with independent white-noise inputs
 // (H1 = S_yu S_uu^-1, Welch averaging with Hann segments) and F^+ its regularised

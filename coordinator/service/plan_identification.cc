@@ -1,5 +1,5 @@
 // BuildIdentificationPlan: an identification study's spec, validated whole before anything is
-// stored (docs/identification.md, "Through the coordinator").
+// stored (docs/identification.md, "Running through the coordinator").
 #include "common/status_macros.h"
 #include "coordinator/identification/identify.h"
 #include "coordinator/identification/simulation.h"

@@ -1,5 +1,6 @@
-# Generates examples/data/quarter-car-bump-stop.csv: an independent (scipy) simulation of the
+# Generates examples/data/quarter-car-bump-stop.csv: an independent (numpy RK4) simulation of the
 # seed 004 quarter car with a hidden compression bump stop, 1 % white measurement noise.
+import os
 import numpy as np
 rng = np.random.default_rng(4)
 fs, T = 100.0, 8.0
@@ -39,7 +40,7 @@ acc = np.array([rhs(tt, yy)[2] for tt, yy in zip(t, Y.T)])
 travel = zb - zw
 acc_n = acc + 0.01 * np.sqrt(np.mean(acc ** 2)) * rng.standard_normal(len(t))
 tr_n = travel + 0.01 * np.sqrt(np.mean(travel ** 2)) * rng.standard_normal(len(t))
-with open('/work/main/examples/data/quarter-car-bump-stop.csv', 'w') as out:
+with open(os.path.join(os.path.dirname(os.path.abspath(__file__)), 'quarter-car-bump-stop.csv'), 'w') as out:
     out.write('t,road,body_acc,susp_travel\n')
     for row in zip(t, road, acc_n, tr_n):
         out.write('%.4f,%.6e,%.6e,%.6e\n' % row)

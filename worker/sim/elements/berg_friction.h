@@ -1,4 +1,4 @@
-// Berg's smooth friction model as used by seed 000 (Kaldas et al., eq. 6; REFERENCE.md):
+// Berg's smooth friction model as used by seed 000 (Kaldas et al., eq. 6; docs/references.md):
 // rate-independent, its force depends only on the deflection x and a reference point
 // (xs, Ffrs) taken at the last reversal of motion, delta = Ffrs / Ffrmax:
 //

@@ -2,7 +2,7 @@
 //
 //     F(v) = scale * [ c v + cp (1 + eta sgn v) |v|^n sgn v ]
 //
-// a linear part c (N s/m) plus an asymmetric power law (REFERENCE.md, seed 002; eta > 0 makes
+// a linear part c (N s/m) plus an asymmetric power law (docs/references.md, seed 002; eta > 0 makes
 // extension, i.e. rebound, harder than compression). Seed 002 prints its fits as
 // c' [1 + eta' sgn v] |v|^n with |eta'| > 1, which is this form with cp = c' eta' and
 // eta = 1 / eta'. With c > 0, cp >= 0 and |eta| < 1 the law is strictly increasing (slope >= scale

@@ -1,5 +1,5 @@
 // ISO 2631-1's additional weightings Wc (seat-back x), We (rotational) and Wj (recumbent head,
-// vertical). REFERENCE.md has no table values for them, so the reference here is an
+// vertical). docs/references.md has no table values for them, so the reference here is an
 // independent closed form: |W|^2 as a product of real magnitudes, written out from the
 // standard's Annex A factors and its Table A.2 parameters (typed in again below, so a slip in
 // iso2631.cc's table is caught too), evaluated in Hz with no complex arithmetic. The analog

@@ -4,6 +4,7 @@
 #include <limits>
 #include <numbers>
 
+#include "absl/strings/match.h"
 #include "absl/strings/str_cat.h"
 #include "common/status_macros.h"
 
@@ -12,12 +13,12 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// ISO 2631-1:1997 Table A.2 (REFERENCE.md, "ISO 2631-1 frequency weighting"). Q5 and Q6 of Wd
+// ISO 2631-1:1997 Table A.2 (docs/references.md, "ISO 2631-1 frequency weighting"). Q5 and Q6 of Wd
 // are irrelevant (no step factor); 1 is a placeholder.
 constexpr WeightingParameters kWk{0.4, 100.0, 12.5, 12.5, 0.63, 2.37, 0.91, 3.35, 0.91, 1.0};
 constexpr WeightingParameters kWd{0.4, 100.0, 2.0, 2.0, 0.63, kInf, 1.0, kInf, 1.0, 1.0};
 constexpr WeightingParameters kWf{0.08, 0.63, kInf, 0.25, 0.86, 0.0625, 0.80, 0.10, 0.80, 1.0};
-// The additional weightings of the same table (REFERENCE.md lists only the principal ones).
+// The additional weightings of the same table (docs/references.md lists only the principal ones).
 // Wj's Q4 is irrelevant (no transition factor); 1 is a placeholder.
 constexpr WeightingParameters kWc{0.4, 100.0, 8.0, 8.0, 0.63, kInf, 1.0, kInf, 1.0, 1.0};
 constexpr WeightingParameters kWe{0.4, 100.0, 1.0, 1.0, 0.63, kInf, 1.0, kInf, 1.0, 1.0};
@@ -59,11 +60,12 @@ const WeightingParameters& ParametersOf(Weighting weighting) {
 }
 
 absl::StatusOr<Weighting> ParseWeighting(std::string_view name) {
+  // ISO 2631-1 writes Wk, Wd, ...; specs written before that spelt them wk, wd: both hold.
   for (const NamedWeighting& n : kNames) {
-    if (n.name == name) return n.weighting;
+    if (absl::EqualsIgnoreCase(std::string(n.name), std::string(name))) return n.weighting;
   }
   return absl::InvalidArgumentError(absl::StrCat(
-      "unknown weighting '", std::string(name), "' (known: wk, wd, wf, wc, we, wj, none)"));
+      "unknown weighting '", std::string(name), "' (known: ", std::string(kKnownWeightings), ")"));
 }
 
 std::string_view WeightingName(Weighting weighting) {
@@ -97,7 +99,7 @@ double WeightingMagnitude(Weighting weighting, double f) {
 }
 
 std::vector<std::string> ComfortLabels(double v) {
-  // ISO 2631-1:1997 Annex C.2.3 (REFERENCE.md).
+  // ISO 2631-1:1997 Annex C.2.3 (docs/references.md).
   std::vector<std::string> labels;
   if (v < 0.315) labels.push_back("not uncomfortable");
   if (v >= 0.315 && v <= 0.63) labels.push_back("a little uncomfortable");

@@ -42,9 +42,13 @@ struct WeightingParameters {
 // The table of ISO 2631-1 Annex A. REQUIRES: weighting != kNone.
 const WeightingParameters& ParametersOf(Weighting weighting);
 
-// "wk", "wd", "wf", "wc", "we", "wj", "none" (lower case) -> Weighting; INVALID_ARGUMENT naming the known values
-// otherwise.
+// The names ParseWeighting accepts, as ISO 2631-1 spells them, for help texts and errors.
+inline constexpr std::string_view kKnownWeightings = "Wk, Wd, Wf, Wc, We, Wj or none";
+
+// "Wk", "Wd", "Wf", "Wc", "We", "Wj", "none", in any case ("wk" and "WK" too) -> Weighting;
+// INVALID_ARGUMENT naming the known values otherwise.
 absl::StatusOr<Weighting> ParseWeighting(std::string_view name);
+// The lower-case name ("wk", ..., "none"): the spelling of stored metric labels.
 std::string_view WeightingName(Weighting weighting);
 
 // W(j 2 pi f) of the analog definition (identity for kNone). REQUIRES: f >= 0.

@@ -20,7 +20,7 @@ struct CheckValue {
   double magnitude;
 };
 
-// ISO 2631-1 one-third-octave values (REFERENCE.md); the standard rounds them to 3 digits.
+// ISO 2631-1 one-third-octave values (docs/references.md); the standard rounds them to 3 digits.
 constexpr CheckValue kWk[] = {{1, 0.482},  {2, 0.531},  {4, 0.967},  {6.3, 1.054},
                               {10, 0.988}, {20, 0.636}, {40, 0.314}, {80, 0.132}};
 constexpr CheckValue kWd[] = {{1, 1.011}, {2, 0.890}, {4, 0.512}, {10, 0.202}, {20, 0.100}};
@@ -56,15 +56,19 @@ TEST(Iso2631Weighting, NoneIsTheIdentity) {
   EXPECT_EQ(WeightingResponse(Weighting::kNone, 3.0), std::complex<double>(1.0, 0.0));
 }
 
-TEST(Iso2631Weighting, ParseAcceptsTheFourNamesAndNamesTheKnownOnesOtherwise) {
+TEST(Iso2631Weighting, ParseAcceptsTheStandardsSpellingInAnyCaseAndNamesTheKnownOnesOtherwise) {
+  EXPECT_EQ(*ParseWeighting("Wk"), Weighting::kWk);
   EXPECT_EQ(*ParseWeighting("wk"), Weighting::kWk);
-  EXPECT_EQ(*ParseWeighting("wd"), Weighting::kWd);
+  EXPECT_EQ(*ParseWeighting("WK"), Weighting::kWk);
+  EXPECT_EQ(*ParseWeighting("Wd"), Weighting::kWd);
   EXPECT_EQ(*ParseWeighting("wf"), Weighting::kWf);
-  EXPECT_EQ(*ParseWeighting("none"), Weighting::kNone);
-  absl::StatusOr<Weighting> bad = ParseWeighting("Wk");
+  EXPECT_EQ(*ParseWeighting("Wj"), Weighting::kWj);
+  EXPECT_EQ(*ParseWeighting("None"), Weighting::kNone);
+  absl::StatusOr<Weighting> bad = ParseWeighting("Wz");
   ASSERT_FALSE(bad.ok());
   EXPECT_EQ(bad.status().code(), absl::StatusCode::kInvalidArgument);
-  EXPECT_THAT(std::string(bad.status().message()), HasSubstr("wk, wd, wf, wc, we, wj, none"));
+  EXPECT_THAT(std::string(bad.status().message()),
+              HasSubstr("unknown weighting 'Wz' (known: Wk, Wd, Wf, Wc, We, Wj or none)"));
 }
 
 TEST(ComfortLabels, ReturnEveryOverlappingBandThatHoldsTheValue) {

@@ -81,7 +81,7 @@ absl::Status ValidateIsoSettings(const MetricSpec& spec, double sample_rate,
     if (spec.weighting.empty()) {
       return FieldError(field, "weighting",
                         absl::StrCat("required for kind ", spec.kind,
-                                     " (wk, wd, wf, wc, we, wj or none)"));
+                                     " (", std::string(kKnownWeightings), ")"));
     }
     absl::StatusOr<Weighting> w = ParseWeighting(spec.weighting);
     if (!w.ok()) return FieldError(field, "weighting", w.status().message());
@@ -149,7 +149,7 @@ absl::StatusOr<double> ComputeIsoMetric(const MetricSpec& spec,
     return std::sqrt(x * x + y * y + z * z);
   }
   if (spec.kind == "isolation_rate") {
-    // Seed 002: eps = 1 - RMS_upper / RMS_lower across a mount (REFERENCE.md, 002).
+    // Seed 002: eps = 1 - RMS_upper / RMS_lower across a mount (docs/references.md, 002).
     Weighting w = Weighting::kNone;
     if (!spec.weighting.empty()) {
       SPRUNG_ASSIGN_OR_RETURN(w, ParseWeighting(spec.weighting));

@@ -41,7 +41,7 @@ std::vector<TypeInfo> MetricKinds() {
        "segment, segment = largest power of two <= n/4): the band's mean square, units^2",
        window},
       {"value", "the last sample in the window (a static model records exactly one)", window},
-      {"weighted_rms", "ISO 2631-1 weighted RMS a_w of the output (weighting wk, wd, wf, wc, we, wj, none)",
+      {"weighted_rms", "ISO 2631-1 weighted RMS a_w of the output (weighting Wk, Wd, Wf, Wc, We, Wj or none)",
        window},
       {"mtvv",
        "ISO 2631-1 maximum transient vibration value: max of the exponential running RMS of a_w, "
@@ -56,7 +56,7 @@ std::vector<TypeInfo> MetricKinds() {
        window},
       {"isolation_rate",
        "mount isolation rate 1 - RMS(upper) / RMS(lower) of output 'upper,lower' (seed 002); "
-       "optional weighting (wk, wd, ...) applied to both, unset: unweighted",
+       "optional weighting (Wk, Wd, ...) applied to both, unset: unweighted",
        window},
   };
   for (TypeInfo& kind : kinds) {

@@ -5,7 +5,7 @@
 // process-wide singletons, immutable and thread-safe.
 //
 // Adding a topology: subclass DynamicTopology (see quarter_car.cc for a compact example) and
-// list it in topologies.cc.
+// add it to the list in Topologies() (topology.cc).
 #ifndef SPRUNG_WORKER_SIM_MODELS_TOPOLOGY_H_
 #define SPRUNG_WORKER_SIM_MODELS_TOPOLOGY_H_
 
