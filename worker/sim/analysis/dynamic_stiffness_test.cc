@@ -6,6 +6,7 @@
 #include <complex>
 #include <cstdio>
 #include <numbers>
+#include <string>
 
 #include "gtest/gtest.h"
 #include "worker/sim/analysis/harmonic_drive.h"
@@ -188,8 +189,9 @@ TEST(DynamicStiffness, RefusesBadInputsNamingTheField) {
             "amplitude: 0 m must be finite and > 0");
   EXPECT_EQ(DynamicStiffness({"linear_spring", "s", {}}, 1e-3, {1.0, -2.0}).status().message(),
             "frequencies_hz[1]: -2 Hz must be finite and > 0");
-  EXPECT_EQ(DynamicStiffness({"spring", "s", {}}, 1e-3, {1.0}).status().message(),
-            "element.type: unknown element type 'spring'");
+  EXPECT_EQ(std::string(DynamicStiffness({"spring", "s", {}}, 1e-3, {1.0}).status().message())
+                .rfind("element.type: unknown element type 'spring' (known: linear_spring, ", 0),
+            0u);
   HarmonicDriveOptions bad;
   bad.cycles = 0;
   EXPECT_EQ(DynamicStiffness({"linear_spring", "s", {}}, 1e-3, {1.0}, bad).status().message(),

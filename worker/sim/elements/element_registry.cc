@@ -5,6 +5,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
+#include "common/text/suggest.h"
 #include "worker/sim/elements/air_spring_damper_types.h"
 #include "worker/sim/elements/identification_elements.h"
 #include "worker/sim/elements/linear_damper.h"
@@ -54,6 +55,19 @@ int RoleIndex(const ElementType& type, std::string_view role) {
   return -1;
 }
 
+std::string UnknownElementTypeMessage(std::string_view type) {
+  std::vector<std::string> known;
+  for (const ElementType& t : ElementTypes()) known.push_back(t.info.name);
+  return text::UnknownNameMessage("element type", std::string(type), known);
+}
+
+std::string UnknownRoleMessage(const ElementType& type, std::string_view role) {
+  std::vector<std::string> known;
+  for (const ParameterInfo& p : type.info.parameters) known.push_back(p.name);
+  return absl::StrCat("unknown role '", std::string(role), "' of element type ", type.info.name,
+                      " ", text::KnownNamesHint(std::string(role), known));
+}
+
 absl::Status CheckParameterValue(const ParameterInfo& info, std::string_view display_name,
                                  double value) {
   if (!std::isfinite(value)) {
@@ -74,7 +88,7 @@ absl::StatusOr<std::unique_ptr<ForceElement>> MakeElement(const ElementSpec& spe
   const ElementType* type = FindElementType(spec.type);
   if (type == nullptr) {
     return absl::InvalidArgumentError(
-        absl::StrCat(std::string(field), ".type: unknown element type '", spec.type, "'"));
+        absl::StrCat(std::string(field), ".type: ", UnknownElementTypeMessage(spec.type)));
   }
   std::vector<double> values;
   for (const ParameterInfo& p : type->info.parameters) values.push_back(p.default_value);
@@ -82,8 +96,7 @@ absl::StatusOr<std::unique_ptr<ForceElement>> MakeElement(const ElementSpec& spe
     int i = RoleIndex(*type, role);
     if (i < 0) {
       return absl::InvalidArgumentError(absl::StrCat(std::string(field), ".parameters.", role,
-                                                     ": unknown role '", role, "' of element type ",
-                                                     spec.type));
+                                                     ": ", UnknownRoleMessage(*type, role)));
     }
     absl::Status s =
         CheckParameterValue(type->info.parameters[i], absl::StrCat(spec.name, ".", role), value);

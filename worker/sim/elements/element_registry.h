@@ -35,6 +35,13 @@ const ElementType* FindElementType(std::string_view name);
 // Index of `role` in type.info.parameters, or -1.
 int RoleIndex(const ElementType& type, std::string_view role);
 
+// The messages for a type that FindElementType does not know and a role RoleIndex does not,
+// with the nearest known name and the known names (common/text/suggest.h), e.g.
+// "unknown element type 'bump_stopp' (did you mean 'bump_stop'? known: linear_spring, ...)" and
+// "unknown role 'kk' of element type linear_spring (did you mean 'k'? known: k)".
+std::string UnknownElementTypeMessage(std::string_view type);
+std::string UnknownRoleMessage(const ElementType& type, std::string_view role);
+
 // OK when `value` is finite and inside [info.min, info.max]; otherwise INVALID_ARGUMENT
 // "parameter <display_name> = <value> is outside [min, max] <unit>" (or "... is not finite").
 absl::Status CheckParameterValue(const ParameterInfo& info, std::string_view display_name,

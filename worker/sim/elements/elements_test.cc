@@ -1,6 +1,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <string>
 
 #include "gtest/gtest.h"
 #include "worker/sim/elements/connection.h"
@@ -104,17 +105,38 @@ TEST(ElementRegistry, MakeElementAppliesSpecValuesAndTypeDefaults) {
 TEST(ElementRegistry, MakeElementRefusesUnknownTypeRoleAndBadValuesNamingTheField) {
   auto bad_type = MakeElement({"lin_spring", "x", {}}, "model.connections[0].elements[1]");
   EXPECT_EQ(bad_type.status().code(), absl::StatusCode::kInvalidArgument);
-  EXPECT_EQ(bad_type.status().message(),
-            "model.connections[0].elements[1].type: unknown element type 'lin_spring'");
+  EXPECT_EQ(std::string(bad_type.status().message())
+                .rfind("model.connections[0].elements[1].type: unknown element type 'lin_spring' "
+                       "(did you mean 'linear_spring'? known: linear_spring, linear_damper, ",
+                       0),
+            0u)
+      << bad_type.status();
   auto bad_role = MakeElement({"linear_spring", "x", {{"kk", 1.0}}}, "f");
   EXPECT_EQ(bad_role.status().message(),
-            "f.parameters.kk: unknown role 'kk' of element type linear_spring");
+            "f.parameters.kk: unknown role 'kk' of element type linear_spring (did you mean 'k'? "
+            "known: k)");
   auto negative = MakeElement({"linear_damper", "d", {{"c", -5.0}}}, "f");
   EXPECT_EQ(negative.status().message(), "f: parameter d.c = -5 is outside [0, 1e+07] N s/m");
   auto nan =
       MakeElement({"linear_spring", "s", {{"k", std::numeric_limits<double>::quiet_NaN()}}}, "f");
   EXPECT_EQ(nan.status().code(), absl::StatusCode::kInvalidArgument);
   EXPECT_NE(nan.status().message().find("not finite"), std::string::npos);
+}
+
+TEST(ElementRegistry, UnknownTypeAndRoleMessagesSuggestTheNearestAndListTheKnown) {
+  const std::string type = UnknownElementTypeMessage("bump_stopp");
+  EXPECT_EQ(type.rfind("unknown element type 'bump_stopp' (did you mean 'bump_stop'? known: ", 0),
+            0u)
+      << type;
+  for (const ElementType& t : ElementTypes()) {
+    EXPECT_NE(type.find(t.info.name), std::string::npos) << t.info.name << " not in " << type;
+  }
+  // A case-only difference is always suggested; a name sharing nothing is not.
+  EXPECT_NE(UnknownElementTypeMessage("Linear_Damper").find("did you mean 'linear_damper'?"),
+            std::string::npos);
+  EXPECT_EQ(UnknownElementTypeMessage("tricycle").find("did you mean"), std::string::npos);
+  EXPECT_EQ(UnknownRoleMessage(*FindElementType("linear_damper"), "k"),
+            "unknown role 'k' of element type linear_damper (known: c)");
 }
 
 TEST(CheckParameterValue, MessageNamesParameterValueRangeAndUnit) {

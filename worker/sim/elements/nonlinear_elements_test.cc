@@ -182,7 +182,8 @@ TEST(NonlinearElementRegistry, BadRolesAndValuesAreRejectedNamingTheField) {
   EXPECT_EQ(bad_role.status().code(), absl::StatusCode::kInvalidArgument);
   EXPECT_EQ(bad_role.status().message(),
             "model.connections[1].elements[0].parameters.ke4: unknown role 'ke4' of element "
-            "type series_damper_mount");
+            "type series_damper_mount (did you mean 'ke1'? known: c, cp, eta, n, ke1, ke2, ke3, "
+            "ffr_max, x_fr, kd, cd, fd)");
   auto zero_band = MakeElement({"smooth_coulomb", "fr", {{"v_eps", 0.0}}}, "f");
   EXPECT_EQ(zero_band.status().message(), "f: parameter fr.v_eps = 0 is outside [1e-09, 10] m/s");
   auto eta = MakeElement({"maxwell", "mx", {{"eta", 1.0}}}, "f");
