@@ -4,7 +4,7 @@
 #include <string>
 
 #include "absl/strings/str_cat.h"
-#include "absl/strings/str_join.h"
+#include "common/text/suggest.h"
 #include "worker/sim/excitation/parameters.h"
 #include "worker/sim/excitation/shapes.h"
 
@@ -56,8 +56,7 @@ absl::StatusOr<std::unique_ptr<Excitation>> MakeExcitation(const ExcitationSpec&
   }
   if (found == nullptr) {
     return FieldError(absl::StrCat(field, ".type"),
-                      absl::StrCat("unknown excitation type '", spec.type,
-                                   "' (known: ", absl::StrJoin(known, ", "), ")"));
+                      text::UnknownNameMessage("excitation type", spec.type, known));
   }
   // Fields that belong to one type are errors elsewhere: they signal a mistaken type.
   if (!spec.road_class.empty() && spec.type != "iso8608") {
@@ -81,8 +80,8 @@ absl::StatusOr<double> Iso8608ClassGd(std::string_view road_class) {
   if (road_class.size() == 1 && road_class[0] >= 'A' && road_class[0] <= 'H') {
     return 16e-6 * std::pow(4.0, road_class[0] - 'A');
   }
-  return absl::InvalidArgumentError(
-      absl::StrCat("unknown ISO 8608 road class '", std::string(road_class), "' (known: A .. H)"));
+  return absl::InvalidArgumentError(text::UnknownNameMessage(
+      "ISO 8608 road class", std::string(road_class), {"A", "B", "C", "D", "E", "F", "G", "H"}));
 }
 
 }  // namespace sprung::sim

@@ -60,6 +60,29 @@ TEST(MakeExcitation, UnknownParameterIsRejectedByName) {
   ExpectInvalid(Spec("step", {{"hieght", 0.1}}), "scenarios[0].excitation.parameters.hieght");
 }
 
+TEST(MakeExcitation, UnknownTypeSuggestsTheNearestAndListsEveryType) {
+  ExpectInvalid(Spec("iso8806"),
+                "scenarios[0].excitation.type: unknown excitation type 'iso8806' (did you mean "
+                "'iso8608'? known: step, bump, sine, iso8608, series, cleat, white_noise)");
+  ExpectInvalid(Spec("ramp"),
+                "scenarios[0].excitation.type: unknown excitation type 'ramp' (known: step, bump, "
+                "sine, iso8608, series, cleat, white_noise)");
+  ExpectInvalid(Spec("White_Noise"), "(did you mean 'white_noise'? known: ");
+}
+
+TEST(MakeExcitation, UnknownParameterSuggestsTheNearestOfTheType) {
+  ExpectInvalid(Spec("step", {{"hieght", 0.1}}),
+                "scenarios[0].excitation.parameters.hieght: unknown parameter for excitation type "
+                "'step' (did you mean 'height'? known: ");
+}
+
+TEST(Iso8608ClassGd, AnUnknownClassListsTheClassesAndSuggestsTheCapital) {
+  EXPECT_EQ(Iso8608ClassGd("c").status().message(),
+            "unknown ISO 8608 road class 'c' (did you mean 'C'? known: A, B, C, D, E, F, G, H)");
+  EXPECT_EQ(Iso8608ClassGd("I").status().message(),
+            "unknown ISO 8608 road class 'I' (known: A, B, C, D, E, F, G, H)");
+}
+
 TEST(MakeExcitation, NonFiniteParameterSaysMustBeFinite) {
   ExpectInvalid(Spec("step", {{"height", std::nan("")}}),
                 "scenarios[0].excitation.parameters.height: must be finite");

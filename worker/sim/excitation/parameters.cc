@@ -5,8 +5,8 @@
 #include <utility>
 
 #include "absl/strings/str_cat.h"
-#include "absl/strings/str_join.h"
 #include "common/status_macros.h"
+#include "common/text/suggest.h"
 
 namespace sprung::sim {
 
@@ -27,7 +27,7 @@ absl::StatusOr<Parameters> Parameters::Parse(const std::map<std::string, double>
       for (const ParameterInfo& i : infos) known.push_back(i.name);
       return FieldError(path,
                         absl::StrCat("unknown parameter for excitation type '", std::string(type),
-                                     "' (known: ", absl::StrJoin(known, ", "), ")"));
+                                     "' ", text::KnownNamesHint(name, known)));
     }
     if (!std::isfinite(value)) return FieldError(path, "must be finite");
     if (value < it->min || value > it->max) {
