@@ -7,4 +7,4 @@ add_subdirectory(models)
 add_subdirectory(solver)
 add_subdirectory(analysis)
 sprung_folder_library(sprung_sim LIBS sprung_sim_solver sprung_sim_models sprung_sim_elements
-  sprung_sim_excitation sprung_sim_metrics sprung_sim_benchmarks sprung_common Eigen3::Eigen)
+  sprung_sim_excitation sprung_sim_metrics sprung_sim_benchmarks sprung_common sprung_text Eigen3::Eigen)

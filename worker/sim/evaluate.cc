@@ -9,6 +9,7 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "common/status_macros.h"
+#include "common/text/suggest.h"
 #include "worker/sim/metrics/metric.h"
 #include "worker/sim/prepared_request.h"
 
@@ -72,7 +73,8 @@ absl::Status PrepareScenario(const ScenarioSpec& spec, int index, const Compiled
     if (model.InputIndex(channel) < 0) {
       return FieldError(
           absl::StrCat(field, ".channels.", channel),
-          absl::StrCat("unknown input channel '", channel, "' of model ", model.name()));
+          absl::StrCat("unknown input channel '", channel, "' of model ", model.name(), " ",
+                       text::KnownNamesHint(channel, model.info().input_channels)));
     }
   }
   out->spec = spec;
@@ -124,17 +126,20 @@ absl::StatusOr<int> ScenarioIndex(const std::string& name, const Plan& plan,
     if (plan.scenarios.size() == 1) return 0;
     return FieldError(field, "required when the request has several scenarios");
   }
+  std::vector<std::string> known;
   for (size_t i = 0; i < plan.scenarios.size(); ++i) {
     if (plan.scenarios[i].spec.name == name) return static_cast<int>(i);
+    known.push_back(plan.scenarios[i].spec.name);
   }
-  return FieldError(field, absl::StrCat("unknown scenario '", name, "'"));
+  return FieldError(field, text::UnknownNameMessage("scenario", name, known));
 }
 
 absl::StatusOr<int> OutputIndex(const std::string& output, const CompiledModel& model,
                                 const std::string& field) {
   const int index = model.OutputIndex(output);
   if (index < 0) {
-    return FieldError(field, absl::StrCat("unknown output '", output, "' of model ", model.name()));
+    return FieldError(field, absl::StrCat("unknown output '", output, "' of model ", model.name(),
+                                          " ", text::KnownNamesHint(output, model.OutputNames())));
   }
   return index;
 }

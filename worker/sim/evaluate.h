@@ -36,8 +36,10 @@ class PreparedRequest {
 // Checks the request as a whole: unknown topology, connection, element type, element role,
 // excitation type, scenario, output or metric kind, duplicate names, malformed series. Errors
 // are INVALID_ARGUMENT with the field path, e.g. "scenarios[1].excitation.type: unknown
-// excitation type 'bumpp'". Fixed parameter values are checked per candidate (they may be
-// overridden), so an out-of-range fixed value fails every candidate, not the request.
+// excitation type 'bumpp' (did you mean 'bump'? known: step, bump, ...)": an unknown name gets
+// the nearest known one and the known names (common/text/suggest.h). Fixed parameter values
+// are checked per candidate (they may be overridden), so an out-of-range fixed value fails
+// every candidate, not the request.
 absl::StatusOr<std::unique_ptr<PreparedRequest>> Prepare(const EvaluateInput& input,
                                                          const Limits& limits = {});
 

@@ -60,7 +60,9 @@ TEST(Evaluate, NanAndUnknownParametersAreInvalidWithTheParameterNamed) {
   EXPECT_EQ(r.message, "parameter kt = nan is not finite");
   r = p->Evaluate(MakeCandidate("u", {{"kss", 1.0}}));
   EXPECT_EQ(r.status, EvaluationStatus::kInvalid);
-  EXPECT_EQ(r.message, "unknown parameter 'kss' of model quarter_car");
+  EXPECT_EQ(r.message,
+            "unknown parameter 'kss' of model quarter_car (did you mean 'ks'? known: ms, mu, ks, "
+            "cs, kt, ct)");
 }
 
 TEST(Evaluate, OutOfRangeFixedValueFailsEveryCandidateButNotTheRequest) {
@@ -126,7 +128,8 @@ TEST(Evaluate, Zdt1AtHalfAndZerosGivesF1HalfAndF2OneMinusRootHalf) {
   EXPECT_DOUBLE_EQ(r.metrics.at("f1"), 0.5);
   EXPECT_DOUBLE_EQ(r.metrics.at("f2"), 1.0 - std::sqrt(0.5));
   EXPECT_EQ(p->Evaluate(MakeCandidate("big", {{"x6", 0.0}})).message,
-            "unknown parameter 'x6' of model zdt1");
+            "unknown parameter 'x6' of model zdt1 (did you mean 'x1'? known: n, x1, x2, x3, x4, "
+            "x5)");
   EXPECT_EQ(p->Evaluate(MakeCandidate("n", {{"n", 6}})).status, EvaluationStatus::kInvalid);
   EXPECT_EQ(p->Evaluate(MakeCandidate("out", {{"x1", 1.5}})).message,
             "parameter x1 = 1.5 is outside [0, 1]");

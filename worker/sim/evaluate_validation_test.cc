@@ -24,13 +24,28 @@ TEST(Prepare, AcceptsAWellFormedQuarterCarRequest) {
 TEST(Prepare, UnknownTopologyIsInvalidArgumentNamingModelTopology) {
   EvaluateInput in = QuarterCarSine(2.0, 0.01, 10.0);
   in.model.topology = "x";
-  EXPECT_EQ(PrepareError(in), "model.topology: unknown topology 'x'");
+  EXPECT_EQ(PrepareError(in).rfind("model.topology: unknown topology 'x' (known: quarter_car, ", 0),
+            0u)
+      << PrepareError(in);
+  in.model.topology = "quarter_kar";
+  EXPECT_EQ(PrepareError(in).rfind("model.topology: unknown topology 'quarter_kar' (did you mean "
+                                   "'quarter_car'? known: quarter_car, ",
+                                   0),
+            0u)
+      << PrepareError(in);
 }
 
 TEST(Prepare, UnknownOutputIsInvalidArgumentNamingTheMetricAndModel) {
   EvaluateInput in = QuarterCarSine(2.0, 0.01, 10.0);
   in.metrics[0].output = "y";
-  EXPECT_EQ(PrepareError(in), "metrics[0].output: unknown output 'y' of model quarter_car");
+  EXPECT_EQ(PrepareError(in).rfind("metrics[0].output: unknown output 'y' of model quarter_car "
+                                   "(known: body_disp, body_vel, body_acc, ",
+                                   0),
+            0u)
+      << PrepareError(in);
+  in.metrics[0].output = "body_acc_";
+  EXPECT_NE(PrepareError(in).find("did you mean 'body_acc'?"), std::string::npos)
+      << PrepareError(in);
 }
 
 TEST(Prepare, UnknownMetricKindIsInvalidArgumentNamingMetricsKind) {
@@ -51,7 +66,10 @@ TEST(Prepare, DuplicateScenarioAndMetricNamesAreRefused) {
 TEST(Prepare, MetricScenarioMustExistAndIsRequiredWithSeveralScenarios) {
   EvaluateInput in = QuarterCarSine(2.0, 0.01, 10.0);
   in.metrics[0].scenario = "bump";
-  EXPECT_EQ(PrepareError(in), "metrics[0].scenario: unknown scenario 'bump'");
+  EXPECT_EQ(PrepareError(in), "metrics[0].scenario: unknown scenario 'bump' (known: sine)");
+  in.metrics[0].scenario = "Sine";
+  EXPECT_EQ(PrepareError(in),
+            "metrics[0].scenario: unknown scenario 'Sine' (did you mean 'sine'? known: sine)");
   in = QuarterCarSine(2.0, 0.01, 10.0);
   in.scenarios.push_back(in.scenarios[0]);
   in.scenarios[1].name = "other";
@@ -63,20 +81,25 @@ TEST(Prepare, UnknownConnectionElementTypeRoleAndFixedParameterAreRefused) {
   EvaluateInput in = QuarterCarSine(2.0, 0.01, 10.0);
   in.model.connections = {{"chassis", false, {}}};
   EXPECT_EQ(PrepareError(in),
-            "model.connections[0].name: unknown connection 'chassis' of model quarter_car");
+            "model.connections[0].name: unknown connection 'chassis' of model quarter_car "
+            "(known: suspension, tyre)");
   in.model.connections = {{"tyre", false, {{"bump_stopp", "bs", {}}}}};
-  EXPECT_EQ(PrepareError(in),
-            "model.connections[0].elements[0].type: unknown element type 'bump_stopp'");
+  EXPECT_EQ(PrepareError(in).rfind("model.connections[0].elements[0].type: unknown element type "
+                                   "'bump_stopp' (did you mean 'bump_stop'? known: ",
+                                   0),
+            0u)
+      << PrepareError(in);
   in.model.connections = {{"tyre", false, {{"linear_spring", "extra", {{"kk", 1.0}}}}}};
   EXPECT_EQ(PrepareError(in),
             "model.connections[0].elements[0].parameters.kk: unknown role "
-            "'kk' of element type linear_spring");
+            "'kk' of element type linear_spring (did you mean 'k'? known: k)");
   in.model.connections = {{"tyre", false, {{"linear_spring", "spring", {}}}}};
   EXPECT_EQ(PrepareError(in).rfind("model.connections[0].elements[0].name: duplicate", 0), 0u);
   in.model.connections.clear();
   in.model.parameters = {{"mass", 300.0}};
   EXPECT_EQ(PrepareError(in),
-            "model.parameters.mass: unknown parameter 'mass' of model quarter_car");
+            "model.parameters.mass: unknown parameter 'mass' of model quarter_car (known: ms, "
+            "mu, ks, cs, kt, ct)");
 }
 
 TEST(Prepare, ScenarioFieldsAreCheckedWithTheirPaths) {
@@ -86,11 +109,12 @@ TEST(Prepare, ScenarioFieldsAreCheckedWithTheirPaths) {
   in = QuarterCarSine(2.0, 0.01, 10.0);
   in.scenarios[0].channels["front"] = in.scenarios[0].excitation;
   EXPECT_EQ(PrepareError(in),
-            "scenarios[0].channels.front: unknown input channel 'front' of model quarter_car");
+            "scenarios[0].channels.front: unknown input channel 'front' of model quarter_car "
+            "(known: road)");
   in = QuarterCarSine(2.0, 0.01, 10.0);
   in.scenarios[0].excitation.type = "bumpp";
   EXPECT_EQ(PrepareError(in).rfind("scenarios[0].excitation.type: unknown excitation type "
-                                   "'bumpp'",
+                                   "'bumpp' (did you mean 'bump'? known: ",
                                    0),
             0u)
       << PrepareError(in);
@@ -105,8 +129,11 @@ TEST(Prepare, ScenarioFieldsAreCheckedWithTheirPaths) {
 TEST(Prepare, SeriesOutputMustExist) {
   EvaluateInput in = QuarterCarSine(2.0, 0.01, 10.0);
   in.series.push_back({"sine", "pitch_angle"});
-  EXPECT_EQ(PrepareError(in),
-            "series[0].output: unknown output 'pitch_angle' of model quarter_car");
+  EXPECT_EQ(PrepareError(in).rfind("series[0].output: unknown output 'pitch_angle' of model "
+                                   "quarter_car (known: body_disp, ",
+                                   0),
+            0u)
+      << PrepareError(in);
 }
 
 TEST(Prepare, StaticModelsTakeOnlyValueMetricsAndAnIntegerDimension) {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <string>
 
 #include "gtest/gtest.h"
 
@@ -83,8 +84,9 @@ TEST(Modal, UserAddedSpringAddsToTheBuiltInStiffness) {
 
 TEST(Modal, RefusesStaticModelsUnknownTopologiesAndBadValuesNamingThem) {
   EXPECT_EQ(ModalAnalysis(Spec("zdt1")).status().code(), absl::StatusCode::kInvalidArgument);
-  EXPECT_EQ(ModalAnalysis(Spec("hexapod")).status().message(),
-            "model.topology: unknown topology 'hexapod'");
+  EXPECT_EQ(std::string(ModalAnalysis(Spec("hexapod")).status().message())
+                .rfind("model.topology: unknown topology 'hexapod' (known: quarter_car, ", 0),
+            0u);
   EXPECT_EQ(ModalAnalysis(Spec("quarter_car"), {{"ms", -1.0}}).status().message(),
             "parameter ms = -1 is outside [1, 100000] kg");
 }

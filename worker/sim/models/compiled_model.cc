@@ -7,6 +7,7 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "common/status_macros.h"
+#include "common/text/suggest.h"
 #include "worker/sim/models/benchmark_model.h"
 
 namespace sprung::sim {
@@ -16,12 +17,25 @@ absl::Status FieldError(const std::string& field, const std::string& message) {
   return absl::InvalidArgumentError(absl::StrCat(field, ": ", message));
 }
 
+std::vector<std::string> TopologyNames() {
+  std::vector<std::string> names;
+  for (const Topology* t : Topologies()) names.push_back(t->info().name);
+  return names;
+}
+
+std::vector<std::string> ConnectionNames(const ModelInfo& info) {
+  std::vector<std::string> names;
+  for (const ConnectionInfo& c : info.connections) names.push_back(c.name);
+  return names;
+}
+
 }  // namespace
 
 absl::StatusOr<std::unique_ptr<CompiledModel>> CompiledModel::Compile(const ModelSpec& spec) {
   const Topology* topology = FindTopology(spec.topology);
   if (topology == nullptr) {
-    return FieldError("model.topology", absl::StrCat("unknown topology '", spec.topology, "'"));
+    return FieldError("model.topology",
+                      text::UnknownNameMessage("topology", spec.topology, TopologyNames()));
   }
   std::unique_ptr<CompiledModel> model(new CompiledModel());
   model->topology_ = topology;
@@ -75,7 +89,9 @@ absl::Status CompiledModel::CompileDynamic(const ModelSpec& spec) {
     }
     if (c < 0) {
       return FieldError(field, absl::StrCat("unknown connection '", spec.connections[i].name,
-                                            "' of model ", name()));
+                                            "' of model ", name(), " ",
+                                            text::KnownNamesHint(spec.connections[i].name,
+                                                                 ConnectionNames(info()))));
     }
     if (by_connection[c] != nullptr) {
       return FieldError(field, absl::StrCat("duplicate connection '", connections[c].name, "'"));
@@ -125,12 +141,12 @@ absl::Status CompiledModel::CompileDynamic(const ModelSpec& spec) {
       }
       const ElementType* type = FindElementType(es.type);
       if (type == nullptr) {
-        return FieldError(field + ".type", absl::StrCat("unknown element type '", es.type, "'"));
+        return FieldError(field + ".type", UnknownElementTypeMessage(es.type));
       }
       for (const auto& [role, value] : es.parameters) {
         if (RoleIndex(*type, role) < 0) {
           return FieldError(absl::StrCat(field, ".parameters.", role),
-                            absl::StrCat("unknown role '", role, "' of element type ", es.type));
+                            UnknownRoleMessage(*type, role));
         }
       }
       ElementPlan plan{type, {}};
@@ -153,8 +169,11 @@ absl::Status CompiledModel::ApplyFixedValues(const ModelSpec& spec) {
     const int i = ParameterIndex(parameter);
     // Element roles are set on the element itself, so only model parameters are valid here.
     if (i < 0 || i >= num_model_parameters_) {
+      std::vector<std::string> known;
+      for (int k = 0; k < num_model_parameters_; ++k) known.push_back(parameters_[k].name);
       return FieldError(absl::StrCat("model.parameters.", parameter),
-                        absl::StrCat("unknown parameter '", parameter, "' of model ", name()));
+                        absl::StrCat("unknown parameter '", parameter, "' of model ", name(), " ",
+                                     text::KnownNamesHint(parameter, known)));
     }
     base_[i] = value;
   }
@@ -172,6 +191,18 @@ int CompiledModel::AddParameter(ParameterInfo info, double base) {
 int CompiledModel::ParameterIndex(std::string_view name) const {
   auto it = index_.find(name);
   return it == index_.end() ? -1 : it->second;
+}
+
+std::vector<std::string> CompiledModel::ParameterNames() const {
+  std::vector<std::string> names;
+  for (const ParameterInfo& p : parameters_) names.push_back(p.name);
+  return names;
+}
+
+std::vector<std::string> CompiledModel::OutputNames() const {
+  std::vector<std::string> names;
+  for (const OutputInfo& o : info().outputs) names.push_back(o.name);
+  return names;
 }
 
 int CompiledModel::OutputIndex(std::string_view output) const {
@@ -197,7 +228,8 @@ absl::StatusOr<std::vector<double>> CompiledModel::Resolve(
     const int i = ParameterIndex(parameter);
     if (i < 0) {
       return absl::InvalidArgumentError(
-          absl::StrCat("unknown parameter '", parameter, "' of model ", name()));
+          absl::StrCat("unknown parameter '", parameter, "' of model ", name(), " ",
+                       text::KnownNamesHint(parameter, ParameterNames())));
     }
     if (!dynamic() && i == 0 && value != base_[0]) {
       return absl::InvalidArgumentError(absl::StrFormat(

@@ -29,8 +29,10 @@ class CompiledModel {
  public:
   // Checks topology, connections, element names, types and roles, fixed parameter names and a
   // static model's dimension. Errors are INVALID_ARGUMENT with a field path starting "model.",
-  // e.g. "model.topology: unknown topology 'x'". Parameter values are not range-checked here
-  // (Resolve does that per candidate, since a candidate may override a fixed value).
+  // e.g. "model.topology: unknown topology 'quarter_kar' (did you mean 'quarter_car'? known:
+  // quarter_car, ...)": an unknown name gets common/text/suggest.h's hint. Parameter values
+  // are not range-checked here (Resolve does that per candidate, since a candidate may
+  // override a fixed value).
   static absl::StatusOr<std::unique_ptr<CompiledModel>> Compile(const ModelSpec& spec);
 
   const Topology& topology() const { return *topology_; }
@@ -40,14 +42,19 @@ class CompiledModel {
 
   // Every parameter a candidate may set, in the order Resolve returns values.
   const std::vector<ParameterInfo>& parameters() const { return parameters_; }
+  // The names of parameters() and of info().outputs, in order (what "unknown parameter" and
+  // "unknown output" errors list, common/text/suggest.h).
+  std::vector<std::string> ParameterNames() const;
+  std::vector<std::string> OutputNames() const;
   // Index in info().outputs, or -1.
   int OutputIndex(std::string_view output) const;
   // Index in info().input_channels, or -1.
   int InputIndex(std::string_view channel) const;
 
   // The values of parameters() for a candidate: base values replaced by `overrides`. Every
-  // value is checked; errors are INVALID_ARGUMENT such as "unknown parameter 'foo' of model
-  // quarter_car" or "parameter ms = -1 is outside [1, 100000] kg".
+  // value is checked; errors are INVALID_ARGUMENT such as "unknown parameter 'kss' of model
+  // quarter_car (did you mean 'ks'? known: ms, mu, ks, cs, kt, ct)" or "parameter ms = -1 is
+  // outside [1, 100000] kg".
   absl::StatusOr<std::vector<double>> Resolve(const std::map<std::string, double>& overrides) const;
 
   // REQUIRES: dynamic(), values from Resolve.

@@ -1,5 +1,7 @@
 #include "worker/sim/models/compiled_model.h"
 
+#include <string>
+
 #include "gtest/gtest.h"
 
 namespace sprung::sim {
@@ -103,6 +105,63 @@ TEST(CompiledModel, ElementParametersOutsideTheirRangeAreRefusedPerCandidate) {
   EXPECT_EQ(m->Resolve({}).status().message(),
             "parameter extra.c = -1 is outside [0, 1e+07] N s/m");
   EXPECT_TRUE(m->Resolve({{"extra.c", 10.0}}).ok());
+}
+
+std::string CompileError(const ModelSpec& spec) {
+  absl::StatusOr<std::unique_ptr<CompiledModel>> m = CompiledModel::Compile(spec);
+  EXPECT_EQ(m.status().code(), absl::StatusCode::kInvalidArgument) << m.status();
+  return std::string(m.status().message());
+}
+
+TEST(CompiledModel, UnknownTopologySuggestsTheNearestAndListsEveryTopology) {
+  const std::string message = CompileError(Spec("quarter_kar"));
+  EXPECT_EQ(message.rfind("model.topology: unknown topology 'quarter_kar' (did you mean "
+                          "'quarter_car'? known: quarter_car, half_car, ",
+                          0),
+            0u)
+      << message;
+  for (const Topology* t : Topologies()) {
+    EXPECT_NE(message.find(t->info().name), std::string::npos) << t->info().name;
+  }
+  EXPECT_NE(CompileError(Spec("Half_Car")).find("did you mean 'half_car'?"), std::string::npos);
+  EXPECT_EQ(CompileError(Spec("tricycle")).find("did you mean"), std::string::npos);
+}
+
+TEST(CompiledModel, UnknownConnectionElementAndRoleSuggestTheNearest) {
+  ModelSpec spec = Spec("quarter_car");
+  spec.connections = {{"suspensoin", false, {}}};
+  EXPECT_EQ(CompileError(spec),
+            "model.connections[0].name: unknown connection 'suspensoin' of model quarter_car "
+            "(did you mean 'suspension'? known: suspension, tyre)");
+  spec.connections = {{"suspension", false, {{"bump_stopp", "stop", {}}}}};
+  EXPECT_NE(CompileError(spec).find("model.connections[0].elements[0].type: unknown element "
+                                    "type 'bump_stopp' (did you mean 'bump_stop'? known: "),
+            std::string::npos);
+  spec.connections = {{"suspension", false, {{"linear_damper", "d", {{"C", 1.0}}}}}};
+  EXPECT_EQ(CompileError(spec),
+            "model.connections[0].elements[0].parameters.C: unknown role 'C' of element type "
+            "linear_damper (did you mean 'c'? known: c)");
+}
+
+TEST(CompiledModel, UnknownFixedAndCandidateParametersSuggestTheNearest) {
+  ModelSpec spec = Spec("quarter_car");
+  spec.parameters = {{"kss", 1.0}};
+  EXPECT_EQ(CompileError(spec),
+            "model.parameters.kss: unknown parameter 'kss' of model quarter_car (did you mean "
+            "'ks'? known: ms, mu, ks, cs, kt, ct)");
+  spec.parameters.clear();
+  spec.connections = {{"suspension", false, {{"linear_spring", "helper", {}}}}};
+  std::unique_ptr<CompiledModel> m = MustCompile(spec);
+  ASSERT_NE(m, nullptr);
+  // A candidate may set element roles, so they are among the names it is offered.
+  EXPECT_EQ(m->Resolve({{"helper.kk", 1.0}}).status().message(),
+            "unknown parameter 'helper.kk' of model quarter_car (did you mean 'helper.k'? "
+            "known: ms, mu, ks, cs, kt, ct, helper.k)");
+  // A fixed model parameter may not, so they are not.
+  spec.parameters = {{"helper.k", 1.0}};
+  EXPECT_EQ(CompileError(spec),
+            "model.parameters.helper.k: unknown parameter 'helper.k' of model quarter_car "
+            "(known: ms, mu, ks, cs, kt, ct)");
 }
 
 }  // namespace
