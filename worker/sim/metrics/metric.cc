@@ -7,9 +7,9 @@
 
 #include "absl/strings/ascii.h"
 #include "absl/strings/str_cat.h"
-#include "absl/strings/str_join.h"
 #include "absl/strings/str_split.h"
 #include "common/status_macros.h"
+#include "common/text/suggest.h"
 #include "worker/sim/metrics/iso2631.h"
 #include "worker/sim/metrics/vibration.h"
 #include "worker/sim/metrics/weighting_filter.h"
@@ -185,9 +185,7 @@ absl::Status ValidateMetric(const MetricSpec& spec, double sample_rate, double d
   const std::string field(field_view);  // this Abseil's StrCat wants absl::string_view
   std::vector<std::string> known;
   if (!KnownKind(spec.kind, &known)) {
-    return FieldError(field, "kind",
-                      absl::StrCat("unknown metric kind '", spec.kind,
-                                   "' (known: ", absl::StrJoin(known, ", "), ")"));
+    return FieldError(field, "kind", text::UnknownNameMessage("metric kind", spec.kind, known));
   }
   if (!std::isfinite(spec.t_start) || spec.t_start < 0.0) {
     return FieldError(field, "t_start", "must be finite and >= 0");

@@ -146,7 +146,17 @@ TEST(ValidateMetric, AcceptsGoodSpecs) {
 }
 
 TEST(ValidateMetric, UnknownKindNamesTheKindField) {
-  ExpectInvalid(Kind("iso_rms"), "metrics[2].kind: unknown metric kind 'iso_rms'");
+  ExpectInvalid(Kind("iso_rms"), "metrics[2].kind: unknown metric kind 'iso_rms' (known: rms, ");
+}
+
+TEST(ValidateMetric, UnknownKindSuggestsTheNearestAndListsEveryKind) {
+  ExpectInvalid(Kind("rmss"), "metrics[2].kind: unknown metric kind 'rmss' (did you mean 'rms'? "
+                              "known: rms, mean, ");
+  ExpectInvalid(Kind("Max_Abs"), "(did you mean 'max_abs'? known: ");
+  const std::string message(ValidateMetric(Kind("vdvv"), 100.0, 10.0, "m").message());
+  for (const TypeInfo& kind : MetricKinds()) {
+    EXPECT_THAT(message, HasSubstr(kind.name));
+  }
 }
 
 TEST(ValidateMetric, BandAboveNyquistNamesFHigh) {
