@@ -2,7 +2,7 @@
 # residual, add the missing effect, refit; virtual iteration of inputs. Runs through the
 # Evaluator seam (in-process or on workers).
 sprung_folder_library(sprung_identification LIBS sprung_dispatch sprung_algorithms sprung_sim sprung_worker_service sprung_proto
-  sprung_common Eigen3::Eigen nlohmann_json::nlohmann_json
+  sprung_common sprung_text Eigen3::Eigen nlohmann_json::nlohmann_json
   TEST_LIBS sprung_cli_client)
 target_compile_definitions(sprung_identification_test PRIVATE
   SPRUNG_IDENTIFICATION_EXAMPLES="${CMAKE_SOURCE_DIR}/examples")

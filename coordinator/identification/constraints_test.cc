@@ -111,6 +111,9 @@ TEST(ConstraintsTest, BadLimitsAreRefusedNamingTheField) {
   OutputLimit l = TravelLimit(0.1);
   l.metric.output = "mount_travel";
   refused(l, "constraints[0].metric.output: unknown output 'mount_travel'");
+  l.metric.output = "susp_travle";
+  refused(l, "constraints[0].metric.output: unknown output 'susp_travle' of model quarter_car "
+             "(did you mean 'susp_travel'? known: ");
   l = TravelLimit(0.1);
   l.metric.kind = "biggest";
   refused(l, "constraints[0].metric.kind: unknown metric kind 'biggest'");

@@ -6,6 +6,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "common/status_macros.h"
+#include "common/text/suggest.h"
 #include "coordinator/identification/effects.h"
 #include "worker/sim/excitation/csv_channels.h"
 #include "worker/sim/metrics/metric.h"
@@ -23,6 +24,24 @@ const Record* FindRecord(const IdentificationProblem& p, const std::string& name
     if (r.name == name) return &r;
   }
   return nullptr;
+}
+
+std::vector<std::string> RecordNames(const IdentificationProblem& p) {
+  std::vector<std::string> names;
+  for (const Record& r : p.records) names.push_back(r.name);
+  return names;
+}
+
+std::vector<std::string> ColumnNames(const Record& r) {
+  std::vector<std::string> names;
+  for (const auto& [name, values] : r.columns) names.push_back(name);
+  return names;
+}
+
+std::vector<std::string> ConnectionNames(const sim::CompiledModel& model) {
+  std::vector<std::string> names;
+  for (const sim::ConnectionInfo& c : model.info().connections) names.push_back(c.name);
+  return names;
 }
 
 absl::Status ValidateRecord(const Record& r, const std::string& field) {
@@ -61,7 +80,10 @@ absl::Status ValidateRecord(const Record& r, const std::string& field) {
 absl::Status ValidateSegment(const IdentificationProblem& p, const Segment& s,
                              const std::string& field) {
   const Record* r = FindRecord(p, s.record);
-  if (r == nullptr) return FieldError(field + ".record", absl::StrCat("unknown record '", s.record, "'"));
+  if (r == nullptr) {
+    return FieldError(field + ".record",
+                      text::UnknownNameMessage("record", s.record, RecordNames(p)));
+  }
   const double length = r->time.back() - r->time.front();
   const double end = s.t_end > 0.0 ? s.t_end : length;
   if (!std::isfinite(s.t_start) || s.t_start < 0.0) {
@@ -85,14 +107,18 @@ absl::Status ValidateMaps(const IdentificationProblem& p, const std::vector<Chan
       const ChannelMap& m = maps[i];
       const std::string mf = absl::StrCat(field, "[", i, "]");
       if (r != nullptr && r->columns.count(m.column) == 0) {
-        return FieldError(mf + ".column", absl::StrCat("unknown column '", m.column,
-                                                       "' of record '", r->name, "'"));
+        return FieldError(mf + ".column",
+                          absl::StrCat("unknown column '", m.column, "' of record '", r->name, "' ",
+                                       text::KnownNamesHint(m.column, ColumnNames(*r))));
       }
       const bool known = output ? model.OutputIndex(m.target) >= 0 : model.InputIndex(m.target) >= 0;
       if (!known) {
-        return FieldError(mf + ".target",
-                          absl::StrCat("unknown ", output ? "output '" : "input channel '",
-                                       m.target, "' of model ", model.name()));
+        return FieldError(
+            mf + ".target",
+            absl::StrCat("unknown ", output ? "output '" : "input channel '", m.target,
+                         "' of model ", model.name(), " ",
+                         text::KnownNamesHint(m.target, output ? model.OutputNames()
+                                                               : model.info().input_channels)));
       }
       if (!std::isfinite(m.scale) || m.scale == 0.0) {
         return FieldError(mf + ".scale", "must be finite and non-zero");
@@ -134,6 +160,10 @@ absl::Status ValidateProblem(const IdentificationProblem& p) {
   if (p.parameters.empty()) return FieldError("parameters", "at least one parameter to identify");
   std::set<std::string> model_parameters;
   for (const sim::ParameterInfo& info : model->parameters()) model_parameters.insert(info.name);
+  // What a target may name: the model's parameters, then the engine's own.
+  std::vector<std::string> known_targets = model->ParameterNames();
+  known_targets.push_back(kOutputDelayTarget);
+  known_targets.push_back(kInputLagTarget);
   std::set<std::string> parameter_names;
   for (std::size_t i = 0; i < p.parameters.size(); ++i) {
     const FitParameter& fp = p.parameters[i];
@@ -158,7 +188,8 @@ absl::Status ValidateProblem(const IdentificationProblem& p) {
       if (!IsEngineTarget(targets[t]) && model_parameters.count(targets[t]) == 0) {
         return FieldError(absl::StrCat(field, ".targets[", t, "]"),
                           absl::StrCat("unknown parameter '", targets[t], "' of model ",
-                                       model->name()));
+                                       model->name(), " ",
+                                       text::KnownNamesHint(targets[t], known_targets)));
       }
     }
   }
@@ -176,27 +207,34 @@ absl::Status ValidateProblem(const IdentificationProblem& p) {
     if (!has_connection(p.sites.connections[i])) {
       return FieldError(absl::StrCat("sites.connections[", i, "]"),
                         absl::StrCat("unknown connection '", p.sites.connections[i],
-                                     "' of model ", model->name()));
+                                     "' of model ", model->name(), " ",
+                                     text::KnownNamesHint(p.sites.connections[i],
+                                                          ConnectionNames(*model))));
     }
   }
   if (!p.sites.scaled_connection.empty() && !has_connection(p.sites.scaled_connection)) {
     return FieldError("sites.scaled_connection",
-                      absl::StrCat("unknown connection '", p.sites.scaled_connection, "'"));
+                      text::UnknownNameMessage("connection", p.sites.scaled_connection,
+                                               ConnectionNames(*model)));
   }
   if (!p.sites.deflection_output.empty() && model->OutputIndex(p.sites.deflection_output) < 0) {
     return FieldError("sites.deflection_output",
-                      absl::StrCat("unknown output '", p.sites.deflection_output, "'"));
+                      text::UnknownNameMessage("output", p.sites.deflection_output,
+                                               model->OutputNames()));
   }
   for (const auto& [field, output] :
        {std::pair<std::string, std::string>{"sites.force_output", p.sites.force_output},
         {"sites.command_output", p.sites.command_output}}) {
     if (!output.empty() && model->OutputIndex(output) < 0) {
-      return FieldError(field, absl::StrCat("unknown output '", output, "'"));
+      return FieldError(field, text::UnknownNameMessage("output", output, model->OutputNames()));
     }
   }
   if (!p.sites.damping_parameter.empty() && parameter_names.count(p.sites.damping_parameter) == 0) {
+    // It names one of the identified parameters, not a model parameter.
+    std::vector<std::string> identified;
+    for (const FitParameter& fp : p.parameters) identified.push_back(fp.name);
     return FieldError("sites.damping_parameter",
-                      absl::StrCat("unknown parameter '", p.sites.damping_parameter, "'"));
+                      text::UnknownNameMessage("parameter", p.sites.damping_parameter, identified));
   }
   if (!p.sites.lag_input.empty() &&
       std::none_of(p.inputs.begin(), p.inputs.end(),
@@ -214,7 +252,7 @@ absl::Status ValidateProblem(const IdentificationProblem& p) {
   for (std::size_t i = 0; i < p.sites.effects.size(); ++i) {
     if (std::find(known.begin(), known.end(), p.sites.effects[i]) == known.end()) {
       return FieldError(absl::StrCat("sites.effects[", i, "]"),
-                        absl::StrCat("unknown effect '", p.sites.effects[i], "'"));
+                        text::UnknownNameMessage("effect", p.sites.effects[i], known));
     }
   }
   std::set<std::string> limit_names;
@@ -224,7 +262,8 @@ absl::Status ValidateProblem(const IdentificationProblem& p) {
     if (model->OutputIndex(c.metric.output) < 0) {
       return FieldError(f + ".metric.output",
                         absl::StrCat("unknown output '", c.metric.output, "' of model ",
-                                     p.model.topology));
+                                     p.model.topology, " ",
+                                     text::KnownNamesHint(c.metric.output, model->OutputNames())));
     }
     const Record* fit = nullptr;
     for (const Record& r : p.records) {

@@ -2,6 +2,7 @@
 #include "coordinator/identification/problem.h"
 
 #include <cmath>
+#include <string>
 
 #include "coordinator/dispatch/in_process_evaluator.h"
 #include "coordinator/identification/identify.h"
@@ -74,6 +75,56 @@ TEST(ProblemTest, RefusesBadParametersAndWindows) {
   p = Valid();
   p.sites.effects = {"magic"};
   ExpectRefused(p, "sites.effects[0]: unknown effect 'magic'");
+}
+
+std::string Refusal(const IdentificationProblem& p) {
+  const absl::Status s = ValidateProblem(p);
+  EXPECT_TRUE(absl::IsInvalidArgument(s)) << s;
+  return std::string(s.message());
+}
+
+TEST(ProblemTest, UnknownNamesSuggestTheNearestAndListTheKnown) {
+  IdentificationProblem p = Valid();
+  p.inputs[0].target = "Road";
+  EXPECT_EQ(Refusal(p),
+            "inputs[0].target: unknown input channel 'Road' of model quarter_car (did you mean "
+            "'road'? known: road)");
+  p = Valid();
+  p.outputs[0].target = "body_acc_";
+  EXPECT_EQ(Refusal(p).rfind("outputs[0].target: unknown output 'body_acc_' of model quarter_car "
+                             "(did you mean 'body_acc'? known: body_disp, body_vel, body_acc, ",
+                             0),
+            0u)
+      << Refusal(p);
+  p = Valid();
+  p.outputs[0].column = "ac";
+  EXPECT_EQ(Refusal(p),
+            "outputs[0].column: unknown column 'ac' of record 'run' (did you mean 'acc'? known: "
+            "acc, road)");
+  p = Valid();
+  p.parameters[0].name = "css";
+  EXPECT_EQ(Refusal(p),
+            "parameters[0].targets[0]: unknown parameter 'css' of model quarter_car (did you "
+            "mean 'cs'? known: ms, mu, ks, cs, kt, ct, output_delay, input_lag)");
+  p = Valid();
+  p.validation.record = "runn";
+  EXPECT_EQ(Refusal(p), "validation.record: unknown record 'runn' (did you mean 'run'? known: run)");
+  p = Valid();
+  p.sites.effects = {"coulomb_frictoin"};
+  EXPECT_EQ(Refusal(p).rfind("sites.effects[0]: unknown effect 'coulomb_frictoin' (did you mean "
+                             "'coulomb_friction'? known: cubic_stiffness, ",
+                             0),
+            0u)
+      << Refusal(p);
+  p = Valid();
+  p.sites.damping_parameter = "c";
+  EXPECT_EQ(Refusal(p),
+            "sites.damping_parameter: unknown parameter 'c' (did you mean 'cs'? known: cs)");
+  p = Valid();
+  p.sites.scaled_connection = "suspensoin";
+  EXPECT_EQ(Refusal(p),
+            "sites.scaled_connection: unknown connection 'suspensoin' (did you mean "
+            "'suspension'? known: suspension, tyre)");
 }
 
 TEST(ProblemTest, IdentifyRefusesBadInputBeforeSimulating) {

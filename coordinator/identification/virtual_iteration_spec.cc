@@ -8,9 +8,9 @@
 
 #include "absl/strings/ascii.h"
 #include "absl/strings/str_cat.h"
-#include "absl/strings/str_join.h"
 #include "absl/strings/str_split.h"
 #include "common/status_macros.h"
+#include "common/text/suggest.h"
 #include "coordinator/identification/problem.h"
 #include "worker/service/convert.h"
 #include "worker/sim/models/compiled_model.h"
@@ -58,9 +58,9 @@ absl::StatusOr<Record> LoadRecord(const v1::MeasuredRecord& r, const std::vector
     const std::vector<std::string> header = HeaderNames(text.str());
     for (std::size_t c = 0; c < columns.size(); ++c) {
       if (std::find(header.begin(), header.end(), columns[c]) == header.end()) {
-        return FieldError(column_fields[c], absl::StrCat("unknown column '", columns[c], "' of ",
-                                                         path, " (has: ", absl::StrJoin(header, ", "),
-                                                         ")"));
+        return FieldError(column_fields[c],
+                          absl::StrCat("unknown column '", columns[c], "' of ", path, " ",
+                                       text::KnownNamesHint(columns[c], header)));
       }
     }
     absl::StatusOr<Record> parsed =
@@ -125,7 +125,9 @@ absl::StatusOr<VirtualIterationSetup> VirtualIterationFromSpec(const v1::Virtual
     const std::string field = absl::StrCat("inputs[", i, "]");
     if (model->InputIndex(channel) < 0) {
       return FieldError(field, absl::StrCat("unknown input channel '", channel, "' of model ",
-                                            model->name()));
+                                            model->name(), " ",
+                                            text::KnownNamesHint(channel,
+                                                                 model->info().input_channels)));
     }
     if (std::find(p.inputs.begin(), p.inputs.end(), channel) != p.inputs.end()) {
       return FieldError(field, absl::StrCat("'", channel, "' listed twice"));
@@ -140,7 +142,8 @@ absl::StatusOr<VirtualIterationSetup> VirtualIterationFromSpec(const v1::Virtual
     const std::string field = absl::StrCat("outputs[", i, "]");
     if (model->OutputIndex(m.target()) < 0) {
       return FieldError(field + ".target",
-                        absl::StrCat("unknown output '", m.target(), "' of model ", model->name()));
+                        absl::StrCat("unknown output '", m.target(), "' of model ", model->name(),
+                                     " ", text::KnownNamesHint(m.target(), model->OutputNames())));
     }
     if (std::find(p.outputs.begin(), p.outputs.end(), m.target()) != p.outputs.end()) {
       return FieldError(field + ".target", absl::StrCat("'", m.target(), "' mapped twice"));
@@ -164,8 +167,14 @@ absl::StatusOr<VirtualIterationSetup> VirtualIterationFromSpec(const v1::Virtual
     const v1::ChannelMapping& m = spec.outputs(i);
     const auto it = record.columns.find(m.column());
     if (it == record.columns.end()) {
+      // An inline record (a CSV's columns were checked against its header): its own columns,
+      // sorted, as the protobuf map has no order.
+      std::vector<std::string> known;
+      for (const auto& [name, column] : spec.record().columns()) known.push_back(name);
+      std::sort(known.begin(), known.end());
       return FieldError(absl::StrCat("outputs[", i, "].column"),
-                        absl::StrCat("unknown column '", m.column(), "' of the record"));
+                        absl::StrCat("unknown column '", m.column(), "' of the record ",
+                                     text::KnownNamesHint(m.column(), known)));
     }
     const double scale = m.scale() == 0.0 ? 1.0 : m.scale();
     std::vector<double> target(it->second.size());

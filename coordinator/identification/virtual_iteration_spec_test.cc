@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <string>
 
 #include "gtest/gtest.h"
 
@@ -103,6 +104,14 @@ TEST(VirtualIterationSpecTest, ReadsACsvRelativeToTheSpecDirectory) {
   absl::StatusOr<VirtualIterationSetup> setup = VirtualIterationFromSpec(spec, dir.string());
   spec.mutable_outputs(0)->set_column("acc_g");
   ExpectFieldError(spec, "outputs[0].column", dir.string());  // not in the header
+  const std::string header_error(VirtualIterationFromSpec(spec, dir.string()).status().message());
+  EXPECT_NE(header_error.find("unknown column 'acc_g' of "), std::string::npos) << header_error;
+  EXPECT_NE(header_error.find("drive.csv (known: t, road, acc)"), std::string::npos)
+      << header_error;
+  spec.mutable_outputs(0)->set_column("ACC");
+  const std::string case_error(VirtualIterationFromSpec(spec, dir.string()).status().message());
+  EXPECT_NE(case_error.find("(did you mean 'acc'? known: t, road, acc)"), std::string::npos)
+      << case_error;
   std::filesystem::remove_all(dir);
   ASSERT_TRUE(setup.ok()) << setup.status();
   EXPECT_NEAR(setup->problem.sample_rate, 100.0, 1e-6);
@@ -151,6 +160,31 @@ TEST(VirtualIterationSpecTest, RefusesBadSpecsNamingTheField) {
   const absl::Status missing = VirtualIterationFromSpec(spec, "/nonexistent").status();
   EXPECT_TRUE(absl::IsNotFound(missing)) << missing;
   EXPECT_EQ(missing.message().rfind("record.csv:", 0), 0u) << missing;
+}
+
+std::string Error(const v1::VirtualIterationSpec& spec) {
+  return std::string(VirtualIterationFromSpec(spec, "").status().message());
+}
+
+TEST(VirtualIterationSpecTest, UnknownChannelOutputAndColumnSuggestTheNearestAndListTheKnown) {
+  v1::VirtualIterationSpec spec = InlineSpec();
+  spec.set_inputs(0, "Road");
+  EXPECT_EQ(Error(spec),
+            "inputs[0]: unknown input channel 'Road' of model quarter_car (did you mean 'road'? "
+            "known: road)");
+  spec = InlineSpec();
+  spec.mutable_outputs(0)->set_target("body_accel");
+  EXPECT_EQ(Error(spec).rfind("outputs[0].target: unknown output 'body_accel' of model "
+                              "quarter_car (did you mean 'body_acc'? known: body_disp, body_vel, "
+                              "body_acc, ",
+                              0),
+            0u)
+      << Error(spec);
+  spec = InlineSpec();
+  spec.mutable_outputs(0)->set_column("acc_gg");
+  EXPECT_EQ(Error(spec),
+            "outputs[0].column: unknown column 'acc_gg' of the record (did you mean 'acc_g'? "
+            "known: acc_g)");
 }
 
 }  // namespace
