@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <numeric>
+#include <utility>
 
 #include "absl/strings/ascii.h"
 #include "absl/strings/str_cat.h"
@@ -10,11 +11,13 @@
 namespace sprung::text {
 namespace {
 
+// The largest edit distance at which a name is near `given` (see suggest.h).
+std::size_t Limit(const std::string& given) { return std::max<std::size_t>(1, given.size() / 3); }
+
 // True when `name` may be suggested for `given` at edit distance `d` (see suggest.h).
 bool Near(const std::string& given, const std::string& name, std::size_t d) {
   if (name == given) return false;
-  const std::size_t limit = std::max<std::size_t>(1, given.size() / 3);
-  return d <= limit && d < std::max(given.size(), name.size());
+  return d <= Limit(given) && d < std::max(given.size(), name.size());
 }
 
 }  // namespace
@@ -46,6 +49,9 @@ std::string NearestName(const std::string& given, const std::vector<std::string>
   const std::string* best = nullptr;
   std::size_t best_distance = 0;
   for (const std::string& name : known) {
+    // The distance is at least the difference in length: no need to compute it.
+    const std::size_t shorter = std::min(given.size(), name.size());
+    if (std::max(given.size(), name.size()) - shorter > Limit(given)) continue;
     const std::size_t d = EditDistance(given, name);
     if (!Near(given, name, d)) continue;
     if (best == nullptr || d < best_distance) {

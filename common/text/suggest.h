@@ -11,7 +11,8 @@
 //   - The suggestion is the nearest near name; of equally near ones, the first in `known`.
 //   - With at most kMaxListedNames known names all are listed, in the order given; with more,
 //     only the kNearestListedNames nearest (ties in the order given) and how many there are.
-// Pure functions of their arguments; thread-safe.
+// Pure functions of their arguments; thread-safe. A distance costs O(|a| |b|) time and
+// O(|b|) memory; they are meant for error paths, not for hot loops.
 #ifndef SPRUNG_COMMON_TEXT_SUGGEST_H_
 #define SPRUNG_COMMON_TEXT_SUGGEST_H_
 

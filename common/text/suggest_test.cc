@@ -71,6 +71,11 @@ TEST(NearestName, PrefersTheNearestAndThenTheFirstListed) {
   EXPECT_EQ(NearestName("abcdefgh", {"abcdefxy", "abcdefgx", "abcdefghi"}), "abcdefgx");
 }
 
+TEST(NearestName, SkipsNamesWhoseLengthAloneRulesThemOut) {
+  // A pasted megabyte is no near miss of anything, and costs no distance table.
+  EXPECT_EQ(NearestName(std::string(1 << 20, 'q'), kTopologies), "");
+}
+
 TEST(NearestName, NeverSuggestsTheGivenNameItself) {
   EXPECT_EQ(NearestName("half_car", {"half_car"}), "");
   EXPECT_EQ(NearestName("half_car", {"half_car", "half_cat"}), "half_cat");
