@@ -5,7 +5,7 @@
 //   - Distance is the optimal string alignment distance (Levenshtein plus the swap of two
 //     adjacent characters, each edit costing 1) between the ASCII-lowercased names.
 //   - A known name is near `given` when distance <= max(1, given.size() / 3) and the distance
-//     is smaller than the longer name (a name that shares no character, such as 'c' for 'k',
+//     is smaller than the longer name's length (a name sharing no character, such as 'c' for 'k',
 //     is no near miss). A case-only difference (distance 0) is therefore always near. A name
 //     equal to `given` is never suggested.
 //   - The suggestion is the nearest near name; of equally near ones, the first in `known`.
