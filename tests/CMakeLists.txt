@@ -97,11 +97,13 @@ add_dependencies(sprung_security_process_test sprung sprung-coordinator sprung-w
 sprung_test(sprung_identification_study_test SOURCES identification_study_test.cc
   LIBS sprung_reliability_support sprung_identification sprung_dispatch nlohmann_json::nlohmann_json)
 add_dependencies(sprung_identification_study_test sprung sprung-coordinator sprung-worker)
-# Once more as on a CPU without FMA and AVX2: glibc's libm then takes other code paths, and
-# the last bits of every simulation change (docs/reliability.md, "Determinism"). The study must
-# still equal the in-process loop run under the same libm.
+# The two tests that compare the study with the in-process loop, once more as on a CPU without
+# FMA and AVX2: glibc's libm then takes other code paths, and the last bits of every simulation
+# change (docs/reliability.md, "Determinism"). The study must still equal the loop run under
+# the same libm.
 gtest_discover_tests(sprung_identification_study_test DISCOVERY_TIMEOUT 60
   TEST_PREFIX "sprung_identification_study_test.no_fma."
+  TEST_FILTER "IdentificationStudy.StoresEvery*:IdentificationStudy.AKilledCoordinator*"
   PROPERTIES ENVIRONMENT "GLIBC_TUNABLES=glibc.cpu.hwcaps=-AVX2,-FMA")
 
 # `sprung identify` offline on the example spec and its independent record.

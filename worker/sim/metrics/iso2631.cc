@@ -7,6 +7,7 @@
 #include "absl/strings/match.h"
 #include "absl/strings/str_cat.h"
 #include "common/status_macros.h"
+#include "common/text/suggest.h"
 
 namespace sprung::sim {
 namespace {
@@ -64,8 +65,8 @@ absl::StatusOr<Weighting> ParseWeighting(std::string_view name) {
   for (const NamedWeighting& n : kNames) {
     if (absl::EqualsIgnoreCase(std::string(n.name), std::string(name))) return n.weighting;
   }
-  return absl::InvalidArgumentError(absl::StrCat(
-      "unknown weighting '", std::string(name), "' (known: ", std::string(kKnownWeightings), ")"));
+  return absl::InvalidArgumentError(text::UnknownNameMessage(
+      "weighting", std::string(name), {"Wk", "Wd", "Wf", "Wc", "We", "Wj", "none"}));
 }
 
 std::string_view WeightingName(Weighting weighting) {

@@ -46,7 +46,7 @@ const WeightingParameters& ParametersOf(Weighting weighting);
 inline constexpr std::string_view kKnownWeightings = "Wk, Wd, Wf, Wc, We, Wj or none";
 
 // "Wk", "Wd", "Wf", "Wc", "We", "Wj", "none", in any case ("wk" and "WK" too) -> Weighting;
-// INVALID_ARGUMENT naming the known values otherwise.
+// INVALID_ARGUMENT naming the known values (and the nearest, common/text/suggest.h) otherwise.
 absl::StatusOr<Weighting> ParseWeighting(std::string_view name);
 // The lower-case name ("wk", ..., "none"): the spelling of stored metric labels.
 std::string_view WeightingName(Weighting weighting);

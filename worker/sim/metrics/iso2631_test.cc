@@ -67,8 +67,10 @@ TEST(Iso2631Weighting, ParseAcceptsTheStandardsSpellingInAnyCaseAndNamesTheKnown
   absl::StatusOr<Weighting> bad = ParseWeighting("Wz");
   ASSERT_FALSE(bad.ok());
   EXPECT_EQ(bad.status().code(), absl::StatusCode::kInvalidArgument);
-  EXPECT_THAT(std::string(bad.status().message()),
-              HasSubstr("unknown weighting 'Wz' (known: Wk, Wd, Wf, Wc, We, Wj or none)"));
+  EXPECT_EQ(std::string(bad.status().message()),
+            "unknown weighting 'Wz' (did you mean 'Wk'? known: Wk, Wd, Wf, Wc, We, Wj, none)");
+  EXPECT_EQ(std::string(ParseWeighting("health").status().message()),
+            "unknown weighting 'health' (known: Wk, Wd, Wf, Wc, We, Wj, none)");
 }
 
 TEST(ComfortLabels, ReturnEveryOverlappingBandThatHoldsTheValue) {
