@@ -11,6 +11,7 @@
 #include "absl/strings/numbers.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
+#include "absl/strings/str_join.h"
 #include "absl/strings/str_split.h"
 #include "cli/verbs.h"
 #include "nlohmann/json.hpp"
@@ -192,7 +193,7 @@ Verb AddMetricsVerb(CLI::App& app) {
   cmd->add_option("file", f->file, "CSV: a time column (s) and channels")->required();
   cmd->add_option("--time", f->time, "time column (default: the first column)");
   cmd->add_option("--column", f->columns, "channel to analyse (repeatable; default: all)");
-  cmd->add_option("--weighting", f->weighting, absl::StrCat(std::string(sim::kKnownWeightings), ", any case (default Wk)"));
+  cmd->add_option("--weighting", f->weighting, absl::StrCat(absl::StrJoin(sim::KnownWeightingNames(), ", "), ", any case (default Wk)"));
   cmd->add_option("--rate", f->rate, "resample to this rate in Hz (default: the file's own)");
   cmd->add_option("--band", f->bands, "PSD band LOW:HIGH in Hz (repeatable)");
   cmd->add_option("--t-start", f->t_start, "window start in s (default 0)");

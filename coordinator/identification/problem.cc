@@ -38,12 +38,6 @@ std::vector<std::string> ColumnNames(const Record& r) {
   return names;
 }
 
-std::vector<std::string> ConnectionNames(const sim::CompiledModel& model) {
-  std::vector<std::string> names;
-  for (const sim::ConnectionInfo& c : model.info().connections) names.push_back(c.name);
-  return names;
-}
-
 absl::Status ValidateRecord(const Record& r, const std::string& field) {
   if (r.name.empty()) return FieldError(field + ".name", "empty");
   if (r.time.size() < 16) {
@@ -209,13 +203,13 @@ absl::Status ValidateProblem(const IdentificationProblem& p) {
                         absl::StrCat("unknown connection '", p.sites.connections[i],
                                      "' of model ", model->name(), " ",
                                      text::KnownNamesHint(p.sites.connections[i],
-                                                          ConnectionNames(*model))));
+                                                          model->ConnectionNames())));
     }
   }
   if (!p.sites.scaled_connection.empty() && !has_connection(p.sites.scaled_connection)) {
     return FieldError("sites.scaled_connection",
                       text::UnknownNameMessage("connection", p.sites.scaled_connection,
-                                               ConnectionNames(*model)));
+                                               model->ConnectionNames()));
   }
   if (!p.sites.deflection_output.empty() && model->OutputIndex(p.sites.deflection_output) < 0) {
     return FieldError("sites.deflection_output",

@@ -25,14 +25,16 @@ constexpr WeightingParameters kWc{0.4, 100.0, 8.0, 8.0, 0.63, kInf, 1.0, kInf, 1
 constexpr WeightingParameters kWe{0.4, 100.0, 1.0, 1.0, 0.63, kInf, 1.0, kInf, 1.0, 1.0};
 constexpr WeightingParameters kWj{0.4, 100.0, kInf, kInf, 1.0, 3.75, 0.91, 5.32, 0.91, 1.0};
 
+// The one list of weightings: as ISO 2631-1 spells them, and as metric labels spell them.
 struct NamedWeighting {
-  std::string_view name;
+  std::string_view standard;
+  std::string_view label;
   Weighting weighting;
 };
 constexpr NamedWeighting kNames[] = {
-    {"wk", Weighting::kWk}, {"wd", Weighting::kWd}, {"wf", Weighting::kWf},
-    {"wc", Weighting::kWc}, {"we", Weighting::kWe}, {"wj", Weighting::kWj},
-    {"none", Weighting::kNone},
+    {"Wk", "wk", Weighting::kWk}, {"Wd", "wd", Weighting::kWd}, {"Wf", "wf", Weighting::kWf},
+    {"Wc", "wc", Weighting::kWc}, {"We", "we", Weighting::kWe}, {"Wj", "wj", Weighting::kWj},
+    {"none", "none", Weighting::kNone},
 };
 
 using Complex = std::complex<double>;
@@ -63,15 +65,21 @@ const WeightingParameters& ParametersOf(Weighting weighting) {
 absl::StatusOr<Weighting> ParseWeighting(std::string_view name) {
   // ISO 2631-1 writes Wk, Wd, ...; specs written before that spelt them wk, wd: both hold.
   for (const NamedWeighting& n : kNames) {
-    if (absl::EqualsIgnoreCase(std::string(n.name), std::string(name))) return n.weighting;
+    if (absl::EqualsIgnoreCase(std::string(n.standard), std::string(name))) return n.weighting;
   }
-  return absl::InvalidArgumentError(text::UnknownNameMessage(
-      "weighting", std::string(name), {"Wk", "Wd", "Wf", "Wc", "We", "Wj", "none"}));
+  return absl::InvalidArgumentError(
+      text::UnknownNameMessage("weighting", std::string(name), KnownWeightingNames()));
+}
+
+std::vector<std::string> KnownWeightingNames() {
+  std::vector<std::string> names;
+  for (const NamedWeighting& n : kNames) names.emplace_back(n.standard);
+  return names;
 }
 
 std::string_view WeightingName(Weighting weighting) {
   for (const NamedWeighting& n : kNames) {
-    if (n.weighting == weighting) return n.name;
+    if (n.weighting == weighting) return n.label;
   }
   return "none";
 }

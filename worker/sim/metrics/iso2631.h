@@ -42,12 +42,12 @@ struct WeightingParameters {
 // The table of ISO 2631-1 Annex A. REQUIRES: weighting != kNone.
 const WeightingParameters& ParametersOf(Weighting weighting);
 
-// The names ParseWeighting accepts, as ISO 2631-1 spells them, for help texts and errors.
-inline constexpr std::string_view kKnownWeightings = "Wk, Wd, Wf, Wc, We, Wj or none";
-
 // "Wk", "Wd", "Wf", "Wc", "We", "Wj", "none", in any case ("wk" and "WK" too) -> Weighting;
 // INVALID_ARGUMENT naming the known values (and the nearest, common/text/suggest.h) otherwise.
 absl::StatusOr<Weighting> ParseWeighting(std::string_view name);
+// The names ParseWeighting accepts, as ISO 2631-1 spells them ("Wk", ..., "none"), for help
+// texts and errors.
+std::vector<std::string> KnownWeightingNames();
 // The lower-case name ("wk", ..., "none"): the spelling of stored metric labels.
 std::string_view WeightingName(Weighting weighting);
 

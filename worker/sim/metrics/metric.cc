@@ -7,6 +7,7 @@
 
 #include "absl/strings/ascii.h"
 #include "absl/strings/str_cat.h"
+#include "absl/strings/str_join.h"
 #include "absl/strings/str_split.h"
 #include "common/status_macros.h"
 #include "common/text/suggest.h"
@@ -81,7 +82,7 @@ absl::Status ValidateIsoSettings(const MetricSpec& spec, double sample_rate,
     if (spec.weighting.empty()) {
       return FieldError(field, "weighting",
                         absl::StrCat("required for kind ", spec.kind,
-                                     " (", std::string(kKnownWeightings), ")"));
+                                     " (", absl::StrJoin(KnownWeightingNames(), ", "), ")"));
     }
     absl::StatusOr<Weighting> w = ParseWeighting(spec.weighting);
     if (!w.ok()) return FieldError(field, "weighting", w.status().message());

@@ -23,12 +23,6 @@ std::vector<std::string> TopologyNames() {
   return names;
 }
 
-std::vector<std::string> ConnectionNames(const ModelInfo& info) {
-  std::vector<std::string> names;
-  for (const ConnectionInfo& c : info.connections) names.push_back(c.name);
-  return names;
-}
-
 }  // namespace
 
 absl::StatusOr<std::unique_ptr<CompiledModel>> CompiledModel::Compile(const ModelSpec& spec) {
@@ -91,7 +85,7 @@ absl::Status CompiledModel::CompileDynamic(const ModelSpec& spec) {
       return FieldError(field, absl::StrCat("unknown connection '", spec.connections[i].name,
                                             "' of model ", name(), " ",
                                             text::KnownNamesHint(spec.connections[i].name,
-                                                                 ConnectionNames(info()))));
+                                                                 ConnectionNames())));
     }
     if (by_connection[c] != nullptr) {
       return FieldError(field, absl::StrCat("duplicate connection '", connections[c].name, "'"));
@@ -196,6 +190,12 @@ int CompiledModel::ParameterIndex(std::string_view name) const {
 std::vector<std::string> CompiledModel::ParameterNames() const {
   std::vector<std::string> names;
   for (const ParameterInfo& p : parameters_) names.push_back(p.name);
+  return names;
+}
+
+std::vector<std::string> CompiledModel::ConnectionNames() const {
+  std::vector<std::string> names;
+  for (const ConnectionInfo& c : info().connections) names.push_back(c.name);
   return names;
 }
 

@@ -42,10 +42,12 @@ class CompiledModel {
 
   // Every parameter a candidate may set, in the order Resolve returns values.
   const std::vector<ParameterInfo>& parameters() const { return parameters_; }
-  // The names of parameters() and of info().outputs, in order (what "unknown parameter" and
-  // "unknown output" errors list, common/text/suggest.h).
+  // The names of parameters(), info().outputs and info().connections, in order (what the
+  // "unknown parameter", "unknown output" and "unknown connection" errors list,
+  // common/text/suggest.h).
   std::vector<std::string> ParameterNames() const;
   std::vector<std::string> OutputNames() const;
+  std::vector<std::string> ConnectionNames() const;
   // Index in info().outputs, or -1.
   int OutputIndex(std::string_view output) const;
   // Index in info().input_channels, or -1.
