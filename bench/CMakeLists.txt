@@ -12,7 +12,7 @@ add_executable(sprung_bench_suite suite_main.cc bench_util.cc sim_bench.cc servi
   coordinator_bench.cc storage_bench.cc)
 target_link_libraries(sprung_bench_suite PRIVATE sprung_worker_service sprung_dispatch
   sprung_study sprung_storage_postgres sprung_storage_memory sprung_pg_testing sprung_test_support
-  nlohmann_json::nlohmann_json)
+  sprung_cli_client nlohmann_json::nlohmann_json)
 target_compile_definitions(sprung_bench_suite PRIVATE
   SPRUNG_BENCH_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 add_dependencies(sprung_bench_suite sprung-worker)

@@ -9,6 +9,7 @@
 #include "absl/strings/str_format.h"
 #include "bench/bench_util.h"
 #include "bench/sections.h"
+#include "cli/client/proto_file.h"
 #include "worker/service/convert.h"
 #include "worker/service/in_process.h"
 #include "worker/service/prepared_cache.h"
@@ -79,6 +80,23 @@ void RunSimulationSection(const SuiteOptions& options) {
     const double seconds = SecondsPerEvaluation(request, options.quick ? 2 : 6, runs);
     const double steps = StepsPerEvaluation(request);
     rows.push_back({"`" + topology + "`", Fixed(seconds * 1e3, 2), Fixed(1.0 / seconds, 1),
+                    absl::StrFormat("%.0f", steps), Fixed(seconds / steps * 1e9, 1)});
+  }
+  // Models defined in the spec (docs/models.md): the full vehicle of examples/models/.
+  for (const std::string file : {"full_car_7dof.yaml", "full_car_seat_8dof.yaml"}) {
+    Progress("simulation: " + file);
+    v1::EvaluateRequest request = RoadRequest("", kRoadSeconds, kOutputHz, 8, "body_acc");
+    const absl::Status read = cli::ReadMessageFile(
+        absl::StrCat(SPRUNG_BENCH_SOURCE_DIR, "/../examples/models/", file),
+        request.mutable_model()->mutable_definition());
+    if (!read.ok()) {
+      std::cerr << read << "\n";
+      continue;
+    }
+    const double seconds = SecondsPerEvaluation(request, options.quick ? 2 : 6, runs);
+    const double steps = StepsPerEvaluation(request);
+    rows.push_back({"`" + request.model().definition().name() + "` (definition)",
+                    Fixed(seconds * 1e3, 2), Fixed(1.0 / seconds, 1),
                     absl::StrFormat("%.0f", steps), Fixed(seconds / steps * 1e9, 1)});
   }
   PrintTable({"model", "ms / evaluation", "evaluations / s / core", "steps / evaluation",

@@ -8,6 +8,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
+#include "worker/service/convert.h"
 
 namespace sprung::cli {
 namespace {
@@ -30,7 +31,7 @@ nlohmann::json EvaluationsToJson(const v1::EvaluateRequest& request,
                            {"sim_seconds", e.sim_seconds()},
                            {"metrics", metrics}});
   }
-  return {{"model", request.model().topology()},
+  return {{"model", worker::ModelName(request.model())},
           {"worker", response.worker().empty() ? std::string("local") : response.worker()},
           {"evaluations", std::move(evaluations)}};
 }

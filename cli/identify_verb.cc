@@ -23,6 +23,7 @@
 #include "coordinator/identification/spec_proto.h"
 #include "sprung/v1/identification.pb.h"
 #include "sprung/v1/studies.pb.h"
+#include "worker/service/convert.h"
 
 namespace sprung::cli {
 namespace {
@@ -186,7 +187,7 @@ int PrintStudyResult(const IdentifyFlags& flags, StudiesClient& client,
   const std::string source = spec_file.empty()
                                  ? absl::StrCat("Study ", study_id)
                                  : absl::StrCat("Spec ", spec_file, ", study ", study_id);
-  return PrintResult(flags, *result, label, source, spec.model().topology());
+  return PrintResult(flags, *result, label, source, worker::ModelName(spec.model()));
 }
 
 // Submits the spec as a study with its records inline, after the checks the offline path

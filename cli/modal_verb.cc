@@ -11,6 +11,7 @@
 #include "cli/request_flags.h"
 #include "cli/verbs.h"
 #include "nlohmann/json.hpp"
+#include "worker/service/convert.h"
 #include "worker/sim/modal.h"
 
 namespace sprung::cli {
@@ -55,12 +56,15 @@ int RunModal(const ModalFlags& flags) {
     if (!kv.ok()) return Fail("modal", kv.status(), kExitUsage);
     overrides[kv->first] = kv->second;
   }
-  sim::ModelSpec model;
-  model.topology = flags.model;
+  v1::ModelSpec spec;
+  if (absl::Status s = SetModelFlag(flags.model, &spec); !s.ok()) {
+    return Fail("modal", s, kExitFailure);
+  }
+  const sim::ModelSpec model = worker::ToSim(spec);
   absl::StatusOr<sim::ModalResult> result = sim::ModalAnalysis(model, overrides);
   if (!result.ok()) return Fail("modal", result.status(), kExitFailure);
   if (flags.json) {
-    PrintJson(flags.model, *result);
+    PrintJson(spec.has_definition() ? spec.definition().name() : flags.model, *result);
   } else {
     PrintTable(*result);
   }
@@ -72,7 +76,9 @@ int RunModal(const ModalFlags& flags) {
 Verb AddModalVerb(CLI::App& app) {
   auto flags = std::make_shared<ModalFlags>();
   CLI::App* command = app.add_subcommand("modal", "natural frequencies and mode shapes");
-  command->add_option("--model", flags->model, "dynamic model topology")->required();
+  command->add_option("--model", flags->model,
+                      "dynamic model topology, or a model definition file (.yaml, .json)")
+      ->required();
   command->add_option("--set", flags->sets, "parameter override NAME=VALUE (repeatable)")
       ->allow_extra_args(false);
   command->add_flag("--json", flags->json, "print JSON instead of a table");

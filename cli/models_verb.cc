@@ -6,21 +6,27 @@
 #include <cmath>
 #include <iostream>
 #include <memory>
+#include <string>
+#include <vector>
 
+#include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_join.h"
 #include "absl/time/time.h"
 #include "cli/client/proto_file.h"
 #include "cli/verbs.h"
 #include "cli/worker_client.h"
+#include "common/text/suggest.h"
 #include "worker/service/convert.h"
 #include "worker/sim/catalogue.h"
+#include "worker/sim/models/builtin_definitions.h"
 
 namespace sprung::cli {
 namespace {
 
 struct ModelsFlags {
   std::string name;  // only this model (or type) when set
+  std::string show;  // print this built-in's definition file
   std::string worker;
   bool json = false;
   bool brief = false;
@@ -90,7 +96,34 @@ void PrintTypes(const char* heading, const google::protobuf::RepeatedPtrField<v1
   }
 }
 
+// The built-in's definition file as shipped (models/NAME.yaml, comments included): a start for
+// a model of one's own (docs/models.md, "Writing a model").
+int ShowDefinition(const ModelsFlags& flags) {
+  if (!flags.worker.empty() || flags.json || flags.brief || !flags.name.empty()) {
+    return Fail("models",
+                absl::InvalidArgumentError("--show: prints this build's definition file; give "
+                                           "it alone (no NAME, --worker, --json or --brief)"),
+                kExitUsage);
+  }
+  std::vector<std::string> known;
+  for (const sim::DefinitionFile& file : sim::BuiltinDefinitionFiles()) {
+    std::string name = file.name;
+    name = name.substr(0, name.rfind('.'));
+    if (name == flags.show) {
+      std::cout << file.text;
+      return kExitOk;
+    }
+    known.push_back(name);
+  }
+  return Fail("models",
+              absl::NotFoundError(
+                  absl::StrCat("--show: ", text::UnknownNameMessage("built-in vehicle", flags.show,
+                                                                    known))),
+              kExitUsage);
+}
+
 int RunModels(const ModelsFlags& flags) {
+  if (!flags.show.empty()) return ShowDefinition(flags);
   v1::ListModelsResponse catalogue;
   if (flags.worker.empty()) {
     catalogue = worker::ToProto(sim::GetCatalogue());
@@ -151,6 +184,8 @@ Verb AddModelsVerb(CLI::App& app) {
   command->add_option("--worker", flags->worker, "ask this worker (HOST:PORT) instead of the CLI");
   command->add_flag("--json", flags->json, "print the ListModelsResponse as JSON");
   command->add_flag("--brief", flags->brief, "one line per model, one per list of types");
+  command->add_option("--show", flags->show,
+                      "print a built-in vehicle's definition (YAML) to copy and edit");
   return {command, [flags] { return RunModels(*flags); }};
 }
 

@@ -3,10 +3,13 @@
 #include <cmath>
 
 #include "absl/strings/ascii.h"
+#include "absl/strings/match.h"
 #include "absl/strings/numbers.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_split.h"
 #include "cli/client/proto_file.h"
+#include "worker/service/convert.h"
+#include "worker/sim/models/compiled_model.h"
 
 namespace sprung::cli {
 namespace {
@@ -111,7 +114,9 @@ absl::Status AddSeries(const RequestFlags& flags, const sim::ModelInfo* model,
 }  // namespace
 
 void AddRequestFlags(CLI::App* command, RequestFlags* flags) {
-  command->add_option("--model", flags->model, "model topology (see `sprung models`)");
+  command->add_option("--model", flags->model,
+                      "model topology (see `sprung models`), or a model definition file "
+                      "(.yaml, .json; docs/models.md)");
   command->add_option("--set", flags->sets, "parameter override NAME=VALUE (repeatable)")
       ->allow_extra_args(false);
   CLI::Option* file =
@@ -190,17 +195,43 @@ absl::StatusOr<v1::Metric> ParseMetricFlag(const std::string& text) {
   return metric;
 }
 
+absl::Status SetModelFlag(const std::string& value, v1::ModelSpec* model) {
+  if (!absl::EndsWith(value, ".yaml") && !absl::EndsWith(value, ".yml") &&
+      !absl::EndsWith(value, ".json")) {
+    model->set_topology(value);
+    return absl::OkStatus();
+  }
+  return ReadMessageFile(value, model->mutable_definition());
+}
+
+absl::StatusOr<const sim::ModelInfo*> FindModelInfo(const v1::ModelSpec& model,
+                                                    const sim::Catalogue& catalogue,
+                                                    sim::ModelInfo* storage) {
+  if (!model.has_definition()) return FindModel(catalogue, model.topology());
+  absl::StatusOr<std::unique_ptr<sim::CompiledModel>> compiled =
+      sim::CompiledModel::Compile(worker::ToSim(model));
+  if (!compiled.ok()) return compiled.status();
+  *storage = (*compiled)->info();
+  return storage;
+}
+
 absl::StatusOr<v1::EvaluateRequest> BuildRequest(const RequestFlags& flags,
                                                  const sim::Catalogue& catalogue) {
   v1::EvaluateRequest request;
   if (!flags.scenario_file.empty()) {
     if (absl::Status s = ReadScenarioFile(flags.scenario_file, &request); !s.ok()) return s;
   }
-  if (!flags.model.empty()) request.mutable_model()->set_topology(flags.model);
-  if (request.model().topology().empty()) {
-    return absl::InvalidArgumentError("--model: required (see `sprung models` for the names)");
+  if (!flags.model.empty()) {
+    if (absl::Status s = SetModelFlag(flags.model, request.mutable_model()); !s.ok()) return s;
   }
-  const sim::ModelInfo* model = FindModel(catalogue, request.model().topology());
+  if (request.model().topology().empty() && !request.model().has_definition()) {
+    return absl::InvalidArgumentError(
+        "--model: required (see `sprung models` for the names, or give a definition file)");
+  }
+  sim::ModelInfo defined;
+  absl::StatusOr<const sim::ModelInfo*> found = FindModelInfo(request.model(), catalogue, &defined);
+  if (!found.ok()) return found.status();
+  const sim::ModelInfo* model = *found;
 
   if (flags.scenario_file.empty()) {
     if (!flags.excitation.empty()) {

@@ -51,6 +51,18 @@ absl::StatusOr<std::pair<std::string, double>> ParseAssignment(const std::string
 // scenario when there is only one). INVALID_ARGUMENT naming --metric and the text.
 absl::StatusOr<v1::Metric> ParseMetricFlag(const std::string& text);
 
+// --model: a topology name, or a definition file (a path ending in .yaml, .yml or .json, read
+// as a sprung.v1.ModelDefinition) placed in `model->definition`. NOT_FOUND /
+// PERMISSION_DENIED / INVALID_ARGUMENT naming the file when it cannot be read or parsed.
+absl::Status SetModelFlag(const std::string& value, v1::ModelSpec* model);
+
+// The catalogue entry of `model`: a built-in's from `catalogue` (nullptr when unknown), a
+// definition's from compiling it here (`storage` holds it). INVALID_ARGUMENT naming the field
+// of a bad definition.
+absl::StatusOr<const sim::ModelInfo*> FindModelInfo(const v1::ModelSpec& model,
+                                                    const sim::Catalogue& catalogue,
+                                                    sim::ModelInfo* storage);
+
 // Builds the request. `catalogue` supplies the model's outputs for the default metrics and
 // series and whether it is dynamic; an unknown model is left for sim::Prepare to name.
 // INVALID_ARGUMENT naming the flag or file field for a usage error; NOT_FOUND /

@@ -8,6 +8,7 @@
 #include "absl/strings/ascii.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
+#include "worker/service/convert.h"
 
 namespace sprung::cli {
 namespace {
@@ -130,7 +131,7 @@ void PrintStudyDetails(const v1::Study& s, std::ostream& out) {
       << "name         " << s.name() << "\n"
       << "owner        " << s.owner() << "\n"
       << "state        " << StateName(s.state()) << " (" << s.message() << ")\n"
-      << "model        " << s.spec().model().topology() << "\n"
+      << "model        " << worker::ModelName(s.spec().model()) << "\n"
       << "evaluations  " << s.evaluations_done() << " of " << s.evaluations_total() << ", "
       << s.evaluations_failed() << " failed\n"
       << "generation   " << GenerationText(s.generation()) << "\n";

@@ -20,6 +20,7 @@
 #include "nlohmann/json.hpp"
 #include "worker/service/in_process.h"
 #include "worker/sim/catalogue.h"
+#include "worker/service/convert.h"
 
 namespace sprung::cli {
 namespace {
@@ -146,7 +147,7 @@ int RunSweep(const SweepFlags& flags) {
     std::cout << "\n";
   }
   if (flags.request.json) {
-    nlohmann::json out = {{"model", request->model().topology()},
+    nlohmann::json out = {{"model", worker::ModelName(request->model())},
                           {"metrics", metrics},
                           {"candidates", json_candidates}};
     std::cout << out.dump(2) << "\n";

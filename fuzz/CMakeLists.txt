@@ -18,8 +18,9 @@ target_link_libraries(sprung_fuzz_plan_builder PUBLIC sprung_study sprung_algori
 set(SPRUNG_FUZZ_LIBS_spec sprung_cli_client sprung_fuzz_plan_builder)
 set(SPRUNG_FUZZ_LIBS_evaluate sprung_worker_service sprung_sim sprung_proto)
 set(SPRUNG_FUZZ_LIBS_csv sprung_sim_excitation sprung_analysis)
+set(SPRUNG_FUZZ_LIBS_definition sprung_sim)
 
-foreach(name spec evaluate csv)
+foreach(name spec evaluate csv definition)
   add_executable(sprung_fuzz_${name}_replay ${name}_target.cc replay_main.cc)
   target_link_libraries(sprung_fuzz_${name}_replay PRIVATE ${SPRUNG_FUZZ_LIBS_${name}})
   add_test(NAME sprung_fuzz_replay.${name}

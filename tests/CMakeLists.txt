@@ -131,3 +131,7 @@ add_dependencies(sprung_doc_commands_test sprung sprung-worker sprung-coordinato
 # submitted and cancelled; their figures are in docs/).
 sprung_test(sprung_examples_test SOURCES examples_test.cc LIBS sprung_reliability_support yaml-cpp)
 add_dependencies(sprung_examples_test sprung sprung-worker sprung-coordinator)
+
+# The built-in models written as definitions (models/*.yaml) against their compiled topologies.
+sprung_test(sprung_defined_models_test SOURCES defined_models_test.cc
+  LIBS sprung_test_support sprung_cli_client sprung_worker_service sprung_sim)

@@ -48,11 +48,12 @@ Kind KindOf(const YAML::Node& spec) {
   return Kind::kRequest;
 }
 
-// Every `csv:` a spec names, relative to the spec's folder (as the loaders resolve them).
+// Every `csv:` and model `definition:` file a spec names, relative to the spec's folder (as the loaders resolve them).
 void CollectFiles(const YAML::Node& node, std::vector<std::string>* files) {
   if (node.IsMap()) {
     for (const auto& kv : node) {
-      if (kv.first.as<std::string>() == "csv" && kv.second.IsScalar()) {
+      const std::string key = kv.first.as<std::string>();
+      if ((key == "csv" || key == "definition") && kv.second.IsScalar()) {
         files->push_back(kv.second.as<std::string>());
       } else {
         CollectFiles(kv.second, files);

@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -126,16 +127,46 @@ absl::StatusOr<std::string> ReadTextFile(const std::string& path) {
   return buffer.str();
 }
 
+absl::Status InlineDefinitionFiles(nlohmann::json* node, const std::string& path) {
+  if (node->is_array()) {
+    for (nlohmann::json& item : *node) {
+      if (absl::Status s = InlineDefinitionFiles(&item, path); !s.ok()) return s;
+    }
+    return absl::OkStatus();
+  }
+  if (!node->is_object()) return absl::OkStatus();
+  for (auto& [key, value] : node->items()) {
+    if (key == "model" && value.is_object() && value.contains("definition") &&
+        value["definition"].is_string()) {
+      const std::filesystem::path file =
+          std::filesystem::path(path).parent_path() / value["definition"].get<std::string>();
+      absl::StatusOr<nlohmann::json> definition = ReadYamlOrJsonFile(file.string());
+      if (!definition.ok()) {
+        return absl::Status(definition.status().code(),
+                            absl::StrCat(path, ": model.definition: ",
+                                         definition.status().message()));
+      }
+      value["definition"] = *std::move(definition);
+      continue;
+    }
+    if (absl::Status s = InlineDefinitionFiles(&value, path); !s.ok()) return s;
+  }
+  return absl::OkStatus();
+}
+
 absl::StatusOr<nlohmann::json> ReadYamlOrJsonFile(const std::string& path) {
   absl::StatusOr<std::string> text = ReadTextFile(path);
   if (!text.ok()) return text.status();
-  return YamlToJson(*text, path);
+  absl::StatusOr<nlohmann::json> json = YamlToJson(*text, path);
+  if (!json.ok()) return json;
+  if (absl::Status s = InlineDefinitionFiles(&*json, path); !s.ok()) return s;
+  return json;
 }
 
 absl::Status ReadMessageFile(const std::string& path, google::protobuf::Message* message) {
-  absl::StatusOr<std::string> text = ReadTextFile(path);
-  if (!text.ok()) return text.status();
-  return ParseYamlOrJson(*text, path, message);
+  absl::StatusOr<nlohmann::json> json = ReadYamlOrJsonFile(path);
+  if (!json.ok()) return json.status();
+  return JsonToMessage(*json, path, message);
 }
 
 std::string MessageToJson(const google::protobuf::Message& message) {

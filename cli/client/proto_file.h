@@ -38,10 +38,17 @@ absl::Status ParseYamlOrJson(const std::string& text, const std::string& source,
 absl::StatusOr<std::string> ReadTextFile(const std::string& path);
 
 // ReadTextFile + YamlToJson, for callers that look at the document before choosing a message
-// type (e.g. a Scenario or a whole EvaluateRequest).
+// type (e.g. a Scenario or a whole EvaluateRequest). A model whose `definition` is a string
+// (`model: {definition: models/full_car.yaml}`) gets that file's content in its place, the
+// path read relative to this file's folder (InlineDefinitionFiles), so a study names a model
+// written once.
 absl::StatusOr<nlohmann::json> ReadYamlOrJsonFile(const std::string& path);
 
-// ReadTextFile + ParseYamlOrJson.
+// The file inclusion of ReadYamlOrJsonFile on a document read from `path`, at any depth.
+// Errors name `path` and the included file.
+absl::Status InlineDefinitionFiles(nlohmann::json* document, const std::string& path);
+
+// ReadYamlOrJsonFile + JsonToMessage.
 absl::Status ReadMessageFile(const std::string& path, google::protobuf::Message* message);
 
 // `message` -> JSON text with the proto field names and every field printed (stable keys for

@@ -2,8 +2,11 @@
 
 #include <cmath>
 #include <map>
+#include <memory>
 
 #include "absl/strings/str_cat.h"
+#include "google/protobuf/util/json_util.h"
+#include "worker/service/convert.h"
 
 namespace sprung::coordinator::identification {
 namespace {
@@ -23,7 +26,18 @@ nlohmann::json ModelJson(const sim::ModelSpec& m) {
     connections.push_back(
         {{"name", c.name}, {"replace_defaults", c.replace_defaults}, {"elements", elements}});
   }
-  return {{"topology", m.topology}, {"connections", connections}, {"parameters", m.parameters}};
+  nlohmann::json out = {
+      {"topology", m.topology}, {"connections", connections}, {"parameters", m.parameters}};
+  // A defined model carries its definition, in the protobuf JSON mapping a spec uses.
+  if (m.definition != nullptr) {
+    std::string text;
+    google::protobuf::util::JsonPrintOptions options;
+    options.preserve_proto_field_names = true;
+    (void)google::protobuf::util::MessageToJsonString(worker::ToProto(*m.definition), &text,
+                                                      options);
+    out["definition"] = nlohmann::json::parse(text);
+  }
+  return out;
 }
 
 }  // namespace
@@ -230,6 +244,8 @@ class JsonReader {
     return out;
   }
 
+  void Invalid(const std::string& path, const std::string& what) { Fail(path, what); }
+
  private:
   static std::string Join(const std::string& path, const std::string& key) {
     return path.empty() ? key : absl::StrCat(path, ".", key);
@@ -259,6 +275,16 @@ sim::ModelSpec ModelFromJson(JsonReader& in, const nlohmann::json& j, const std:
     m.connections.push_back(std::move(connection));
   });
   m.parameters = ToMap(in.NumberMap(j, path, "parameters"));
+  if (j.is_object() && j.contains("definition")) {
+    v1::ModelDefinition definition;
+    const auto parsed =
+        google::protobuf::util::JsonStringToMessage(j["definition"].dump(), &definition);
+    if (!parsed.ok()) {
+      in.Invalid(absl::StrCat(path, ".definition"), std::string(parsed.message()));
+    } else {
+      m.definition = std::make_shared<const sim::ModelDefinition>(worker::ToSim(definition));
+    }
+  }
   return m;
 }
 

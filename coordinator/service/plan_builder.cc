@@ -56,8 +56,7 @@ absl::Status CheckVariables(const v1::StudySpec& spec, const sim::CompiledModel&
       if (p.name == v.name()) info = &p;
     }
     if (info == nullptr) {
-      return Invalid(f + ".name", absl::StrCat("'", v.name(), "' is not a parameter of model ",
-                                               model.name()));
+      return Invalid(f + ".name", NotAParameterMessage(v.name(), model));
     }
     if (!seen.insert(v.name()).second) return Invalid(f + ".name", "'" + v.name() + "' repeated");
     Variable var;

@@ -8,6 +8,7 @@
 #include "absl/strings/str_join.h"
 #include "absl/strings/str_split.h"
 #include "common/status_macros.h"
+#include "common/text/suggest.h"
 #include "coordinator/study/fixed_design_algorithm.h"
 #include "coordinator/study/weighting_algorithm.h"
 #include "google/protobuf/util/json_util.h"
@@ -64,6 +65,15 @@ absl::Status FixedPlan(const v1::StudySpec& spec, const SpecLimits& limits,
   };
   return absl::OkStatus();
 }
+
+}  // namespace
+
+std::string NotAParameterMessage(const std::string& name, const sim::CompiledModel& model) {
+  return absl::StrCat("'", name, "' is not a parameter of model ", model.name(), " ",
+                      text::KnownNamesHint(name, model.ParameterNames()));
+}
+
+namespace {
 
 const sim::ParameterInfo* FindParameter(const sim::CompiledModel& model, const std::string& name) {
   for (const auto& p : model.parameters()) {
@@ -314,7 +324,7 @@ absl::Status BuildSweep(const v1::StudySpec& spec, const SpecLimits& limits,
   std::vector<std::string> involved;
   auto involve = [&](const std::string& name, const std::string& field) -> absl::Status {
     if (FindParameter(model, name) == nullptr) {
-      return Invalid(field, absl::StrCat("'", name, "' is not a parameter of model ", model.name()));
+      return Invalid(field, NotAParameterMessage(name, model));
     }
     if (std::find(involved.begin(), involved.end(), name) == involved.end()) {
       involved.push_back(name);

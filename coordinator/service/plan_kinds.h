@@ -30,6 +30,9 @@ inline absl::Status WithPrefix(const absl::Status& s, const std::string& prefix)
 
 // MIGA's options from the spec's (field: "algorithm.miga." or the inner optimiser's), with
 // the objectives' weights and the constraints' penalty weights and scales.
+// "'kss' is not a parameter of model quarter_car (did you mean 'ks'? known: ...)".
+std::string NotAParameterMessage(const std::string& name, const sim::CompiledModel& model);
+
 absl::StatusOr<MigaOptions> MigaFromSpec(const v1::MigaOptions& options, const std::string& field,
                                          const v1::StudySpec& spec, const StudyPlan& plan);
 

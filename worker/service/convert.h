@@ -7,17 +7,22 @@
 #ifndef SPRUNG_WORKER_SERVICE_CONVERT_H_
 #define SPRUNG_WORKER_SERVICE_CONVERT_H_
 
+#include <string>
 #include <vector>
 
 #include "sprung/v1/common.pb.h"
 #include "sprung/v1/simulator.pb.h"
 #include "worker/sim/catalogue.h"
+#include "worker/sim/model_definition.h"
 #include "worker/sim/spec.h"
 
 namespace sprung::worker {
 
 // ---- Request side: proto -> sim.
 sim::ModelSpec ToSim(const v1::ModelSpec& model);
+// What outputs and reports call the model: its topology, or its definition's name.
+std::string ModelName(const v1::ModelSpec& model);
+sim::ModelDefinition ToSim(const v1::ModelDefinition& definition);
 sim::ExcitationSpec ToSim(const v1::Excitation& excitation);
 sim::ScenarioSpec ToSim(const v1::Scenario& scenario);
 sim::MetricSpec ToSim(const v1::Metric& metric);
@@ -29,6 +34,7 @@ std::vector<sim::Candidate> ToSimCandidates(const v1::EvaluateRequest& request);
 
 // ---- Request side: sim -> proto (the coordinator and the CLI build requests from sim types).
 v1::ModelSpec ToProto(const sim::ModelSpec& model);
+v1::ModelDefinition ToProto(const sim::ModelDefinition& definition);
 v1::Excitation ToProto(const sim::ExcitationSpec& excitation);
 v1::Scenario ToProto(const sim::ScenarioSpec& scenario);
 v1::Metric ToProto(const sim::MetricSpec& metric);

@@ -1,5 +1,6 @@
 // Request conversions (model, scenarios, metrics, series, candidates), both directions.
 #include <map>
+#include <memory>
 #include <string>
 
 #include "google/protobuf/map.h"
@@ -31,6 +32,9 @@ sim::ModelSpec ToSim(const v1::ModelSpec& model) {
     for (const v1::ForceElement& element : connection.elements()) {
       c.elements.push_back({element.type(), element.name(), ToStdMap(element.parameters())});
     }
+  }
+  if (model.has_definition()) {
+    out.definition = std::make_shared<const sim::ModelDefinition>(ToSim(model.definition()));
   }
   return out;
 }
@@ -111,6 +115,7 @@ v1::ModelSpec ToProto(const sim::ModelSpec& model) {
       CopyToProtoMap(element.parameters, e->mutable_parameters());
     }
   }
+  if (model.definition != nullptr) *out.mutable_definition() = ToProto(*model.definition);
   return out;
 }
 

@@ -103,8 +103,12 @@ absl::Status PrepareScenario(const ScenarioSpec& spec, int index, const Compiled
     const bool own = it != spec.channels.end();
     // A channel the common road excitation does not drive stays at rest unless given its own.
     static const ExcitationSpec kAtRest{"step", {{"height", 0.0}}, "", {}, {}};
-    const ExcitationSpec& excitation =
+    ExcitationSpec excitation =
         own ? it->second : (inputs[j].takes_common_excitation ? spec.excitation : kAtRest);
+    // A right-track channel gets the right-hand track of the common road (iso8608.cc).
+    if (!own && inputs[j].right_track && excitation.type == "iso8608") {
+      excitation.parameters["track"] = 1.0;
+    }
     const std::string efield =
         own ? absl::StrCat(field, ".channels.", channels[j]) : field + ".excitation";
     if (excitation.type.empty()) {

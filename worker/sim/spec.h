@@ -5,10 +5,13 @@
 #define SPRUNG_WORKER_SIM_SPEC_H_
 
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
 namespace sprung::sim {
+
+struct ModelDefinition;  // worker/sim/model_definition.h
 
 // Name, unit, default and inclusive valid range of one parameter.
 struct ParameterInfo {
@@ -42,6 +45,9 @@ struct ModelSpec {
   std::string topology;
   std::vector<ConnectionSpec> connections;
   std::map<std::string, double> parameters;
+  // A model of the user's own; then `topology` is empty or the definition's name. Shared and
+  // immutable, since specs are copied per identification step and per request.
+  std::shared_ptr<const ModelDefinition> definition = nullptr;
 };
 
 struct ExcitationSpec {

@@ -5,11 +5,19 @@
 
 namespace sprung::sim {
 
-void Connection::Add(std::unique_ptr<ForceElement> element) {
+void Connection::Add(std::unique_ptr<ForceElement> element, std::string name) {
   offsets_.push_back(state_size_);
   if (element->StateSize() > 0) stateful_.push_back(static_cast<int>(elements_.size()));
   state_size_ += element->StateSize();
   elements_.push_back(std::move(element));
+  names_.push_back(std::move(name));
+}
+
+int Connection::ElementIndex(std::string_view name) const {
+  for (size_t i = 0; i < names_.size(); ++i) {
+    if (!name.empty() && names_[i] == name) return static_cast<int>(i);
+  }
+  return -1;
 }
 
 void Connection::InitialState(double* state) const {

@@ -7,6 +7,7 @@
 
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "worker/sim/elements/element.h"
@@ -19,7 +20,8 @@ class Connection {
   Connection(Connection&&) = default;
   Connection& operator=(Connection&&) = default;
 
-  void Add(std::unique_ptr<ForceElement> element);
+  // `name` (unique in the model; may be empty) lets outputs find the element (ElementIndex).
+  void Add(std::unique_ptr<ForceElement> element, std::string name = "");
 
   const std::string& name() const { return name_; }
   int num_elements() const { return static_cast<int>(elements_.size()); }
@@ -29,6 +31,8 @@ class Connection {
   // for models that read one element's state. REQUIRES: 0 <= i < num_elements().
   const ForceElement& element(int i) const { return *elements_[i]; }
   int element_state_offset(int i) const { return offsets_[i]; }
+  // The index of the element added under `name`, or -1.
+  int ElementIndex(std::string_view name) const;
 
   // The methods below take this connection's state slice (StateSize() entries; may be nullptr
   // when StateSize() == 0) and dispatch each element its own part.
@@ -44,6 +48,7 @@ class Connection {
  private:
   std::string name_;
   std::vector<std::unique_ptr<ForceElement>> elements_;
+  std::vector<std::string> names_;
   std::vector<int> offsets_;   // state offset of each element
   std::vector<int> stateful_;  // indices of elements with StateSize() > 0
   int state_size_ = 0;

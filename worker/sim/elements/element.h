@@ -51,6 +51,12 @@ class ForceElement {
   // The fastest rate (1/s) of the element's own internal dynamics, e.g. k/c of a Maxwell
   // element; the solver keeps its step well below 1/rate. 0 for memoryless elements.
   virtual double InternalRate() const { return 0.0; }
+  // The element's own quantities beyond its force that outputs may read (a series mount's
+  // deflection), numbered as its ElementType::quantities lists them. Default: none.
+  // REQUIRES: 0 <= index < the type's quantities.size(); `state` as for Force.
+  virtual double Quantity(int index, double x, double v, const double* state) const {
+    return 0.0;
+  }
 };
 
 }  // namespace sprung::sim

@@ -24,6 +24,8 @@ struct ElementType {
   // Makes an element from one value per role, in info.parameters order.
   // REQUIRES: values already checked with CheckParameterValue.
   std::function<std::unique_ptr<ForceElement>(std::span<const double> values)> make;
+  // What ForceElement::Quantity(i, ...) returns, by index; every element also has its "force".
+  std::vector<OutputInfo> quantities = {};
 };
 
 // Every registered type, in catalogue order.

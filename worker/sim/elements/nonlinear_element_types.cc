@@ -103,7 +103,9 @@ void AddNonlinearElementTypes(std::vector<ElementType>* types) {
          mount.cd = p[10];
          mount.fd = p[11];
          return std::make_unique<SeriesDamperMount>(DamperLaw{p[0], p[1], p[2], p[3], 1.0}, mount);
-       }});
+       },
+       {{"mount_deflection", "m",
+         "top mount deformation (first point - node), extension positive"}}});
 }
 
 }  // namespace sprung::sim

@@ -63,6 +63,10 @@ class SeriesDamperMount final : public ForceElement {
   // The top-mount deformation y (m) and the force through the strut (N, tension positive), for
   // models that report them. REQUIRES: `state` is this element's slice.
   static double MountDeflection(const double* state) { return state[kMountDeflection]; }
+  // Quantity 0: the mount deflection (registered as "mount_deflection").
+  double Quantity(int index, double x, double v, const double* state) const override {
+    return MountDeflection(state);
+  }
   double MountForce(const double* state) const;
   // The damper's own extension rate x' - y' for connection rate v.
   double DamperRate(const double* state) const { return damper_.Velocity(MountForce(state)); }

@@ -9,6 +9,7 @@
 #include "common/status_macros.h"
 #include "common/text/suggest.h"
 #include "worker/sim/models/benchmark_model.h"
+#include "worker/sim/models/defined_topology.h"
 
 namespace sprung::sim {
 namespace {
@@ -26,13 +27,28 @@ std::vector<std::string> TopologyNames() {
 }  // namespace
 
 absl::StatusOr<std::unique_ptr<CompiledModel>> CompiledModel::Compile(const ModelSpec& spec) {
-  const Topology* topology = FindTopology(spec.topology);
-  if (topology == nullptr) {
-    return FieldError("model.topology",
-                      text::UnknownNameMessage("topology", spec.topology, TopologyNames()));
-  }
   std::unique_ptr<CompiledModel> model(new CompiledModel());
-  model->topology_ = topology;
+  if (spec.definition != nullptr) {
+    if (!spec.topology.empty() && spec.topology != spec.definition->name) {
+      return FieldError("model.topology",
+                        absl::StrCat("'", spec.topology, "' differs from model.definition.name '",
+                                     spec.definition->name, "' (leave it empty or the same)"));
+    }
+    if (FindTopology(spec.definition->name) != nullptr) {
+      return FieldError("model.definition.name",
+                        absl::StrCat("'", spec.definition->name,
+                                     "' is a built-in model; give the definition its own name"));
+    }
+    SPRUNG_ASSIGN_OR_RETURN(model->defined_, MakeDefinedTopology(*spec.definition));
+    model->topology_ = model->defined_.get();
+  } else {
+    model->topology_ = FindTopology(spec.topology);
+    if (model->topology_ == nullptr) {
+      return FieldError("model.topology",
+                        text::UnknownNameMessage("topology", spec.topology, TopologyNames()));
+    }
+  }
+  const Topology* topology = model->topology_;
   SPRUNG_RETURN_IF_ERROR(topology->dynamic() ? model->CompileDynamic(spec)
                                              : model->CompileStatic(spec));
   SPRUNG_RETURN_IF_ERROR(model->ApplyFixedValues(spec));
@@ -101,7 +117,7 @@ absl::Status CompiledModel::CompileDynamic(const ModelSpec& spec) {
     if (cs == nullptr || !cs->replace_defaults) {
       for (const BuiltinElement& b : topology.builtin_elements()) {
         if (b.connection != connections[c].name) continue;
-        ElementPlan plan{FindElementType(b.type), {}};
+        ElementPlan plan{FindElementType(b.type), {}, b.name};
         SPRUNG_CHECK(plan.type != nullptr);
         for (const ParameterInfo& role : plan.type->info.parameters) {
           int index = -1;
@@ -110,9 +126,13 @@ absl::Status CompiledModel::CompileDynamic(const ModelSpec& spec) {
           }
           // A role the topology leaves unbound is addressed like a user element's role.
           if (index < 0) {
+            double base = role.default_value;
+            for (const auto& [r, value] : b.role_defaults) {
+              if (r == role.name) base = value;
+            }
             ParameterInfo unbound = role;
             unbound.name = absl::StrCat(b.name, ".", role.name);
-            index = AddParameter(std::move(unbound), role.default_value);
+            index = AddParameter(std::move(unbound), base);
           }
           plan.role_parameter.push_back(index);
         }
@@ -143,7 +163,7 @@ absl::Status CompiledModel::CompileDynamic(const ModelSpec& spec) {
                             UnknownRoleMessage(*type, role));
         }
       }
-      ElementPlan plan{type, {}};
+      ElementPlan plan{type, {}, es.name};
       for (ParameterInfo role : type->info.parameters) {
         auto it = es.parameters.find(role.name);
         const double base = it != es.parameters.end() ? it->second : role.default_value;
@@ -241,6 +261,10 @@ absl::StatusOr<std::vector<double>> CompiledModel::Resolve(
   for (size_t i = 0; i < values.size(); ++i) {
     SPRUNG_RETURN_IF_ERROR(CheckParameterValue(parameters_[i], parameters_[i].name, values[i]));
   }
+  if (dynamic()) {
+    SPRUNG_RETURN_IF_ERROR(static_cast<const DynamicTopology&>(*topology_).CheckValues(
+        std::span<const double>(values).first(num_model_parameters_)));
+  }
   return values;
 }
 
@@ -255,7 +279,7 @@ std::unique_ptr<DynamicModel> CompiledModel::Instantiate(std::span<const double>
     for (const ElementPlan& plan : plans_[c]) {
       role_values.clear();
       for (int index : plan.role_parameter) role_values.push_back(values[index]);
-      connection.Add(plan.type->make(role_values));
+      connection.Add(plan.type->make(role_values), plan.name);
     }
     connections.push_back(std::move(connection));
   }

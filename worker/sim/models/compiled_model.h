@@ -1,5 +1,5 @@
-// A ModelSpec checked against its topology once per request, then turned into one model per
-// candidate. It owns the parameter table of the request: the topology's own parameters (for a
+// A ModelSpec checked against its topology (compiled, or built from ModelSpec.definition by
+// defined_topology.h) once per request, then turned into one model per candidate. It owns the parameter table of the request: the topology's own parameters (for a
 // static model: "n" and x1..xn), then "<element>.<role>" for every element the request adds in
 // ModelSpec.connections. Base values are the catalogue defaults overridden by the spec's fixed
 // values (ModelSpec.parameters and ElementSpec.parameters); a candidate overrides them again.
@@ -70,6 +70,7 @@ class CompiledModel {
   struct ElementPlan {
     const ElementType* type;
     std::vector<int> role_parameter;
+    std::string name;
   };
 
   CompiledModel() = default;
@@ -80,6 +81,8 @@ class CompiledModel {
   int AddParameter(ParameterInfo info, double base);
 
   const Topology* topology_ = nullptr;
+  // The topology of a ModelSpec.definition, owned by this model (topology_ points to it).
+  std::shared_ptr<const Topology> defined_;
   std::vector<ParameterInfo> parameters_;
   std::vector<double> base_;
   std::map<std::string, int, std::less<>> index_;

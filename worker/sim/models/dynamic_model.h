@@ -29,6 +29,9 @@ struct InputChannel {
   // Whether the scenario's common excitation (a road profile) drives this channel. Lateral and
   // longitudinal frame inputs do not: they move only with their own per-channel excitation.
   bool takes_common_excitation = true;
+  // The wheel track an iso8608 common excitation gives this channel: the right track is the
+  // left one's coherent partner (worker/sim/excitation/iso8608.cc, parameter "track").
+  bool right_track = false;
 };
 
 struct ModelConnection {

@@ -16,6 +16,7 @@
 #include <utility>
 #include <vector>
 
+#include "absl/status/status.h"
 #include "worker/sim/catalogue.h"
 #include "worker/sim/elements/connection.h"
 #include "worker/sim/models/dynamic_model.h"
@@ -35,6 +36,9 @@ struct BuiltinElement {
   std::string name;
   std::string type;
   std::vector<std::pair<std::string, std::string>> roles;  // role -> model parameter
+  // Base values of roles not in `roles` (addressed as "<name>.<role>"); others take the type's
+  // default.
+  std::vector<std::pair<std::string, double>> role_defaults = {};
 };
 
 class Topology {
@@ -53,6 +57,12 @@ class DynamicTopology : public Topology {
   // REQUIRES: every parameter of info() present in `values` and inside its valid range.
   virtual std::unique_ptr<DynamicModel> Build(const ParameterValues& values,
                                               std::vector<Connection> connections) const = 0;
+  // Checks a candidate's model parameters (info().parameters order, each already inside its
+  // range) beyond their ranges, e.g. a defined body's mass "m - m_seat" must stay positive.
+  // INVALID_ARGUMENT naming the quantity. Build may assume it passed.
+  virtual absl::Status CheckValues(std::span<const double> model_values) const {
+    return absl::OkStatus();
+  }
 };
 
 class StaticTopology : public Topology {

@@ -1,0 +1,956 @@
+#include "worker/sim/models/defined_topology.h"
+
+#include <array>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <map>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "Eigen/LU"
+#include "Eigen/QR"
+#include "absl/strings/str_cat.h"
+#include "absl/strings/str_format.h"
+#include "absl/strings/str_join.h"
+#include "common/status_macros.h"
+#include "common/text/suggest.h"
+#include "worker/sim/elements/element_registry.h"
+#include "worker/sim/models/expression.h"
+
+namespace sprung::sim {
+namespace {
+
+constexpr const char* kField = "model.definition";
+constexpr std::array<const char*, 6> kAxes = {"x", "y", "z", "roll", "pitch", "yaw"};
+enum Axis { kX = 0, kY, kZ, kRoll, kPitch, kYaw };
+constexpr const char* kGround = "ground";
+// The range of a declared parameter given none, and of the "<body>.mass" (kg) and inertia
+// (kg m^2) parameters a plain number makes.
+constexpr double kOpenRange = 1e12;
+constexpr double kMinMass = 1e-6;
+constexpr double kMaxMass = 1e9;
+
+absl::Status FieldError(const std::string& field, const std::string& message) {
+  return absl::InvalidArgumentError(absl::StrCat(field, ": ", message));
+}
+
+bool IsIdentifier(const std::string& name) {
+  if (name.empty() || std::isdigit(static_cast<unsigned char>(name[0]))) return false;
+  for (char c : name) {
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') return false;
+  }
+  return true;
+}
+
+absl::Status CheckName(const std::string& field, const std::string& name) {
+  if (IsIdentifier(name)) return absl::OkStatus();
+  return FieldError(field, absl::StrCat("'", name,
+                                        "' is not a name (letters, digits and '_', not "
+                                        "starting with a digit)"));
+}
+
+// The value when `text` is exactly a number.
+bool PlainNumber(const std::string& text, double* value) {
+  const char* begin = text.data();
+  const char* end = begin + text.size();
+  const auto [stop, error] = std::from_chars(begin, end, *value);
+  return error == std::errc() && stop == end && std::isfinite(*value);
+}
+
+int AxisIndex(const std::string& name) {
+  for (int a = 0; a < 6; ++a) {
+    if (name == kAxes[a]) return a;
+  }
+  return -1;
+}
+
+std::vector<std::string> AxisNames(int first, int last) {
+  return {kAxes.begin() + first, kAxes.begin() + last + 1};
+}
+
+// Where a connection ends or an output looks: a point (a body's centre of gravity is one too),
+// an input, or the ground.
+struct Node {
+  enum Kind { kPoint, kInput, kGroundNode } kind = kPoint;
+  int index = -1;
+};
+
+struct BodyPlan {
+  std::string name;
+  Expression mass;
+  std::array<Expression, 3> inertia;  // about x, y, z; used only for the body's rotations
+  std::array<std::string, 4> texts;   // mass, ixx, iyy, izz as written (for errors)
+  std::array<int, 6> dof;             // DOF index per axis, -1 when the body lacks it
+  std::vector<int> axes;              // the body's DOFs' axes, in the order declared
+};
+
+struct PointPlan {
+  int body = -1;
+  std::array<Expression, 3> r;  // x, y, z from the centre of gravity
+};
+
+struct InputPlan {
+  bool road = true;
+  bool right = false;
+  Expression offset;
+};
+
+struct ConnectionPlan {
+  int from = -1;  // point
+  Node to;
+  int direction = kZ;
+};
+
+// One source of an output (an output is the sum of its sources): what it reads and how.
+struct OutputSource {
+  enum Kind { kPointMotion, kRotation, kConnection, kInputMotion, kElement } kind = kPointMotion;
+  int index = -1;      // point, body, connection or input; kElement: the connection
+  int axis = kZ;       // point: x/y/z; body: roll/pitch/yaw
+  int derivative = 0;  // 0 displacement (deflection), 1 velocity (rate), 2 acceleration
+  bool force = false;  // connection force
+  std::string element;  // kElement: its name
+  int quantity = -1;    // kElement: -1 its force, else ForceElement::Quantity's index
+  double scale = 1.0;
+};
+
+// The snapshot arrays an output term reads; kElement calls an element.
+enum Array { kQ = 0, kQd, kQdd, kU, kUd, kDeflection, kRate, kForce, kElementQuantity };
+
+struct Term {
+  Array array;
+  int index;  // into the array; kElementQuantity: the connection
+  double coefficient;
+  int element = -1;   // kElementQuantity: index in the connection
+  int quantity = -1;  // kElementQuantity: -1 force
+};
+
+class DefinedModel final : public DynamicModel {
+ public:
+  DefinedModel(std::vector<std::string> dofs, Eigen::MatrixXd mass,
+               std::vector<InputChannel> inputs, std::vector<ModelConnection> connections,
+               std::vector<int> starts, std::vector<Term> terms)
+      : DynamicModel(std::move(dofs), std::move(mass), std::move(inputs), std::move(connections),
+                     static_cast<int>(starts.size()) - 1),
+        starts_(std::move(starts)),
+        terms_(std::move(terms)) {}
+
+  void Outputs(const Snapshot& s, double* out) const override {
+    const std::array<const double*, 8> arrays = {s.q, s.qd, s.qdd, s.u, s.ud,
+                                                 s.deflection, s.rate, s.force};
+    for (int o = 0; o + 1 < static_cast<int>(starts_.size()); ++o) {
+      double sum = 0.0;
+      for (int t = starts_[o]; t < starts_[o + 1]; ++t) {
+        const Term& term = terms_[t];
+        sum += term.coefficient * (term.array == kElementQuantity
+                                       ? ElementQuantity(s, term)
+                                       : arrays[term.array][term.index]);
+      }
+      out[o] = sum;
+    }
+  }
+
+ private:
+  double ElementQuantity(const Snapshot& s, const Term& term) const {
+    const Connection& c = connections()[term.index].forces;
+    const ForceElement& e = c.element(term.element);
+    const double* state = e.StateSize() > 0 && s.states != nullptr
+                              ? s.states + state_offset(term.index) +
+                                    c.element_state_offset(term.element)
+                              : nullptr;
+    const double x = s.deflection[term.index], v = s.rate[term.index];
+    return term.quantity < 0 ? e.Force(x, v, state) : e.Quantity(term.quantity, x, v, state);
+  }
+
+
+  std::vector<int> starts_;  // output o's terms are [starts_[o], starts_[o + 1])
+  std::vector<Term> terms_;
+};
+
+class DefinedTopology final : public DynamicTopology {
+ public:
+  absl::Status Init(const ModelDefinition& d);
+
+  const ModelInfo& info() const override { return info_; }
+  const std::vector<BuiltinElement>& builtin_elements() const override { return builtins_; }
+  std::unique_ptr<DynamicModel> Build(const ParameterValues& values,
+                                      std::vector<Connection> connections) const override;
+  absl::Status CheckValues(std::span<const double> model_values) const override;
+
+ private:
+  // The geometry of one candidate: mass and inertias per body, coordinates per point.
+  struct Geometry {
+    std::vector<std::array<double, 4>> body;  // mass, ixx, iyy, izz
+    std::vector<std::array<double, 3>> point;
+  };
+
+  absl::Status AddParameters(const ModelDefinition& d);
+  absl::Status AddBodies(const ModelDefinition& d);
+  absl::Status AddInputs(const ModelDefinition& d);
+  absl::Status AddConnections(const ModelDefinition& d);
+  absl::Status AddOutputs(const ModelDefinition& d);
+  absl::Status CheckRestrained();
+
+  absl::StatusOr<Expression> Parse(const std::string& field, const std::string& text) const;
+  // A body's mass or inertia: a plain number becomes the parameter "<body>.<what>".
+  absl::StatusOr<Expression> MassProperty(const std::string& field, const std::string& body,
+                                          const std::string& what, const std::string& text,
+                                          const char* unit, const char* description);
+  absl::StatusOr<Node> FindNode(const std::string& field, const std::string& name,
+                                bool allow_input) const;
+  std::vector<std::string> NodeNames(bool with_inputs) const;
+
+  Geometry Evaluate(std::span<const double> values) const;
+  // d(point motion along axis)/dq, dense over the DOFs.
+  void AddPointRow(int point, int axis, double sign, const Geometry& g,
+                   std::vector<double>* row) const;
+  std::vector<ModelConnection> Rows(const Geometry& g, std::vector<Connection> forces) const;
+  // One source of an output; `unit` receives its unit.
+  absl::StatusOr<OutputSource> ParseSource(const DefinitionOutput& out, const std::string& field,
+                                           std::string* unit) const;
+  void AddTerms(const OutputSource& o, const Geometry& g,
+                const std::vector<Connection>& connections, std::vector<Term>* terms) const;
+  // Masses and inertias positive, coordinates and offsets finite.
+  absl::Status CheckMassProperties(std::span<const double> values, bool defaults) const;
+
+  ModelInfo info_;
+  std::vector<BuiltinElement> builtins_;
+  std::vector<std::string> parameter_names_;  // info_.parameters' names, for expressions
+  int num_declared_ = 0;
+  std::vector<BodyPlan> bodies_;
+  std::vector<PointPlan> points_;
+  std::vector<InputPlan> inputs_;
+  std::vector<ConnectionPlan> connections_;
+  std::vector<std::vector<OutputSource>> outputs_;
+  std::vector<std::string> dofs_;
+  std::map<std::string, Node, std::less<>> nodes_;  // points (bodies included) and inputs
+  std::vector<std::string> point_names_;
+};
+
+absl::StatusOr<Expression> DefinedTopology::Parse(const std::string& field,
+                                                  const std::string& text) const {
+  absl::StatusOr<Expression> e = Expression::Parse(text, parameter_names_);
+  if (!e.ok()) return FieldError(field, std::string(e.status().message()));
+  return e;
+}
+
+absl::Status DefinedTopology::AddParameters(const ModelDefinition& d) {
+  if (d.parameters.size() > DefinitionLimits::kMaxParameters) {
+    return FieldError(absl::StrCat(kField, ".parameters"),
+                      absl::StrCat(d.parameters.size(), " parameters exceed the limit of ",
+                                   DefinitionLimits::kMaxParameters));
+  }
+  for (size_t i = 0; i < d.parameters.size(); ++i) {
+    const DefinitionParameter& p = d.parameters[i];
+    const std::string field = absl::StrCat(kField, ".parameters[", i, "]");
+    SPRUNG_RETURN_IF_ERROR(CheckName(field + ".name", p.name));
+    for (const std::string& known : parameter_names_) {
+      if (known == p.name) {
+        return FieldError(field + ".name", absl::StrCat("duplicate parameter '", p.name, "'"));
+      }
+    }
+    ParameterInfo info{p.name, p.unit, p.description, p.default_value, p.min, p.max};
+    if (p.min == 0.0 && p.max == 0.0) {
+      info.min = -kOpenRange;
+      info.max = kOpenRange;
+    }
+    if (!std::isfinite(info.min) || !std::isfinite(info.max) || info.min > info.max) {
+      return FieldError(field, absl::StrFormat("min = %g must not exceed max = %g (both finite)",
+                                               info.min, info.max));
+    }
+    if (absl::Status s = CheckParameterValue(info, p.name, p.default_value); !s.ok()) {
+      return FieldError(field + ".default", std::string(s.message()));
+    }
+    parameter_names_.push_back(p.name);
+    info_.parameters.push_back(std::move(info));
+  }
+  num_declared_ = static_cast<int>(d.parameters.size());
+  return absl::OkStatus();
+}
+
+absl::StatusOr<Expression> DefinedTopology::MassProperty(const std::string& field,
+                                                         const std::string& body,
+                                                         const std::string& what,
+                                                         const std::string& text,
+                                                         const char* unit,
+                                                         const char* description) {
+  double value = 0.0;
+  if (!PlainNumber(text, &value)) return Parse(field, text);
+  if (value <= 0.0) {
+    return FieldError(field, absl::StrFormat("must be positive (got %g %s)", value, unit));
+  }
+  ParameterInfo info{absl::StrCat(body, ".", what), unit,
+                     absl::StrCat(description, " of body ", body), value, kMinMass, kMaxMass};
+  if (absl::Status s = CheckParameterValue(info, info.name, value); !s.ok()) {
+    return FieldError(field, std::string(s.message()));
+  }
+  const int index = static_cast<int>(info_.parameters.size());
+  info_.parameters.push_back(std::move(info));
+  return Expression::Parameter(index);
+}
+
+absl::Status DefinedTopology::AddBodies(const ModelDefinition& d) {
+  const std::string list = absl::StrCat(kField, ".bodies");
+  if (d.bodies.empty()) return FieldError(list, "a model needs at least one body");
+  if (d.bodies.size() > DefinitionLimits::kMaxBodies) {
+    return FieldError(list, absl::StrCat(d.bodies.size(), " bodies exceed the limit of ",
+                                         DefinitionLimits::kMaxBodies));
+  }
+  static const char* const kInertia[3] = {"ixx", "iyy", "izz"};
+  static const char* const kInertiaText[3] = {"roll", "pitch", "yaw"};
+  for (size_t b = 0; b < d.bodies.size(); ++b) {
+    const DefinitionBody& body = d.bodies[b];
+    const std::string field = absl::StrCat(list, "[", b, "]");
+    SPRUNG_RETURN_IF_ERROR(CheckName(field + ".name", body.name));
+    if (body.name == kGround) {
+      return FieldError(field + ".name", "'ground' is the fixed frame; choose another name");
+    }
+    if (nodes_.count(body.name) > 0) {
+      return FieldError(field + ".name", absl::StrCat("duplicate name '", body.name,
+                                                      "' (bodies, points and inputs share "
+                                                      "one namespace)"));
+    }
+    BodyPlan plan;
+    plan.name = body.name;
+    plan.dof.fill(-1);
+    if (body.mass.empty()) return FieldError(field + ".mass", "missing (kg)");
+    SPRUNG_ASSIGN_OR_RETURN(plan.mass, MassProperty(field + ".mass", body.name, "mass", body.mass,
+                                                    "kg", "mass"));
+    plan.texts[0] = body.mass;
+    const std::vector<std::string> dofs =
+        body.dofs.empty() ? std::vector<std::string>{"z"} : body.dofs;
+    for (size_t k = 0; k < dofs.size(); ++k) {
+      const std::string dfield = absl::StrCat(field, ".dofs[", k, "]");
+      const int axis = AxisIndex(dofs[k]);
+      if (axis < 0) {
+        return FieldError(dfield, text::UnknownNameMessage("DOF", dofs[k], AxisNames(0, 5)));
+      }
+      if (plan.dof[axis] >= 0) {
+        return FieldError(dfield, absl::StrCat("duplicate DOF '", dofs[k], "'"));
+      }
+      if (dofs_.size() >= DefinitionLimits::kMaxDofs) {
+        return FieldError(dfield, absl::StrCat("the model exceeds the limit of ",
+                                               DefinitionLimits::kMaxDofs, " DOFs"));
+      }
+      plan.dof[axis] = static_cast<int>(dofs_.size());
+      plan.axes.push_back(axis);
+      // A point mass's one DOF is called by the body's name ("wheel"), others "body.pitch".
+      dofs_.push_back(dofs.size() == 1 ? body.name : absl::StrCat(body.name, ".", dofs[k]));
+    }
+    const std::string* inertia[3] = {&body.ixx, &body.iyy, &body.izz};
+    for (int r = 0; r < 3; ++r) {
+      if (plan.dof[kRoll + r] < 0) continue;
+      const std::string ifield = absl::StrCat(field, ".", kInertia[r]);
+      if (inertia[r]->empty()) {
+        return FieldError(ifield, absl::StrCat("missing (kg m^2): the body has the DOF ",
+                                               kAxes[kRoll + r]));
+      }
+      SPRUNG_ASSIGN_OR_RETURN(
+          plan.inertia[r],
+          MassProperty(ifield, body.name, kInertia[r], *inertia[r], "kg m^2",
+                       absl::StrCat(kInertiaText[r], " moment of inertia").c_str()));
+      plan.texts[1 + r] = *inertia[r];
+    }
+    nodes_[body.name] = {Node::kPoint, static_cast<int>(points_.size())};
+    point_names_.push_back(body.name);
+    PointPlan centre;
+    centre.body = static_cast<int>(b);
+    centre.r = {Expression::Constant(0.0), Expression::Constant(0.0), Expression::Constant(0.0)};
+    points_.push_back(std::move(centre));
+    for (size_t k = 0; k < body.points.size(); ++k) {
+      const DefinitionPoint& p = body.points[k];
+      const std::string pfield = absl::StrCat(field, ".points[", k, "]");
+      SPRUNG_RETURN_IF_ERROR(CheckName(pfield + ".name", p.name));
+      if (p.name == kGround || nodes_.count(p.name) > 0) {
+        return FieldError(pfield + ".name",
+                          absl::StrCat("duplicate name '", p.name,
+                                       "' (bodies, points and inputs share one namespace; "
+                                       "'ground' is reserved)"));
+      }
+      if (points_.size() >= DefinitionLimits::kMaxPoints) {
+        return FieldError(pfield, absl::StrCat("the model exceeds the limit of ",
+                                               DefinitionLimits::kMaxPoints, " points"));
+      }
+      PointPlan point;
+      point.body = static_cast<int>(b);
+      const std::string* coords[3] = {&p.x, &p.y, &p.z};
+      for (int a = 0; a < 3; ++a) {
+        const std::string& text = coords[a]->empty() ? std::string("0") : *coords[a];
+        SPRUNG_ASSIGN_OR_RETURN(point.r[a], Parse(absl::StrCat(pfield, ".", kAxes[a]), text));
+      }
+      nodes_[p.name] = {Node::kPoint, static_cast<int>(points_.size())};
+      point_names_.push_back(p.name);
+      points_.push_back(std::move(point));
+    }
+    bodies_.push_back(std::move(plan));
+  }
+  return absl::OkStatus();
+}
+
+absl::Status DefinedTopology::AddInputs(const ModelDefinition& d) {
+  if (d.inputs.size() > DefinitionLimits::kMaxInputs) {
+    return FieldError(absl::StrCat(kField, ".inputs"),
+                      absl::StrCat(d.inputs.size(), " inputs exceed the limit of ",
+                                   DefinitionLimits::kMaxInputs));
+  }
+  for (size_t i = 0; i < d.inputs.size(); ++i) {
+    const DefinitionInput& in = d.inputs[i];
+    const std::string field = absl::StrCat(kField, ".inputs[", i, "]");
+    SPRUNG_RETURN_IF_ERROR(CheckName(field + ".name", in.name));
+    if (in.name == kGround || nodes_.count(in.name) > 0) {
+      return FieldError(field + ".name",
+                        absl::StrCat("duplicate name '", in.name,
+                                     "' (bodies, points and inputs share one namespace; "
+                                     "'ground' is reserved)"));
+    }
+    InputPlan plan;
+    if (!in.kind.empty() && in.kind != "road" && in.kind != "frame") {
+      return FieldError(field + ".kind",
+                        text::UnknownNameMessage("input kind", in.kind, {"road", "frame"}));
+    }
+    plan.road = in.kind != "frame";
+    if (!in.track.empty() && in.track != "left" && in.track != "right") {
+      return FieldError(field + ".track",
+                        text::UnknownNameMessage("track", in.track, {"left", "right"}));
+    }
+    plan.right = in.track == "right";
+    SPRUNG_ASSIGN_OR_RETURN(plan.offset,
+                            Parse(field + ".offset", in.offset.empty() ? "0" : in.offset));
+    nodes_[in.name] = {Node::kInput, static_cast<int>(inputs_.size())};
+    info_.input_channels.push_back(in.name);
+    inputs_.push_back(std::move(plan));
+  }
+  return absl::OkStatus();
+}
+
+std::vector<std::string> DefinedTopology::NodeNames(bool with_inputs) const {
+  std::vector<std::string> names = point_names_;
+  if (with_inputs) {
+    names.insert(names.end(), info_.input_channels.begin(), info_.input_channels.end());
+    names.push_back(kGround);
+  }
+  return names;
+}
+
+absl::StatusOr<Node> DefinedTopology::FindNode(const std::string& field, const std::string& name,
+                                               bool allow_input) const {
+  if (name.empty()) {
+    return FieldError(field, allow_input ? "missing: a point, a body, an input or 'ground'"
+                                         : "missing: a point or a body");
+  }
+  if (allow_input && name == kGround) return Node{Node::kGroundNode, -1};
+  auto it = nodes_.find(name);
+  if (it == nodes_.end() || (!allow_input && it->second.kind == Node::kInput)) {
+    const bool input = it != nodes_.end();
+    return FieldError(field, input ? absl::StrCat("'", name,
+                                                  "' is an input; a connection starts at a "
+                                                  "point or a body (put the input in `to`)")
+                                   : text::UnknownNameMessage(allow_input ? "point or input"
+                                                                          : "point",
+                                                              name, NodeNames(allow_input)));
+  }
+  return it->second;
+}
+
+absl::Status DefinedTopology::AddConnections(const ModelDefinition& d) {
+  const std::string list = absl::StrCat(kField, ".connections");
+  if (d.connections.size() > DefinitionLimits::kMaxConnections) {
+    return FieldError(list, absl::StrCat(d.connections.size(), " connections exceed the limit of ",
+                                         DefinitionLimits::kMaxConnections));
+  }
+  std::set<std::string, std::less<>> element_names;
+  for (size_t c = 0; c < d.connections.size(); ++c) {
+    const DefinitionConnection& dc = d.connections[c];
+    const std::string field = absl::StrCat(list, "[", c, "]");
+    SPRUNG_RETURN_IF_ERROR(CheckName(field + ".name", dc.name));
+    for (const ConnectionInfo& known : info_.connections) {
+      if (known.name == dc.name) {
+        return FieldError(field + ".name", absl::StrCat("duplicate connection '", dc.name, "'"));
+      }
+    }
+    ConnectionPlan plan;
+    SPRUNG_ASSIGN_OR_RETURN(Node from, FindNode(field + ".from", dc.from, false));
+    SPRUNG_ASSIGN_OR_RETURN(plan.to, FindNode(field + ".to", dc.to, true));
+    plan.from = from.index;
+    if (plan.to.kind == Node::kPoint && plan.to.index == plan.from) {
+      return FieldError(field + ".to", absl::StrCat("the connection joins '", dc.from,
+                                                    "' to itself"));
+    }
+    plan.direction = dc.direction.empty() ? kZ : AxisIndex(dc.direction);
+    if (plan.direction < 0 || plan.direction > kZ) {
+      return FieldError(field + ".direction",
+                        text::UnknownNameMessage("direction", dc.direction, AxisNames(0, 2)));
+    }
+    ConnectionInfo info{dc.name, dc.description, {}};
+    if (info.description.empty()) {
+      info.description = absl::StrCat(dc.from, " to ", dc.to, " along ", kAxes[plan.direction]);
+    }
+    for (size_t e = 0; e < dc.elements.size(); ++e) {
+      const DefinitionElement& de = dc.elements[e];
+      const std::string efield = absl::StrCat(field, ".elements[", e, "]");
+      SPRUNG_RETURN_IF_ERROR(CheckName(efield + ".name", de.name));
+      if (!element_names.insert(de.name).second) {
+        return FieldError(efield + ".name", absl::StrCat("duplicate element name '", de.name,
+                                                         "' (names are unique in a model)"));
+      }
+      const ElementType* type = FindElementType(de.type);
+      if (type == nullptr) return FieldError(efield + ".type", UnknownElementTypeMessage(de.type));
+      BuiltinElement builtin{dc.name, de.name, de.type, {}, {}};
+      for (const auto& [role, text] : de.parameters) {
+        const std::string rfield = absl::StrCat(efield, ".parameters.", role);
+        const int r = RoleIndex(*type, role);
+        if (r < 0) return FieldError(rfield, UnknownRoleMessage(*type, role));
+        double value = 0.0;
+        if (PlainNumber(text, &value)) {
+          const std::string name = absl::StrCat(de.name, ".", role);
+          if (absl::Status s = CheckParameterValue(type->info.parameters[r], name, value);
+              !s.ok()) {
+            return FieldError(rfield, std::string(s.message()));
+          }
+          builtin.role_defaults.push_back({role, value});
+          continue;
+        }
+        bool declared = false;
+        for (int k = 0; k < num_declared_; ++k) declared |= parameter_names_[k] == text;
+        if (!declared) {
+          const std::vector<std::string> names(parameter_names_.begin(),
+                                               parameter_names_.begin() + num_declared_);
+          return FieldError(rfield, absl::StrCat("'", text,
+                                                 "' is neither a number nor a declared "
+                                                 "parameter ",
+                                                 text::KnownNamesHint(text, names)));
+        }
+        builtin.roles.push_back({role, text});
+      }
+      info.default_elements.push_back(absl::StrCat(de.name, ":", de.type));
+      builtins_.push_back(std::move(builtin));
+    }
+    info_.connections.push_back(std::move(info));
+    connections_.push_back(plan);
+  }
+  return absl::OkStatus();
+}
+
+absl::StatusOr<OutputSource> DefinedTopology::ParseSource(const DefinitionOutput& out,
+                                                         const std::string& field,
+                                                         std::string* unit) const {
+  static const char* const kMotion[3] = {"displacement", "velocity", "acceleration"};
+  static const char* const kLinearUnit[3] = {"m", "m/s", "m/s^2"};
+  static const char* const kAngularUnit[3] = {"rad", "rad/s", "rad/s^2"};
+  const int sources = !out.point.empty() + !out.body.empty() + !out.connection.empty() +
+                      !out.input.empty() + !out.element.empty();
+  if (sources != 1) {
+    return FieldError(field, absl::StrCat("give exactly one of point, body, connection, input, "
+                                          "element or terms (got ", sources, ")"));
+  }
+  OutputSource source;
+  source.scale = out.scale == 0.0 ? 1.0 : out.scale;
+  if (!std::isfinite(source.scale)) return FieldError(field + ".scale", "must be finite");
+  auto one_of = [&](const std::vector<std::string>& known, int* index) -> absl::Status {
+    for (size_t k = 0; k < known.size(); ++k) {
+      if (out.quantity == known[k]) {
+        *index = static_cast<int>(k);
+        return absl::OkStatus();
+      }
+    }
+    return FieldError(field + ".quantity",
+                      text::UnknownNameMessage("quantity", out.quantity, known));
+  };
+  if (!out.point.empty() || !out.body.empty()) {
+    const bool rotation = !out.body.empty();
+    SPRUNG_RETURN_IF_ERROR(one_of(std::vector<std::string>(kMotion, kMotion + 3), &source.derivative));
+    const int axis = AxisIndex(out.direction);
+    const int first = rotation ? kRoll : kX;
+    if (axis < first || axis > first + 2) {
+      return FieldError(field + ".direction",
+                        text::UnknownNameMessage(rotation ? "rotation" : "direction",
+                                                 out.direction, AxisNames(first, first + 2)));
+    }
+    source.axis = axis;
+    if (!rotation) {
+      SPRUNG_ASSIGN_OR_RETURN(Node node, FindNode(field + ".point", out.point, false));
+      source.kind = OutputSource::kPointMotion;
+      source.index = node.index;
+      *unit = kLinearUnit[source.derivative];
+      return source;
+    }
+    std::vector<std::string> known;
+    for (size_t k = 0; k < bodies_.size(); ++k) {
+      if (bodies_[k].name == out.body) source.index = static_cast<int>(k);
+      known.push_back(bodies_[k].name);
+    }
+    if (source.index < 0) {
+      return FieldError(field + ".body", text::UnknownNameMessage("body", out.body, known));
+    }
+    if (bodies_[source.index].dof[axis] < 0) {
+      return FieldError(field + ".direction",
+                        absl::StrCat("body ", out.body, " has no DOF ", out.direction));
+    }
+    source.kind = OutputSource::kRotation;
+    *unit = kAngularUnit[source.derivative];
+    return source;
+  }
+  if (!out.connection.empty()) {
+    std::vector<std::string> known;
+    for (size_t k = 0; k < info_.connections.size(); ++k) {
+      if (info_.connections[k].name == out.connection) source.index = static_cast<int>(k);
+      known.push_back(info_.connections[k].name);
+    }
+    if (source.index < 0) {
+      return FieldError(field + ".connection",
+                        text::UnknownNameMessage("connection", out.connection, known));
+    }
+    int q = 0;
+    SPRUNG_RETURN_IF_ERROR(one_of({"deflection", "rate", "force"}, &q));
+    source.kind = OutputSource::kConnection;
+    source.force = q == 2;
+    source.derivative = q == 1 ? 1 : 0;
+    *unit = q == 2 ? "N" : kLinearUnit[source.derivative];
+    return source;
+  }
+  if (!out.element.empty()) {
+    std::vector<std::string> known;
+    const BuiltinElement* element = nullptr;
+    for (const BuiltinElement& b : builtins_) {
+      if (b.name == out.element) element = &b;
+      known.push_back(b.name);
+    }
+    if (element == nullptr) {
+      return FieldError(field + ".element", text::UnknownNameMessage("element", out.element, known));
+    }
+    const ElementType* type = FindElementType(element->type);
+    std::vector<std::string> quantities = {"force"};
+    for (const OutputInfo& q : type->quantities) quantities.push_back(q.name);
+    int q = 0;
+    SPRUNG_RETURN_IF_ERROR(one_of(quantities, &q));
+    source.kind = OutputSource::kElement;
+    for (size_t k = 0; k < info_.connections.size(); ++k) {
+      if (info_.connections[k].name == element->connection) source.index = static_cast<int>(k);
+    }
+    source.element = element->name;
+    source.quantity = q - 1;
+    *unit = q == 0 ? "N" : type->quantities[q - 1].unit;
+    return source;
+  }
+  SPRUNG_ASSIGN_OR_RETURN(Node node, FindNode(field + ".input", out.input, true));
+  if (node.kind != Node::kInput) {
+    return FieldError(field + ".input", absl::StrCat("'", out.input, "' is not an input ",
+                                                     text::KnownNamesHint(out.input,
+                                                                          info_.input_channels)));
+  }
+  SPRUNG_RETURN_IF_ERROR(one_of(std::vector<std::string>(kMotion, kMotion + 2), &source.derivative));
+  source.kind = OutputSource::kInputMotion;
+  source.index = node.index;
+  *unit = kLinearUnit[source.derivative];
+  return source;
+}
+
+absl::Status DefinedTopology::AddOutputs(const ModelDefinition& d) {
+  const std::string list = absl::StrCat(kField, ".outputs");
+  if (d.outputs.size() > DefinitionLimits::kMaxOutputs) {
+    return FieldError(list, absl::StrCat(d.outputs.size(), " outputs exceed the limit of ",
+                                         DefinitionLimits::kMaxOutputs));
+  }
+  std::set<std::string, std::less<>> names;
+  auto add = [&](std::vector<OutputSource> sources, OutputInfo info) {
+    names.insert(info.name);
+    outputs_.push_back(std::move(sources));
+    info_.outputs.push_back(std::move(info));
+  };
+  if (d.outputs.empty()) {
+    // Every DOF's motion, every connection's deflection and force, every input.
+    static const char* const kSuffix[3] = {"disp", "vel", "acc"};
+    static const char* const kMotion[3] = {"displacement", "velocity", "acceleration"};
+    for (size_t b = 0; b < bodies_.size(); ++b) {
+      for (int axis : bodies_[b].axes) {
+        const bool rotation = axis >= kRoll;
+        for (int k = 0; k < 3; ++k) {
+          OutputSource source;
+          source.kind = rotation ? OutputSource::kRotation : OutputSource::kPointMotion;
+          // A body's centre of gravity is a point of the body's own name.
+          source.index = rotation ? static_cast<int>(b) : nodes_.at(bodies_[b].name).index;
+          source.axis = axis;
+          source.derivative = k;
+          static const char* const kLinearUnit[3] = {"m", "m/s", "m/s^2"};
+          static const char* const kAngularUnit[3] = {"rad", "rad/s", "rad/s^2"};
+          add({source}, {absl::StrCat(bodies_[b].name, "_", kAxes[axis], "_", kSuffix[k]),
+                         rotation ? kAngularUnit[k] : kLinearUnit[k],
+                         absl::StrCat(kMotion[k], " of ", bodies_[b].name, " in ", kAxes[axis])});
+        }
+      }
+    }
+    for (size_t c = 0; c < connections_.size(); ++c) {
+      OutputSource source;
+      source.kind = OutputSource::kConnection;
+      source.index = static_cast<int>(c);
+      const std::string& name = info_.connections[c].name;
+      add({source}, {name + "_deflection", "m", "deflection of " + name + ", extension positive"});
+      source.force = true;
+      add({source}, {name + "_force", "N", "force of " + name + ", tension positive"});
+    }
+    for (size_t i = 0; i < inputs_.size(); ++i) {
+      OutputSource source;
+      source.kind = OutputSource::kInputMotion;
+      source.index = static_cast<int>(i);
+      const std::string& name = info_.input_channels[i];
+      add({source}, {name + "_disp", "m", "displacement of input " + name});
+    }
+    return absl::OkStatus();
+  }
+  for (size_t o = 0; o < d.outputs.size(); ++o) {
+    const DefinitionOutput& out = d.outputs[o];
+    const std::string field = absl::StrCat(list, "[", o, "]");
+    SPRUNG_RETURN_IF_ERROR(CheckName(field + ".name", out.name));
+    if (names.count(out.name) > 0) {
+      return FieldError(field + ".name", absl::StrCat("duplicate output '", out.name, "'"));
+    }
+    OutputInfo info{out.name, "", out.description};
+    std::vector<OutputSource> sources;
+    if (out.terms.empty()) {
+      SPRUNG_ASSIGN_OR_RETURN(OutputSource source, ParseSource(out, field, &info.unit));
+      sources.push_back(std::move(source));
+    } else {
+      if (!out.point.empty() || !out.body.empty() || !out.connection.empty() ||
+          !out.input.empty() || !out.element.empty()) {
+        return FieldError(field, "give terms or one source, not both");
+      }
+      const double scale = out.scale == 0.0 ? 1.0 : out.scale;
+      for (size_t t = 0; t < out.terms.size(); ++t) {
+        const std::string tfield = absl::StrCat(field, ".terms[", t, "]");
+        if (!out.terms[t].terms.empty()) return FieldError(tfield + ".terms", "terms do not nest");
+        std::string unit;
+        SPRUNG_ASSIGN_OR_RETURN(OutputSource source, ParseSource(out.terms[t], tfield, &unit));
+        if (t > 0 && unit != info.unit) {
+          return FieldError(tfield, absl::StrCat("adds ", unit, " to ", info.unit));
+        }
+        info.unit = unit;
+        source.scale *= scale;
+        sources.push_back(std::move(source));
+      }
+    }
+    add(std::move(sources), std::move(info));
+  }
+  return absl::OkStatus();
+}
+
+DefinedTopology::Geometry DefinedTopology::Evaluate(std::span<const double> values) const {
+  Geometry g;
+  for (const BodyPlan& b : bodies_) {
+    std::array<double, 4> m = {b.mass.Evaluate(values), 0.0, 0.0, 0.0};
+    for (int r = 0; r < 3; ++r) {
+      if (b.dof[kRoll + r] >= 0) m[1 + r] = b.inertia[r].Evaluate(values);
+    }
+    g.body.push_back(m);
+  }
+  for (const PointPlan& p : points_) {
+    g.point.push_back({p.r[0].Evaluate(values), p.r[1].Evaluate(values), p.r[2].Evaluate(values)});
+  }
+  return g;
+}
+
+void DefinedTopology::AddPointRow(int point, int axis, double sign, const Geometry& g,
+                                  std::vector<double>* row) const {
+  const BodyPlan& b = bodies_[points_[point].body];
+  const std::array<double, 3>& r = g.point[point];
+  // Coefficient of each rotation in the motion along `axis` (the kinematics in the header).
+  std::array<double, 3> rotation{};
+  if (axis == kX) rotation = {0.0, r[2], -r[1]};
+  if (axis == kY) rotation = {-r[2], 0.0, r[0]};
+  if (axis == kZ) rotation = {r[1], -r[0], 0.0};
+  if (b.dof[axis] >= 0) (*row)[b.dof[axis]] += sign;
+  for (int k = 0; k < 3; ++k) {
+    if (b.dof[kRoll + k] >= 0) (*row)[b.dof[kRoll + k]] += sign * rotation[k];
+  }
+}
+
+std::vector<ModelConnection> DefinedTopology::Rows(const Geometry& g,
+                                                   std::vector<Connection> forces) const {
+  std::vector<ModelConnection> out;
+  for (size_t c = 0; c < connections_.size(); ++c) {
+    const ConnectionPlan& plan = connections_[c];
+    std::vector<double> dof(dofs_.size(), 0.0);
+    std::vector<double> input(inputs_.size(), 0.0);
+    AddPointRow(plan.from, plan.direction, 1.0, g, &dof);
+    if (plan.to.kind == Node::kPoint) AddPointRow(plan.to.index, plan.direction, -1.0, g, &dof);
+    if (plan.to.kind == Node::kInput) input[plan.to.index] = -1.0;
+    out.push_back({forces.empty() ? Connection(info_.connections[c].name) : std::move(forces[c]),
+                   std::move(dof), std::move(input)});
+  }
+  return out;
+}
+
+void DefinedTopology::AddTerms(const OutputSource& o, const Geometry& g,
+                               const std::vector<Connection>& connections,
+                               std::vector<Term>* terms) const {
+  const Array motion = static_cast<Array>(kQ + o.derivative);
+  switch (o.kind) {
+    case OutputSource::kPointMotion: {
+      std::vector<double> row(dofs_.size(), 0.0);
+      AddPointRow(o.index, o.axis, 1.0, g, &row);
+      // In the kinematics' order: the translation, then the rotations about the next two axes
+      // in cyclic order (x: pitch, yaw; y: yaw, roll; z: roll, pitch).
+      const BodyPlan& b = bodies_[points_[o.index].body];
+      for (int axis : {o.axis, kRoll + (o.axis + 1) % 3, kRoll + (o.axis + 2) % 3}) {
+        const int i = b.dof[axis];
+        if (i >= 0 && row[i] != 0.0) terms->push_back({motion, i, o.scale * row[i]});
+      }
+      break;
+    }
+    case OutputSource::kRotation:
+      terms->push_back({motion, bodies_[o.index].dof[o.axis], o.scale});
+      break;
+    case OutputSource::kConnection:
+      terms->push_back({o.force ? kForce : (o.derivative == 1 ? kRate : kDeflection), o.index,
+                        o.scale});
+      break;
+    case OutputSource::kInputMotion:
+      terms->push_back({o.derivative == 1 ? kUd : kU, o.index, o.scale});
+      break;
+    case OutputSource::kElement: {
+      // An element the request replaced (replace_defaults) reads 0.
+      const int e = connections[o.index].ElementIndex(o.element);
+      if (e >= 0) terms->push_back({kElementQuantity, o.index, o.scale, e, o.quantity});
+      break;
+    }
+  }
+}
+
+absl::Status DefinedTopology::CheckMassProperties(std::span<const double> values,
+                                                  bool defaults) const {
+  static const char* const kWhat[4] = {"mass", "ixx", "iyy", "izz"};
+  static const char* const kUnit[4] = {"kg", "kg m^2", "kg m^2", "kg m^2"};
+  const Geometry g = Evaluate(values);
+  for (size_t b = 0; b < bodies_.size(); ++b) {
+    for (int k = 0; k < 4; ++k) {
+      if (k > 0 && bodies_[b].dof[kRoll + k - 1] < 0) continue;
+      const double v = g.body[b][k];
+      if (std::isfinite(v) && v > 0.0) continue;
+      const std::string message =
+          absl::StrFormat("%s of body %s = %g %s (from '%s') must be positive%s", kWhat[k],
+                          bodies_[b].name, v, kUnit[k], bodies_[b].texts[k],
+                          defaults ? " at the parameters' defaults" : "");
+      return defaults ? FieldError(absl::StrCat(kField, ".bodies[", b, "].", kWhat[k]), message)
+                      : absl::InvalidArgumentError(message);
+    }
+  }
+  // Geometry from expressions (a coordinate "1 / (a - b)") must stay finite too.
+  for (size_t p = 0; p < points_.size(); ++p) {
+    for (int a = 0; a < 3; ++a) {
+      if (std::isfinite(g.point[p][a])) continue;
+      return absl::InvalidArgumentError(absl::StrFormat(
+          "%s%s of point %s is %g%s", defaults ? absl::StrCat(kField, ".bodies: ") : "", kAxes[a],
+          point_names_[p], g.point[p][a], defaults ? " at the parameters' defaults" : ""));
+    }
+  }
+  for (size_t i = 0; i < inputs_.size(); ++i) {
+    const double offset = inputs_[i].offset.Evaluate(values);
+    if (std::isfinite(offset)) continue;
+    return absl::InvalidArgumentError(absl::StrFormat(
+        "%soffset of input %s is %g%s", defaults ? absl::StrCat(kField, ".inputs: ") : "",
+        info_.input_channels[i], offset, defaults ? " at the parameters' defaults" : ""));
+  }
+  return absl::OkStatus();
+}
+
+absl::Status DefinedTopology::CheckValues(std::span<const double> model_values) const {
+  return CheckMassProperties(model_values, false);
+}
+
+absl::Status DefinedTopology::CheckRestrained() {
+  std::vector<double> defaults;
+  for (const ParameterInfo& p : info_.parameters) defaults.push_back(p.default_value);
+  SPRUNG_RETURN_IF_ERROR(CheckMassProperties(defaults, true));
+  const std::vector<ModelConnection> rows = Rows(Evaluate(defaults), {});
+  const int n = static_cast<int>(dofs_.size());
+  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(rows.size()), n);
+  for (size_t c = 0; c < rows.size(); ++c) {
+    for (int i = 0; i < n; ++i) a(static_cast<Eigen::Index>(c), i) = rows[c].dof[i];
+  }
+  for (int i = 0; i < n; ++i) {
+    if (a.col(i).cwiseAbs().maxCoeff() > 0.0 && rows.size() > 0) continue;
+    return FieldError(absl::StrCat(kField, ".connections"),
+                      absl::StrCat("no connection restrains the DOF ", dofs_[i],
+                                   " (a free mechanism); connect a point of its body along "
+                                   "that motion"));
+  }
+  // Columns scaled to unit length, so a rotation (m per rad) and a translation compare.
+  Eigen::MatrixXd scaled = a;
+  for (int i = 0; i < n; ++i) scaled.col(i).normalize();
+  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(scaled);
+  qr.setThreshold(1e-9);
+  if (qr.rank() == n) return absl::OkStatus();
+  // Name the DOFs the free motion moves: the kernel vector's significant entries.
+  Eigen::FullPivLU<Eigen::MatrixXd> lu(scaled);
+  lu.setThreshold(1e-9);
+  const Eigen::VectorXd free = lu.kernel().col(0);
+  std::vector<std::string> moved;
+  for (int i = 0; i < n; ++i) {
+    if (std::abs(free[i]) > 1e-6 * free.cwiseAbs().maxCoeff()) moved.push_back(dofs_[i]);
+  }
+  return FieldError(absl::StrCat(kField, ".connections"),
+                    absl::StrCat("the connections leave a combination of ",
+                                 absl::StrJoin(moved, ", "),
+                                 " free (a mechanism: ", n - qr.rank(),
+                                 " motion(s) no connection resists); add connections or drop "
+                                 "DOFs"));
+}
+
+absl::Status DefinedTopology::Init(const ModelDefinition& d) {
+  SPRUNG_RETURN_IF_ERROR(CheckName(absl::StrCat(kField, ".name"), d.name));
+  info_.name = d.name;
+  info_.description = d.description.empty() ? "a model defined in the request" : d.description;
+  info_.dynamic = true;
+  SPRUNG_RETURN_IF_ERROR(AddParameters(d));
+  SPRUNG_RETURN_IF_ERROR(AddBodies(d));
+  SPRUNG_RETURN_IF_ERROR(AddInputs(d));
+  SPRUNG_RETURN_IF_ERROR(AddConnections(d));
+  SPRUNG_RETURN_IF_ERROR(AddOutputs(d));
+  return CheckRestrained();
+}
+
+std::unique_ptr<DynamicModel> DefinedTopology::Build(const ParameterValues& values,
+                                                     std::vector<Connection> connections) const {
+  std::vector<double> v;
+  v.reserve(info_.parameters.size());
+  for (const ParameterInfo& p : info_.parameters) v.push_back(GetParameter(values, p.name));
+  const Geometry g = Evaluate(v);
+  const int n = static_cast<int>(dofs_.size());
+  Eigen::MatrixXd mass = Eigen::MatrixXd::Zero(n, n);
+  for (size_t b = 0; b < bodies_.size(); ++b) {
+    for (int axis = 0; axis < 6; ++axis) {
+      const int i = bodies_[b].dof[axis];
+      if (i >= 0) mass(i, i) = g.body[b][axis < kRoll ? 0 : 1 + axis - kRoll];
+    }
+  }
+  std::vector<InputChannel> inputs;
+  for (size_t i = 0; i < inputs_.size(); ++i) {
+    InputChannel in;
+    in.name = info_.input_channels[i];
+    in.axle_offset = inputs_[i].offset.Evaluate(v);
+    in.takes_common_excitation = inputs_[i].road;
+    in.right_track = inputs_[i].right;
+    inputs.push_back(std::move(in));
+  }
+  std::vector<int> starts = {0};
+  std::vector<Term> terms;
+  for (const std::vector<OutputSource>& sources : outputs_) {
+    for (const OutputSource& o : sources) AddTerms(o, g, connections, &terms);
+    starts.push_back(static_cast<int>(terms.size()));
+  }
+  return std::make_unique<DefinedModel>(dofs_, std::move(mass), std::move(inputs),
+                                        Rows(g, std::move(connections)), std::move(starts),
+                                        std::move(terms));
+}
+
+}  // namespace
+
+absl::StatusOr<std::unique_ptr<DynamicTopology>> MakeDefinedTopology(
+    const ModelDefinition& definition) {
+  auto topology = std::make_unique<DefinedTopology>();
+  SPRUNG_RETURN_IF_ERROR(topology->Init(definition));
+  return topology;
+}
+
+}  // namespace sprung::sim
