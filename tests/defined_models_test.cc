@@ -1,13 +1,13 @@
-// The built-in models written as definitions (models/*.yaml, the format of docs/models.md) give
-// what the compiled topologies give: every output's series on an ISO 8608 road and on a cleat,
-// for default and changed parameters and with a user element added, within 1e-12 of the
-// series' peak; and the modal analysis (frequencies, damping ratios, |mode shapes|) within
-// 1e-12 relative. The defined half car's pitch is ISO 8855's, the negative of the compiled
-// one's, so its mode shapes are compared in magnitude.
+// Model definitions as files (models/*.yaml, examples/models/*.yaml; docs/models.md): the two
+// readers of the format agree on every file, and the 7-DOF full vehicle against what is known
+// exactly (closed-form modes of a decoupled case, hand-built textbook matrices, their
+// frequency response). The built-ins were held equal to the compiled topologies they replaced
+// (bit-identical or within 7e-15) before those were removed; docs/models.md has the figures.
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <complex>
+#include <cstdio>
 #include <map>
 #include <memory>
 #include <string>
@@ -15,6 +15,7 @@
 
 #include "Eigen/Dense"
 #include "Eigen/Eigenvalues"
+#include "unsupported/Eigen/MatrixFunctions"
 #include "absl/strings/str_cat.h"
 #include "cli/client/proto_file.h"
 #include "google/protobuf/util/message_differencer.h"
@@ -30,165 +31,14 @@
 namespace sprung {
 namespace {
 
-constexpr double kTolerance = 1e-12;
-
-// models/<name>.yaml, renamed (a definition may not take a built-in's name).
-std::shared_ptr<const sim::ModelDefinition> LoadDefinition(const std::string& name) {
-  absl::StatusOr<std::string> source = testing::SourceDir();
-  EXPECT_TRUE(source.ok()) << source.status();
-  v1::ModelDefinition proto;
-  const absl::Status read =
-      cli::ReadMessageFile(absl::StrCat(*source, "/models/", name, ".yaml"), &proto);
-  EXPECT_TRUE(read.ok()) << read;
-  sim::ModelDefinition definition = worker::ToSim(proto);
-  EXPECT_EQ(definition.name, name);
-  definition.name = name + "_defined";
-  return std::make_shared<const sim::ModelDefinition>(std::move(definition));
-}
-
-sim::ScenarioSpec Road() {
-  sim::ScenarioSpec s;
-  s.name = "road";
-  s.duration = 6.0;
-  s.sample_rate = 500.0;
-  s.speed = 20.0;
-  s.excitation.type = "iso8608";
-  s.excitation.road_class = "C";
-  s.excitation.parameters = {{"seed", 7.0}};
-  return s;
-}
-
-sim::ScenarioSpec Cleat() {
-  sim::ScenarioSpec s;
-  s.name = "cleat";
-  s.duration = 3.0;
-  s.sample_rate = 1000.0;
-  s.speed = 10.0;
-  s.excitation.type = "cleat";
-  s.excitation.parameters = {{"height", 0.03}, {"length", 0.2}, {"distance", 2.0}};
-  return s;
-}
-
-// Every output of every scenario, recorded.
-sim::EvaluateInput Request(sim::ModelSpec model) {
-  sim::EvaluateInput in;
-  in.model = std::move(model);
-  in.scenarios = {Road(), Cleat()};
-  auto compiled = sim::CompiledModel::Compile(in.model);
-  EXPECT_TRUE(compiled.ok()) << compiled.status();
-  for (const sim::ScenarioSpec& s : in.scenarios) {
-    for (const std::string& output : (*compiled)->OutputNames()) {
-      in.series.push_back({s.name, output});
-      in.metrics.push_back({"", s.name, output, "rms", 0, 0, 0, 0, ""});
-    }
-  }
-  return in;
-}
-
 sim::CandidateResult Simulate(const sim::EvaluateInput& in,
-                         const std::map<std::string, double>& parameters) {
+                              const std::map<std::string, double>& parameters) {
   auto prepared = sim::Prepare(in);
   EXPECT_TRUE(prepared.ok()) << prepared.status();
+  if (!prepared.ok()) return {};
   sim::CandidateResult r = (*prepared)->Evaluate({"c", parameters});
   EXPECT_EQ(r.status, sim::EvaluationStatus::kOk) << r.message;
   return r;
-}
-
-void ExpectSameSeries(const sim::CandidateResult& compiled, const sim::CandidateResult& defined) {
-  ASSERT_EQ(compiled.series.size(), defined.series.size());
-  for (size_t i = 0; i < compiled.series.size(); ++i) {
-    const std::vector<double>& a = compiled.series[i].values;
-    const std::vector<double>& b = defined.series[i].values;
-    const std::string what = absl::StrCat(compiled.series[i].scenario, "/",
-                                          compiled.series[i].output);
-    ASSERT_EQ(defined.series[i].output, compiled.series[i].output);
-    ASSERT_EQ(a.size(), b.size()) << what;
-    // An output that never moves (the yaw of a symmetric cab) must stay exactly 0.
-    double peak = 0.0;
-    for (double v : a) peak = std::max(peak, std::abs(v));
-    double worst = 0.0;
-    for (size_t k = 0; k < a.size(); ++k) worst = std::max(worst, std::abs(a[k] - b[k]));
-    EXPECT_LE(worst, kTolerance * peak) << what << ": peak " << peak;
-  }
-  for (const auto& [name, value] : compiled.metrics) {
-    EXPECT_NEAR(defined.metrics.at(name), value, kTolerance * std::abs(value)) << name;
-  }
-}
-
-void ExpectSameModes(const sim::ModelSpec& compiled, const sim::ModelSpec& defined,
-                     const std::map<std::string, double>& parameters) {
-  auto a = sim::ModalAnalysis(compiled, parameters);
-  auto b = sim::ModalAnalysis(defined, parameters);
-  ASSERT_TRUE(a.ok()) << a.status();
-  ASSERT_TRUE(b.ok()) << b.status();
-  ASSERT_EQ(a->modes.size(), b->modes.size());
-  for (size_t m = 0; m < a->modes.size(); ++m) {
-    const sim::Mode& x = a->modes[m];
-    const sim::Mode& y = b->modes[m];
-    EXPECT_NEAR(y.undamped_hz, x.undamped_hz, kTolerance * x.undamped_hz) << "mode " << m;
-    EXPECT_NEAR(y.damped_hz, x.damped_hz, kTolerance * x.undamped_hz) << "mode " << m;
-    EXPECT_NEAR(y.damping_ratio, x.damping_ratio, kTolerance) << "mode " << m;
-    ASSERT_EQ(x.shape.size(), y.shape.size());
-    for (size_t i = 0; i < x.shape.size(); ++i) {
-      EXPECT_NEAR(std::abs(y.shape[i]), std::abs(x.shape[i]), kTolerance) << "mode " << m;
-    }
-  }
-}
-
-void ExpectDefinitionMatchesCompiled(const std::string& name,
-                                     const std::map<std::string, double>& changed,
-                                     const sim::ConnectionSpec& added) {
-  sim::ModelSpec compiled;
-  compiled.topology = name;
-  sim::ModelSpec defined;
-  defined.definition = LoadDefinition(name);
-  {
-    SCOPED_TRACE("default parameters");
-    ExpectSameSeries(Simulate(Request(compiled), {}), Simulate(Request(defined), {}));
-    ExpectSameModes(compiled, defined, {});
-  }
-  {
-    SCOPED_TRACE("changed parameters");
-    ExpectSameSeries(Simulate(Request(compiled), changed), Simulate(Request(defined), changed));
-    ExpectSameModes(compiled, defined, changed);
-  }
-  {
-    SCOPED_TRACE("a user element added");
-    compiled.connections = {added};
-    defined.connections = {added};
-    ExpectSameSeries(Simulate(Request(compiled), changed), Simulate(Request(defined), changed));
-  }
-}
-
-TEST(DefinedModels, QuarterCarDefinitionEqualsCompiledOnRoadCleatAndModes) {
-  ExpectDefinitionMatchesCompiled(
-      "quarter_car", {{"ks", 41000.0}, {"ms", 310.0}, {"ct", 0.0}},
-      {"suspension", false, {{"bump_stop", "stop", {{"gap_compression", 0.004}, {"gap_rebound", 0.004}, {"k", 2e5}}}}});
-}
-
-TEST(DefinedModels, Cab3DofDefinitionEqualsCompiledOnRoadCleatAndModes) {
-  ExpectDefinitionMatchesCompiled(
-      "cab_3dof", {{"lc1", 0.8}, {"lcfr", 0.6}, {"k_rl", 26000.0}, {"rx", -0.2}},
-      {"fr", false, {{"bump_stop", "fr_stop", {{"gap_compression", 0.002}, {"k", 5e5}}}}});
-}
-
-TEST(DefinedModels, Cab6DofDefinitionEqualsCompiledOnRoadCleatAndModes) {
-  ExpectDefinitionMatchesCompiled(
-      "cab_6dof", {{"h", 0.5}, {"lf", 1.3}, {"front_k1", 3500.0}, {"seat_y", -0.4}},
-      {"fl_lat", false, {{"bump_stop", "lat_stop", {{"gap_rebound", 0.001}, {"k", 1e6}}}}});
-}
-
-TEST(DefinedModels, QuarterCarTopMountDefinitionEqualsCompiledOnRoadCleatAndModes) {
-  ExpectDefinitionMatchesCompiled(
-      "quarter_car_top_mount", {{"ke3", 1.0e10}, {"c", 1800.0}, {"mb", 300.0}},
-      {"strut", false, {{"linear_damper", "parallel", {{"c", 200.0}}}}});
-}
-
-TEST(DefinedModels, HalfCarDefinitionEqualsCompiledOnRoadCleatAndModes) {
-  ExpectDefinitionMatchesCompiled(
-      "half_car", {{"l1", 1.2}, {"l2", 1.3}, {"k2", 31000.0}, {"J", 2100.0}},
-      {"rear", true, {{"linear_spring", "soft", {{"k", 18000.0}}},
-                      {"digressive_damper", "rear_dd", {}}}});
 }
 
 // The worker reads the catalogue with the sim library's own YAML reader; the CLI sends a
@@ -219,6 +69,52 @@ TEST(DefinedModels, TheSimReaderAndTheProtoMappingReadEveryDefinitionFileAlike) 
     }
   }
   EXPECT_GE(files, 7);
+}
+
+// The size a worker must take: 200 equal masses in a chain, the first on a spring to a road
+// input, each next one on a spring to the one before (fixed-free). Its modes are known exactly,
+//   w_j = 2 sqrt(k / m) sin((2j - 1) pi / (2 (2N + 1))),  j = 1..N,
+// and a step of the road runs through Prepare and Evaluate.
+TEST(DefinedModels, TwoHundredDofChainHasTheClosedFormModesAndSimulates) {
+  constexpr int kN = 200;
+  constexpr double kMass = 10.0, kStiffness = 1e5;
+  auto d = std::make_shared<sim::ModelDefinition>();
+  d->name = "chain";
+  d->inputs = {{"road", "", "", ""}};
+  for (int i = 0; i < kN; ++i) {
+    d->bodies.push_back({absl::StrCat("m", i), "10", {}, "", "", "", {}});
+    sim::DefinitionConnection c;
+    c.name = absl::StrCat("k", i);
+    c.from = absl::StrCat("m", i);
+    c.to = i == 0 ? "road" : absl::StrCat("m", i - 1);
+    c.elements = {{"linear_spring", absl::StrCat("s", i), {{"k", "1e5"}}}};
+    d->connections.push_back(c);
+  }
+  d->outputs = {{"base", "", "m0", "", "", "", "z", "displacement", 0.0},
+                {"tip", "", absl::StrCat("m", kN - 1), "", "", "", "z", "displacement", 0.0}};
+  sim::EvaluateInput in;
+  in.model.definition = d;
+  auto modes = sim::ModalAnalysis(in.model);
+  ASSERT_TRUE(modes.ok()) << modes.status();
+  ASSERT_EQ(modes->modes.size(), static_cast<size_t>(kN));
+  for (int j : {1, 2, 100, kN}) {
+    const double w = 2 * std::sqrt(kStiffness / kMass) * std::sin((2 * j - 1) * M_PI / (2 * (2 * kN + 1)));
+    EXPECT_NEAR(modes->modes[j - 1].undamped_rad_s, w, 1e-9 * w) << "mode " << j;
+  }
+  sim::ScenarioSpec s;
+  s.name = "step";
+  s.duration = 0.2;
+  s.sample_rate = 1000.0;
+  s.excitation.type = "step";
+  s.excitation.parameters = {{"height", 0.01}};
+  in.scenarios = {s};
+  in.metrics = {{"base_max", "", "base", "max_abs", 0, 0, 0, 0, ""},
+                {"tip_max", "", "tip", "max_abs", 0, 0, 0, 0, ""}};
+  const sim::CandidateResult r = Simulate(in, {});
+  // The step travels along the chain at sqrt(k/m) = 100 masses per second, so in 0.2 s it
+  // moves the first mass by about the step and has not reached the tip.
+  EXPECT_GT(r.metrics.at("base_max"), 0.005);
+  EXPECT_LT(r.metrics.at("tip_max"), 1e-6);
 }
 
 // ---- The 7-DOF full vehicle of examples/models/full_car_7dof.yaml.
@@ -384,6 +280,92 @@ TEST(DefinedModels, FullCarRmsResponseMatchesTheHandBuiltFrequencyResponseWithin
       const double rms = std::abs(phasor) / std::sqrt(2.0);
       EXPECT_NEAR(r.metrics.at(name), rms, 0.005 * rms) << name;
     }
+  }
+}
+
+// On the two coherent ISO 8608 tracks with the rear wheels delayed by the wheelbase, the
+// hand-built matrices are integrated exactly: the matrix exponential of the state matrix with a
+// first-order hold of the four road inputs Sprung recorded (at 2 kHz). Heave, pitch and roll
+// acceleration, suspension travel and tyre force RMS against Sprung's within 0.5 %.
+TEST(DefinedModels, FullCarOnTwoCoherentTracksMatchesTheExactlyIntegratedHandBuiltModel) {
+  auto d = std::make_shared<sim::ModelDefinition>(*LoadExample("full_car_7dof.yaml"));
+  for (const char* road : {"road_rl", "road_rr"}) {
+    d->outputs.push_back({road, "", "", "", "", road, "", "displacement", 0.0});
+  }
+  const HandFullCar car = HandBuilt(*d);
+  sim::EvaluateInput in;
+  in.model.definition = d;
+  sim::ScenarioSpec s;
+  s.name = "road";
+  s.duration = 10.0;
+  s.sample_rate = 2000.0;
+  s.speed = 20.0;
+  s.excitation = {"iso8608", {{"seed", 5.0}, {"track_width", 1.55}}, "C", {}, {}};
+  in.scenarios = {s};
+  const std::vector<std::string> roads = {"road_fl", "road_fr", "road_rl", "road_rr"};
+  const std::vector<std::string> outputs = {"body_acc", "pitch_acc", "roll_acc", "travel_fl",
+                                            "travel_rr", "tyre_force_fl"};
+  for (const std::string& o : roads) in.series.push_back({"road", o});
+  for (const std::string& o : outputs) in.series.push_back({"road", o});
+  const sim::CandidateResult r = Simulate(in, {});
+  ASSERT_EQ(r.series.size(), roads.size() + outputs.size());
+  const std::vector<double>& fl = r.series[0].values;
+  const std::vector<double>& fr = r.series[1].values;
+  const std::vector<double>& rl = r.series[2].values;
+  // The tracks differ (coherent, not equal) and the rear wheels see the front's road later.
+  double track_difference = 0.0;
+  for (size_t k = 0; k < fl.size(); ++k) track_difference += std::abs(fl[k] - fr[k]);
+  EXPECT_GT(track_difference / fl.size(), 1e-4);
+  const int delay = static_cast<int>(std::lround((Default(*d, "a") + Default(*d, "b")) / 20.0 *
+                                                 2000.0));
+  EXPECT_NEAR(rl[2000 + delay], fl[2000], 1e-3 * std::abs(fl[2000]) + 1e-6);
+
+  // x = [q; q'], x' = A x + B u; over one sample u is linear, so z = [x; u; du/dt] has
+  // z' = F z and x(k+1) = E11 x(k) + E12 u(k) + E13 (u(k+1) - u(k)) / h with E = exp(F h).
+  const double h = 1.0 / s.sample_rate;
+  const Eigen::MatrixXd minv = car.m.inverse();
+  Eigen::MatrixXd f = Eigen::MatrixXd::Zero(22, 22);
+  f.block(0, 7, 7, 7) = Eigen::MatrixXd::Identity(7, 7);
+  f.block(7, 0, 7, 7) = -minv * car.k;
+  f.block(7, 7, 7, 7) = -minv * car.c;
+  f.block(7, 14, 7, 4) = minv * car.kt_in;
+  f.block(14, 18, 4, 4) = Eigen::MatrixXd::Identity(4, 4);
+  const Eigen::MatrixXd e = (f * h).exp();
+  const size_t n = fl.size();
+  std::vector<std::vector<double>> hand(outputs.size(), std::vector<double>(n));
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(14);
+  auto road_at = [&](size_t k) {
+    Eigen::Vector4d u;
+    for (int i = 0; i < 4; ++i) u[i] = r.series[i].values[k];
+    return u;
+  };
+  for (size_t k = 0; k < n; ++k) {
+    const Eigen::Vector4d u = road_at(k);
+    const Eigen::VectorXd q = x.head(7), qd = x.tail(7);
+    const Eigen::VectorXd acc = minv * (-car.k * q - car.c * qd + car.kt_in * u);
+    const Eigen::Vector4d corner = car.g * q.head(3);
+    hand[0][k] = acc[0];
+    hand[1][k] = acc[1];
+    hand[2][k] = acc[2];
+    hand[3][k] = corner[0] - q[3];
+    hand[4][k] = corner[3] - q[6];
+    hand[5][k] = car.kt_in(3, 0) * (u[0] - q[3]);
+    if (k + 1 < n) {
+      x = e.topLeftCorner(14, 14) * x + e.block(0, 14, 14, 4) * u +
+          e.block(0, 18, 14, 4) * ((road_at(k + 1) - u) / h);
+    }
+  }
+  auto rms = [](const std::vector<double>& v) {
+    double sum = 0.0;
+    for (double y : v) sum += y * y;
+    return std::sqrt(sum / static_cast<double>(v.size()));
+  };
+  for (size_t o = 0; o < outputs.size(); ++o) {
+    const double sprung = rms(r.series[roads.size() + o].values);
+    const double exact = rms(hand[o]);
+    std::printf("%-14s Sprung %.6g  exact %.6g  difference %.2e\n", outputs[o].c_str(), sprung,
+                exact, std::abs(sprung - exact) / exact);
+    EXPECT_NEAR(sprung, exact, 0.005 * exact) << outputs[o];
   }
 }
 

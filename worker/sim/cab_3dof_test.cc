@@ -49,7 +49,7 @@ TEST(Cab3Dof, ModalFrequenciesAreTheEigenvaluesOfMInverseKBuiltFromSeed001Equati
   for (int i = 0; i < 3; ++i) expected.push_back(std::sqrt(solver.eigenvalues()(i).real()));
   std::sort(expected.begin(), expected.end());
   ASSERT_EQ(r->modes.size(), 3u);
-  EXPECT_EQ(r->dofs, (std::vector<std::string>{"bounce", "pitch", "roll"}));
+  EXPECT_EQ(r->dofs, (std::vector<std::string>{"cab.z", "cab.pitch", "cab.roll"}));
   for (int i = 0; i < 3; ++i) {
     EXPECT_NEAR(r->modes[i].undamped_rad_s, expected[i], 1e-9 * expected[i]) << i;
   }

@@ -36,7 +36,8 @@ const Mode* DominatedBy(const ModalResult& r, int dof, const std::vector<double>
 TEST(Cab6Dof, RollPitchVerticalAndLateralModesLieWithin2PercentOfSeed002Table2) {
   absl::StatusOr<ModalResult> r = ModalAnalysis(Cab());
   ASSERT_TRUE(r.ok()) << r.status();
-  ASSERT_EQ(r->dofs, (std::vector<std::string>{"x", "y", "z", "roll", "pitch", "yaw"}));
+  ASSERT_EQ(r->dofs, (std::vector<std::string>{"cab.x", "cab.y", "cab.z", "cab.roll", "cab.pitch",
+                                                "cab.yaw"}));
   ASSERT_EQ(r->modes.size(), 6u);
   const std::vector<double> inertia = {440, 440, 440, 400, 140, 260};  // the defaults
   struct Target {

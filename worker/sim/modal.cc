@@ -54,6 +54,9 @@ absl::StatusOr<ModalResult> ModalAnalysis(const ModelSpec& spec,
     return absl::InternalError("damped eigenproblem did not converge");
   }
 
+  // EigenSolver::eigenvectors() builds and normalises the whole matrix on every call: once
+  // here, not per pair in the loop below (that was O(n^4), 11 s for a 200-DOF chain).
+  const Eigen::MatrixXcd damped_vectors = damped.eigenvectors();
   ModalResult result;
   result.dofs = model->dofs();
   std::vector<bool> used(2 * n, false);
@@ -75,7 +78,7 @@ absl::StatusOr<ModalResult> ModalAnalysis(const ModelSpec& spec,
     double best_mac = -1.0;
     for (int j = 0; j < 2 * n; ++j) {
       if (used[j] || damped.eigenvalues()(j).imag() < 0.0) continue;
-      const double mac = Mac(phi, damped.eigenvectors().col(j).head(n));
+      const double mac = Mac(phi, damped_vectors.col(j).head(n));
       if (mac > best_mac) {
         best_mac = mac;
         best = j;

@@ -58,7 +58,7 @@ TEST(HalfCarModal, Seed004UndampedFrequenciesAre5Point4652And6Point0273RadPerSec
   ASSERT_EQ(r->modes.size(), 2u);
   EXPECT_NEAR(r->modes[0].undamped_rad_s, 5.4652, 5.4652 * 2e-5);
   EXPECT_NEAR(r->modes[1].undamped_rad_s, 6.0273, 6.0273 * 2e-5);
-  EXPECT_EQ(r->dofs, (std::vector<std::string>{"bounce", "pitch"}));
+  EXPECT_EQ(r->dofs, (std::vector<std::string>{"body.z", "body.pitch"}));
   for (const Mode& m : r->modes) {
     EXPECT_GT(m.damping_ratio, 0.0);
     EXPECT_LT(m.damping_ratio, 1.0);

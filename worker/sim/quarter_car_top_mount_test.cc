@@ -1,6 +1,6 @@
 // The seed-000 quarter vehicle with its damper top mount, through the public Prepare/Evaluate
 // path and the solver.
-#include "worker/sim/models/quarter_car_top_mount.h"
+#include "worker/sim/models/topology.h"
 
 #include <algorithm>
 #include <cmath>

@@ -73,12 +73,13 @@ TEST(CompiledModel, HalfCarGeometryFollowsTheWheelbaseOfTheCandidate) {
   ASSERT_EQ(model->num_inputs(), 2);
   EXPECT_EQ(model->inputs()[0].axle_offset, 0.0);
   EXPECT_DOUBLE_EQ(model->inputs()[1].axle_offset, 2.5);
-  EXPECT_EQ(model->connections()[0].dof, (std::vector<double>{1.0, 1.0}));
-  EXPECT_EQ(model->connections()[1].dof, (std::vector<double>{1.0, -1.5}));
-  // K of the seed values: [k1 + k2, k1 l1 - k2 l2; ., k1 l1^2 + k2 l2^2].
+  // Pitch is ISO 8855's (positive lowers the front): the front moves by z - l1 pitch.
+  EXPECT_EQ(model->connections()[0].dof, (std::vector<double>{1.0, -1.0}));
+  EXPECT_EQ(model->connections()[1].dof, (std::vector<double>{1.0, 1.5}));
+  // K of the seed values: [k1 + k2, k2 l2 - k1 l1; ., k1 l1^2 + k2 l2^2].
   const Eigen::MatrixXd k = model->Stiffness();
   EXPECT_DOUBLE_EQ(k(0, 0), 29350.0 + 24730.0);
-  EXPECT_DOUBLE_EQ(k(0, 1), 29350.0 - 24730.0 * 1.5);
+  EXPECT_DOUBLE_EQ(k(0, 1), 24730.0 * 1.5 - 29350.0);
   EXPECT_DOUBLE_EQ(k(1, 1), 29350.0 + 24730.0 * 2.25);
 }
 

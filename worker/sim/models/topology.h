@@ -4,8 +4,9 @@
 // elements; static topologies (benchmark functions) evaluate outputs directly. Topologies are
 // process-wide singletons, immutable and thread-safe.
 //
-// Adding a topology: subclass DynamicTopology (see quarter_car.cc for a compact example) and
-// add it to the list in Topologies() (topology.cc).
+// The built-in vehicles are definitions (models/*.yaml, defined_topology.h): adding a vehicle
+// is adding a file there. Another kind of topology (a rig with its own equations,
+// component_rig.cc) subclasses DynamicTopology and joins the list in Topologies() (topology.cc).
 #ifndef SPRUNG_WORKER_SIM_MODELS_TOPOLOGY_H_
 #define SPRUNG_WORKER_SIM_MODELS_TOPOLOGY_H_
 

@@ -11,7 +11,7 @@
 #include "Eigen/Core"
 #include "gtest/gtest.h"
 #include "unsupported/Eigen/MatrixFunctions"
-#include "worker/sim/models/quarter_car.h"
+#include "worker/sim/models/topology.h"
 #include "worker/sim/solver/solver.h"
 #include "worker/sim/solver/test_util.h"
 
@@ -25,7 +25,7 @@ using testing::BuildModel;
 constexpr double kMs = 395.0, kMu = 38.0, kKs = 29300.0, kCs = 3000.0, kKt = 290000.0, kCt = 3100.0;
 
 int Output(const char* name) {
-  const std::vector<OutputInfo>& outs = QuarterCarTopology().info().outputs;
+  const std::vector<OutputInfo>& outs = FindTopology("quarter_car")->info().outputs;
   for (size_t i = 0; i < outs.size(); ++i) {
     if (outs[i].name == name) return static_cast<int>(i);
   }
