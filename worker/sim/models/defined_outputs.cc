@@ -131,10 +131,7 @@ absl::StatusOr<OutputSource> DefinedTopology::ParseSource(const DefinitionOutput
 
 absl::Status DefinedTopology::AddOutputs(const ModelDefinition& d) {
   const std::string list = absl::StrCat(kField, ".outputs");
-  if (d.outputs.size() > DefinitionLimits::kMaxOutputs) {
-    return FieldError(list, absl::StrCat(d.outputs.size(), " outputs exceed the limit of ",
-                                         DefinitionLimits::kMaxOutputs));
-  }
+  SPRUNG_RETURN_IF_ERROR(CheckCount("outputs", d.outputs.size(), DefinitionLimits::kMaxOutputs));
   std::set<std::string, std::less<>> names;
   auto add = [&](std::vector<OutputSource> sources, OutputInfo info) {
     names.insert(info.name);

@@ -27,11 +27,8 @@ absl::StatusOr<Expression> DefinedTopology::Parse(const std::string& field,
 }
 
 absl::Status DefinedTopology::AddParameters(const ModelDefinition& d) {
-  if (d.parameters.size() > DefinitionLimits::kMaxParameters) {
-    return FieldError(absl::StrCat(kField, ".parameters"),
-                      absl::StrCat(d.parameters.size(), " parameters exceed the limit of ",
-                                   DefinitionLimits::kMaxParameters));
-  }
+  SPRUNG_RETURN_IF_ERROR(CheckCount("parameters", d.parameters.size(),
+                                    DefinitionLimits::kMaxParameters));
   for (size_t i = 0; i < d.parameters.size(); ++i) {
     const DefinitionParameter& p = d.parameters[i];
     const std::string field = absl::StrCat(kField, ".parameters[", i, "]");
@@ -84,24 +81,14 @@ absl::StatusOr<Expression> DefinedTopology::MassProperty(const std::string& fiel
 absl::Status DefinedTopology::AddBodies(const ModelDefinition& d) {
   const std::string list = absl::StrCat(kField, ".bodies");
   if (d.bodies.empty()) return FieldError(list, "a model needs at least one body");
-  if (d.bodies.size() > DefinitionLimits::kMaxBodies) {
-    return FieldError(list, absl::StrCat(d.bodies.size(), " bodies exceed the limit of ",
-                                         DefinitionLimits::kMaxBodies));
-  }
+  SPRUNG_RETURN_IF_ERROR(CheckCount("bodies", d.bodies.size(), DefinitionLimits::kMaxBodies));
   static const char* const kInertia[3] = {"ixx", "iyy", "izz"};
   static const char* const kInertiaText[3] = {"roll", "pitch", "yaw"};
   for (size_t b = 0; b < d.bodies.size(); ++b) {
     const DefinitionBody& body = d.bodies[b];
     const std::string field = absl::StrCat(list, "[", b, "]");
     SPRUNG_RETURN_IF_ERROR(CheckName(field + ".name", body.name));
-    if (body.name == kGround) {
-      return FieldError(field + ".name", "'ground' is the fixed frame; choose another name");
-    }
-    if (nodes_.count(body.name) > 0) {
-      return FieldError(field + ".name", absl::StrCat("duplicate name '", body.name,
-                                                      "' (bodies, points and inputs share "
-                                                      "one namespace)"));
-    }
+    SPRUNG_RETURN_IF_ERROR(CheckNewNode(field + ".name", body.name));
     BodyPlan plan;
     plan.name = body.name;
     plan.dof.fill(-1);
@@ -153,12 +140,7 @@ absl::Status DefinedTopology::AddBodies(const ModelDefinition& d) {
       const DefinitionPoint& p = body.points[k];
       const std::string pfield = absl::StrCat(field, ".points[", k, "]");
       SPRUNG_RETURN_IF_ERROR(CheckName(pfield + ".name", p.name));
-      if (p.name == kGround || nodes_.count(p.name) > 0) {
-        return FieldError(pfield + ".name",
-                          absl::StrCat("duplicate name '", p.name,
-                                       "' (bodies, points and inputs share one namespace; "
-                                       "'ground' is reserved)"));
-      }
+      SPRUNG_RETURN_IF_ERROR(CheckNewNode(pfield + ".name", p.name));
       if (points_.size() >= DefinitionLimits::kMaxPoints) {
         return FieldError(pfield, absl::StrCat("the model exceeds the limit of ",
                                                DefinitionLimits::kMaxPoints, " points"));
@@ -180,21 +162,12 @@ absl::Status DefinedTopology::AddBodies(const ModelDefinition& d) {
 }
 
 absl::Status DefinedTopology::AddInputs(const ModelDefinition& d) {
-  if (d.inputs.size() > DefinitionLimits::kMaxInputs) {
-    return FieldError(absl::StrCat(kField, ".inputs"),
-                      absl::StrCat(d.inputs.size(), " inputs exceed the limit of ",
-                                   DefinitionLimits::kMaxInputs));
-  }
+  SPRUNG_RETURN_IF_ERROR(CheckCount("inputs", d.inputs.size(), DefinitionLimits::kMaxInputs));
   for (size_t i = 0; i < d.inputs.size(); ++i) {
     const DefinitionInput& in = d.inputs[i];
     const std::string field = absl::StrCat(kField, ".inputs[", i, "]");
     SPRUNG_RETURN_IF_ERROR(CheckName(field + ".name", in.name));
-    if (in.name == kGround || nodes_.count(in.name) > 0) {
-      return FieldError(field + ".name",
-                        absl::StrCat("duplicate name '", in.name,
-                                     "' (bodies, points and inputs share one namespace; "
-                                     "'ground' is reserved)"));
-    }
+    SPRUNG_RETURN_IF_ERROR(CheckNewNode(field + ".name", in.name));
     InputPlan plan;
     if (!in.kind.empty() && in.kind != "road" && in.kind != "frame") {
       return FieldError(field + ".kind",
@@ -213,6 +186,14 @@ absl::Status DefinedTopology::AddInputs(const ModelDefinition& d) {
     inputs_.push_back(std::move(plan));
   }
   return absl::OkStatus();
+}
+
+absl::Status DefinedTopology::CheckNewNode(const std::string& field,
+                                          const std::string& name) const {
+  if (name == kGround) return FieldError(field, "'ground' is the fixed frame; choose another name");
+  if (nodes_.count(name) == 0) return absl::OkStatus();
+  return FieldError(field, absl::StrCat("duplicate name '", name,
+                                        "' (bodies, points and inputs share one namespace)"));
 }
 
 std::vector<std::string> DefinedTopology::NodeNames(bool with_inputs) const {
@@ -246,10 +227,8 @@ absl::StatusOr<Node> DefinedTopology::FindNode(const std::string& field, const s
 
 absl::Status DefinedTopology::AddConnections(const ModelDefinition& d) {
   const std::string list = absl::StrCat(kField, ".connections");
-  if (d.connections.size() > DefinitionLimits::kMaxConnections) {
-    return FieldError(list, absl::StrCat(d.connections.size(), " connections exceed the limit of ",
-                                         DefinitionLimits::kMaxConnections));
-  }
+  SPRUNG_RETURN_IF_ERROR(CheckCount("connections", d.connections.size(),
+                                    DefinitionLimits::kMaxConnections));
   std::set<std::string, std::less<>> element_names;
   for (size_t c = 0; c < d.connections.size(); ++c) {
     const DefinitionConnection& dc = d.connections[c];

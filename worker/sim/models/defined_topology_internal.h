@@ -37,6 +37,13 @@ inline absl::Status FieldError(const std::string& field, const std::string& mess
   return absl::InvalidArgumentError(absl::StrCat(field, ": ", message));
 }
 
+// "model.definition.<list>: N <list> exceed the limit of L" when count > limit.
+inline absl::Status CheckCount(const char* list, std::size_t count, int limit) {
+  if (count <= static_cast<std::size_t>(limit)) return absl::OkStatus();
+  return FieldError(absl::StrCat(kField, ".", list),
+                    absl::StrCat(count, " ", list, " exceed the limit of ", limit));
+}
+
 inline bool IsIdentifier(const std::string& name) {
   if (name.empty() || std::isdigit(static_cast<unsigned char>(name[0]))) return false;
   for (char c : name) {
@@ -200,6 +207,8 @@ class DefinedTopology final : public DynamicTopology {
                                           const char* unit, const char* description);
   absl::StatusOr<Node> FindNode(const std::string& field, const std::string& name,
                                 bool allow_input) const;
+  // OK when `name` is free for a new body, point or input.
+  absl::Status CheckNewNode(const std::string& field, const std::string& name) const;
   std::vector<std::string> NodeNames(bool with_inputs) const;
 
   Geometry Evaluate(std::span<const double> values) const;
