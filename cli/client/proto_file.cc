@@ -140,7 +140,11 @@ absl::Status InlineDefinitionFiles(nlohmann::json* node, const std::string& path
         value["definition"].is_string()) {
       const std::filesystem::path file =
           std::filesystem::path(path).parent_path() / value["definition"].get<std::string>();
-      absl::StatusOr<nlohmann::json> definition = ReadYamlOrJsonFile(file.string());
+      // The included file is read as it is: includes do not nest (a file naming itself would
+      // recurse for ever).
+      absl::StatusOr<std::string> text = ReadTextFile(file.string());
+      absl::StatusOr<nlohmann::json> definition =
+          text.ok() ? YamlToJson(*text, file.string()) : absl::StatusOr<nlohmann::json>(text.status());
       if (!definition.ok()) {
         return absl::Status(definition.status().code(),
                             absl::StrCat(path, ": model.definition: ",

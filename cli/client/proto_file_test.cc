@@ -1,5 +1,9 @@
 #include "cli/client/proto_file.h"
 
+#include <filesystem>
+#include <fstream>
+#include <string>
+
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "sprung/v1/simulator.pb.h"
@@ -63,6 +67,45 @@ TEST(ProtoFile, MissingFileIsNotFoundNamingThePath) {
   const absl::Status status = ReadMessageFile("/nonexistent/sprung.yaml", &scenario);
   EXPECT_EQ(status.code(), absl::StatusCode::kNotFound);
   EXPECT_THAT(status.message(), HasSubstr("/nonexistent/sprung.yaml"));
+}
+
+}  // namespace
+}  // namespace sprung::cli
+
+namespace sprung::cli {
+namespace {
+
+std::string WriteFile(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+TEST(ProtoFile, AModelDefinitionFileIsInlinedRelativeToTheSpec) {
+  const std::filesystem::path dir =
+      std::filesystem::path(::testing::TempDir()) / "proto_file_include";
+  std::filesystem::create_directories(dir / "models");
+  WriteFile(dir / "models" / "car.yaml", "name: car\nbodies: [{name: b, mass: 1}]\n");
+  const std::string spec = WriteFile(dir / "spec.yaml", "model: {definition: models/car.yaml}\n");
+  absl::StatusOr<nlohmann::json> json = ReadYamlOrJsonFile(spec);
+  ASSERT_TRUE(json.ok()) << json.status();
+  EXPECT_EQ((*json)["model"]["definition"]["name"], "car");
+  // A missing file is named with the spec that names it.
+  const std::string bad = WriteFile(dir / "bad.yaml", "model: {definition: models/none.yaml}\n");
+  absl::StatusOr<nlohmann::json> missing = ReadYamlOrJsonFile(bad);
+  ASSERT_FALSE(missing.ok());
+  EXPECT_NE(std::string(missing.status().message()).find("bad.yaml: model.definition: "),
+            std::string::npos);
+}
+
+// Includes do not nest: a file naming itself is read once, not for ever.
+TEST(ProtoFile, ADefinitionFileThatNamesItselfIsReadOnce) {
+  const std::filesystem::path dir =
+      std::filesystem::path(::testing::TempDir()) / "proto_file_self";
+  std::filesystem::create_directories(dir);
+  const std::string self = WriteFile(dir / "self.yaml", "model: {definition: self.yaml}\n");
+  absl::StatusOr<nlohmann::json> json = ReadYamlOrJsonFile(self);
+  ASSERT_TRUE(json.ok()) << json.status();
+  EXPECT_EQ((*json)["model"]["definition"]["model"]["definition"], "self.yaml");
 }
 
 }  // namespace

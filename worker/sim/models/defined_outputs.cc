@@ -58,13 +58,10 @@ absl::StatusOr<OutputSource> DefinedTopology::ParseSource(const DefinitionOutput
       *unit = kLinearUnit[source.derivative];
       return source;
     }
-    std::vector<std::string> known;
-    for (size_t k = 0; k < bodies_.size(); ++k) {
-      if (bodies_[k].name == out.body) source.index = static_cast<int>(k);
-      known.push_back(bodies_[k].name);
-    }
+    source.index = Lookup(body_index_, out.body);
     if (source.index < 0) {
-      return FieldError(field + ".body", text::UnknownNameMessage("body", out.body, known));
+      return FieldError(field + ".body",
+                        text::UnknownNameMessage("body", out.body, Names(body_index_)));
     }
     if (bodies_[source.index].dof[axis] < 0) {
       return FieldError(field + ".direction",
@@ -75,14 +72,11 @@ absl::StatusOr<OutputSource> DefinedTopology::ParseSource(const DefinitionOutput
     return source;
   }
   if (!out.connection.empty()) {
-    std::vector<std::string> known;
-    for (size_t k = 0; k < info_.connections.size(); ++k) {
-      if (info_.connections[k].name == out.connection) source.index = static_cast<int>(k);
-      known.push_back(info_.connections[k].name);
-    }
+    source.index = Lookup(connection_index_, out.connection);
     if (source.index < 0) {
       return FieldError(field + ".connection",
-                        text::UnknownNameMessage("connection", out.connection, known));
+                        text::UnknownNameMessage("connection", out.connection,
+                                                 Names(connection_index_)));
     }
     int q = 0;
     SPRUNG_RETURN_IF_ERROR(one_of({"deflection", "rate", "force"}, &q));
@@ -93,24 +87,19 @@ absl::StatusOr<OutputSource> DefinedTopology::ParseSource(const DefinitionOutput
     return source;
   }
   if (!out.element.empty()) {
-    std::vector<std::string> known;
-    const BuiltinElement* element = nullptr;
-    for (const BuiltinElement& b : builtins_) {
-      if (b.name == out.element) element = &b;
-      known.push_back(b.name);
+    const int e = Lookup(element_index_, out.element);
+    if (e < 0) {
+      return FieldError(field + ".element",
+                        text::UnknownNameMessage("element", out.element, Names(element_index_)));
     }
-    if (element == nullptr) {
-      return FieldError(field + ".element", text::UnknownNameMessage("element", out.element, known));
-    }
+    const BuiltinElement* element = &builtins_[e];
     const ElementType* type = FindElementType(element->type);
     std::vector<std::string> quantities = {"force"};
     for (const OutputInfo& q : type->quantities) quantities.push_back(q.name);
     int q = 0;
     SPRUNG_RETURN_IF_ERROR(one_of(quantities, &q));
     source.kind = OutputSource::kElement;
-    for (size_t k = 0; k < info_.connections.size(); ++k) {
-      if (info_.connections[k].name == element->connection) source.index = static_cast<int>(k);
-    }
+    source.index = Lookup(connection_index_, element->connection);
     source.element = element->name;
     source.quantity = q - 1;
     *unit = q == 0 ? "N" : type->quantities[q - 1].unit;
@@ -133,10 +122,22 @@ absl::Status DefinedTopology::AddOutputs(const ModelDefinition& d) {
   const std::string list = absl::StrCat(kField, ".outputs");
   SPRUNG_RETURN_IF_ERROR(CheckCount("outputs", d.outputs.size(), DefinitionLimits::kMaxOutputs));
   std::set<std::string, std::less<>> names;
-  auto add = [&](std::vector<OutputSource> sources, OutputInfo info) {
-    names.insert(info.name);
+  int terms = 0;
+  // Default names are made from the model's names and may meet ("p" + "_z_disp" is the input
+  // "p_z" + "_disp"), so every name is checked, and the total is bounded like listed outputs.
+  auto add = [&](std::vector<OutputSource> sources, OutputInfo info) -> absl::Status {
+    if (!names.insert(info.name).second) {
+      return FieldError(list, absl::StrCat("two outputs are called '", info.name,
+                                           "'; list the outputs with names of their own"));
+    }
+    terms += static_cast<int>(sources.size());
+    if (terms > DefinitionLimits::kMaxOutputs) {
+      return FieldError(list, absl::StrCat("more than ", DefinitionLimits::kMaxOutputs,
+                                           " output terms; list fewer outputs"));
+    }
     outputs_.push_back(std::move(sources));
     info_.outputs.push_back(std::move(info));
+    return absl::OkStatus();
   };
   if (d.outputs.empty()) {
     // Every DOF's motion, every connection's deflection and force, every input.
@@ -154,9 +155,10 @@ absl::Status DefinedTopology::AddOutputs(const ModelDefinition& d) {
           source.derivative = k;
           static const char* const kLinearUnit[3] = {"m", "m/s", "m/s^2"};
           static const char* const kAngularUnit[3] = {"rad", "rad/s", "rad/s^2"};
-          add({source}, {absl::StrCat(bodies_[b].name, "_", kAxes[axis], "_", kSuffix[k]),
+          SPRUNG_RETURN_IF_ERROR(add(
+              {source}, {absl::StrCat(bodies_[b].name, "_", kAxes[axis], "_", kSuffix[k]),
                          rotation ? kAngularUnit[k] : kLinearUnit[k],
-                         absl::StrCat(kMotion[k], " of ", bodies_[b].name, " in ", kAxes[axis])});
+                         absl::StrCat(kMotion[k], " of ", bodies_[b].name, " in ", kAxes[axis])}));
         }
       }
     }
@@ -165,16 +167,18 @@ absl::Status DefinedTopology::AddOutputs(const ModelDefinition& d) {
       source.kind = OutputSource::kConnection;
       source.index = static_cast<int>(c);
       const std::string& name = info_.connections[c].name;
-      add({source}, {name + "_deflection", "m", "deflection of " + name + ", extension positive"});
+      SPRUNG_RETURN_IF_ERROR(
+          add({source}, {name + "_deflection", "m", "deflection of " + name + ", extension positive"}));
       source.force = true;
-      add({source}, {name + "_force", "N", "force of " + name + ", tension positive"});
+      SPRUNG_RETURN_IF_ERROR(
+          add({source}, {name + "_force", "N", "force of " + name + ", tension positive"}));
     }
     for (size_t i = 0; i < inputs_.size(); ++i) {
       OutputSource source;
       source.kind = OutputSource::kInputMotion;
       source.index = static_cast<int>(i);
       const std::string& name = info_.input_channels[i];
-      add({source}, {name + "_disp", "m", "displacement of input " + name});
+      SPRUNG_RETURN_IF_ERROR(add({source}, {name + "_disp", "m", "displacement of input " + name}));
     }
     return absl::OkStatus();
   }
@@ -209,7 +213,7 @@ absl::Status DefinedTopology::AddOutputs(const ModelDefinition& d) {
         sources.push_back(std::move(source));
       }
     }
-    add(std::move(sources), std::move(info));
+    SPRUNG_RETURN_IF_ERROR(add(std::move(sources), std::move(info)));
   }
   return absl::OkStatus();
 }

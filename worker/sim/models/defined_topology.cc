@@ -21,7 +21,7 @@ namespace defined_internal {
 
 absl::StatusOr<Expression> DefinedTopology::Parse(const std::string& field,
                                                   const std::string& text) const {
-  absl::StatusOr<Expression> e = Expression::Parse(text, parameter_names_);
+  absl::StatusOr<Expression> e = Expression::Parse(text, parameter_index_);
   if (!e.ok()) return FieldError(field, std::string(e.status().message()));
   return e;
 }
@@ -33,10 +33,8 @@ absl::Status DefinedTopology::AddParameters(const ModelDefinition& d) {
     const DefinitionParameter& p = d.parameters[i];
     const std::string field = absl::StrCat(kField, ".parameters[", i, "]");
     SPRUNG_RETURN_IF_ERROR(CheckName(field + ".name", p.name));
-    for (const std::string& known : parameter_names_) {
-      if (known == p.name) {
-        return FieldError(field + ".name", absl::StrCat("duplicate parameter '", p.name, "'"));
-      }
+    if (parameter_index_.count(p.name) > 0) {
+      return FieldError(field + ".name", absl::StrCat("duplicate parameter '", p.name, "'"));
     }
     ParameterInfo info{p.name, p.unit, p.description, p.default_value, p.min, p.max};
     if (p.min == 0.0 && p.max == 0.0) {
@@ -50,10 +48,9 @@ absl::Status DefinedTopology::AddParameters(const ModelDefinition& d) {
     if (absl::Status s = CheckParameterValue(info, p.name, p.default_value); !s.ok()) {
       return FieldError(field + ".default", std::string(s.message()));
     }
-    parameter_names_.push_back(p.name);
+    parameter_index_[p.name] = static_cast<int>(info_.parameters.size());
     info_.parameters.push_back(std::move(info));
   }
-  num_declared_ = static_cast<int>(d.parameters.size());
   return absl::OkStatus();
 }
 
@@ -156,6 +153,7 @@ absl::Status DefinedTopology::AddBodies(const ModelDefinition& d) {
       point_names_.push_back(p.name);
       points_.push_back(std::move(point));
     }
+    body_index_[body.name] = static_cast<int>(bodies_.size());
     bodies_.push_back(std::move(plan));
   }
   return absl::OkStatus();
@@ -234,10 +232,8 @@ absl::Status DefinedTopology::AddConnections(const ModelDefinition& d) {
     const DefinitionConnection& dc = d.connections[c];
     const std::string field = absl::StrCat(list, "[", c, "]");
     SPRUNG_RETURN_IF_ERROR(CheckName(field + ".name", dc.name));
-    for (const ConnectionInfo& known : info_.connections) {
-      if (known.name == dc.name) {
-        return FieldError(field + ".name", absl::StrCat("duplicate connection '", dc.name, "'"));
-      }
+    if (connection_index_.count(dc.name) > 0) {
+      return FieldError(field + ".name", absl::StrCat("duplicate connection '", dc.name, "'"));
     }
     ConnectionPlan plan;
     SPRUNG_ASSIGN_OR_RETURN(Node from, FindNode(field + ".from", dc.from, false));
@@ -246,6 +242,14 @@ absl::Status DefinedTopology::AddConnections(const ModelDefinition& d) {
     if (plan.to.kind == Node::kPoint && plan.to.index == plan.from) {
       return FieldError(field + ".to", absl::StrCat("the connection joins '", dc.from,
                                                     "' to itself"));
+    }
+    // Two points of one rigid body never move apart: such a row is a force of the body on
+    // itself, not a restraint.
+    if (plan.to.kind == Node::kPoint && points_[plan.to.index].body == points_[plan.from].body) {
+      return FieldError(field + ".to",
+                        absl::StrCat("'", dc.from, "' and '", dc.to, "' are on the same body ",
+                                     bodies_[points_[plan.from].body].name,
+                                     "; a connection joins two bodies"));
     }
     plan.direction = dc.direction.empty() ? kZ : AxisIndex(dc.direction);
     if (plan.direction < 0 || plan.direction > kZ) {
@@ -281,21 +285,26 @@ absl::Status DefinedTopology::AddConnections(const ModelDefinition& d) {
           builtin.role_defaults.push_back({role, value});
           continue;
         }
-        bool declared = false;
-        for (int k = 0; k < num_declared_; ++k) declared |= parameter_names_[k] == text;
-        if (!declared) {
-          const std::vector<std::string> names(parameter_names_.begin(),
-                                               parameter_names_.begin() + num_declared_);
+        const int index = Lookup(parameter_index_, text);
+        if (index < 0) {
           return FieldError(rfield, absl::StrCat("'", text,
                                                  "' is neither a number nor a declared "
                                                  "parameter ",
-                                                 text::KnownNamesHint(text, names)));
+                                                 text::KnownNamesHint(text, Names(parameter_index_))));
         }
         builtin.roles.push_back({role, text});
+        // The element may assume its role's range, which the declared parameter's may exceed:
+        // every candidate's value is checked against it (CheckValues), the default here.
+        bound_roles_.push_back({index, type->info.parameters[r], absl::StrCat(de.name, ".", role)});
+        if (absl::Status s = CheckBoundRoles(DefaultValues()); !s.ok()) {
+          return FieldError(rfield, absl::StrCat(s.message(), " at the parameter's default"));
+        }
       }
       info.default_elements.push_back(absl::StrCat(de.name, ":", de.type));
+      element_index_[de.name] = static_cast<int>(builtins_.size());
       builtins_.push_back(std::move(builtin));
     }
+    connection_index_[dc.name] = static_cast<int>(info_.connections.size());
     info_.connections.push_back(std::move(info));
     connections_.push_back(plan);
   }
@@ -386,12 +395,28 @@ absl::Status DefinedTopology::CheckMassProperties(std::span<const double> values
 }
 
 absl::Status DefinedTopology::CheckValues(std::span<const double> model_values) const {
+  SPRUNG_RETURN_IF_ERROR(CheckBoundRoles(model_values));
   return CheckMassProperties(model_values, false);
 }
 
-absl::Status DefinedTopology::CheckRestrained() {
+absl::Status DefinedTopology::CheckBoundRoles(std::span<const double> values) const {
+  for (const BoundRole& b : bound_roles_) {
+    if (absl::Status s = CheckParameterValue(b.role, b.name, values[b.parameter]); !s.ok()) {
+      return absl::InvalidArgumentError(absl::StrCat(
+          s.message(), " (from parameter ", info_.parameters[b.parameter].name, ")"));
+    }
+  }
+  return absl::OkStatus();
+}
+
+std::vector<double> DefinedTopology::DefaultValues() const {
   std::vector<double> defaults;
   for (const ParameterInfo& p : info_.parameters) defaults.push_back(p.default_value);
+  return defaults;
+}
+
+absl::Status DefinedTopology::CheckRestrained() {
+  const std::vector<double> defaults = DefaultValues();
   SPRUNG_RETURN_IF_ERROR(CheckMassProperties(defaults, true));
   const std::vector<ModelConnection> rows = Rows(Evaluate(defaults), {});
   const int n = static_cast<int>(dofs_.size());
@@ -400,7 +425,8 @@ absl::Status DefinedTopology::CheckRestrained() {
     for (int i = 0; i < n; ++i) a(static_cast<Eigen::Index>(c), i) = rows[c].dof[i];
   }
   for (int i = 0; i < n; ++i) {
-    if (a.col(i).cwiseAbs().maxCoeff() > 0.0 && rows.size() > 0) continue;
+    // (No rows at all: every DOF is free. Eigen's maxCoeff of an empty column is undefined.)
+    if (!rows.empty() && a.col(i).cwiseAbs().maxCoeff() > 0.0) continue;
     return FieldError(absl::StrCat(kField, ".connections"),
                       absl::StrCat("no connection restrains the DOF ", dofs_[i],
                                    " (a free mechanism); connect a point of its body along "

@@ -44,6 +44,17 @@ inline absl::Status CheckCount(const char* list, std::size_t count, int limit) {
                     absl::StrCat(count, " ", list, " exceed the limit of ", limit));
 }
 
+// The index `name` has in `index`, or -1; and the names, in index order, for errors.
+inline int Lookup(const std::map<std::string, int, std::less<>>& index, std::string_view name) {
+  auto it = index.find(name);
+  return it == index.end() ? -1 : it->second;
+}
+inline std::vector<std::string> Names(const std::map<std::string, int, std::less<>>& index) {
+  std::vector<std::string> names(index.size());
+  for (const auto& [name, i] : index) names[i] = name;
+  return names;
+}
+
 inline bool IsIdentifier(const std::string& name) {
   if (name.empty() || std::isdigit(static_cast<unsigned char>(name[0]))) return false;
   for (char c : name) {
@@ -61,8 +72,10 @@ inline absl::Status CheckName(const std::string& field, const std::string& name)
 
 // The value when `text` is exactly a number.
 inline bool PlainNumber(const std::string& text, double* value) {
-  const char* begin = text.data();
-  const char* end = begin + text.size();
+  // from_chars takes no '+'; YAML and the CLI's reader do ("+250").
+  const char* begin = text.data() + (!text.empty() && text[0] == '+' ? 1 : 0);
+  const char* end = text.data() + text.size();
+  if (begin != text.data() && (begin == end || *begin == '-' || *begin == '+')) return false;
   const auto [stop, error] = std::from_chars(begin, end, *value);
   return error == std::errc() && stop == end && std::isfinite(*value);
 }
@@ -221,18 +234,29 @@ class DefinedTopology final : public DynamicTopology {
                                            std::string* unit) const;
   void AddTerms(const OutputSource& o, const Geometry& g,
                 const std::vector<Connection>& connections, std::vector<Term>* terms) const;
+  // A role bound to a declared parameter, checked against the role's own range.
+  struct BoundRole {
+    int parameter;
+    ParameterInfo role;
+    std::string name;  // "<element>.<role>"
+  };
+  absl::Status CheckBoundRoles(std::span<const double> values) const;
+  std::vector<double> DefaultValues() const;
   // Masses and inertias positive, coordinates and offsets finite.
   absl::Status CheckMassProperties(std::span<const double> values, bool defaults) const;
 
   ModelInfo info_;
   std::vector<BuiltinElement> builtins_;
-  std::vector<std::string> parameter_names_;  // info_.parameters' names, for expressions
-  int num_declared_ = 0;
+  // The declared parameters (the first of info_.parameters), for expressions and roles.
+  Expression::Names parameter_index_;
   std::vector<BodyPlan> bodies_;
   std::vector<PointPlan> points_;
   std::vector<InputPlan> inputs_;
   std::vector<ConnectionPlan> connections_;
   std::vector<std::vector<OutputSource>> outputs_;
+  // Name -> index of bodies_, info_.connections and builtins_, for outputs to look up.
+  std::map<std::string, int, std::less<>> body_index_, connection_index_, element_index_;
+  std::vector<BoundRole> bound_roles_;
   std::vector<std::string> dofs_;
   std::map<std::string, Node, std::less<>> nodes_;  // points (bodies included) and inputs
   std::vector<std::string> point_names_;

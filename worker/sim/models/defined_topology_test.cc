@@ -2,6 +2,7 @@
 // kinematics of points, parameters addressed as documented, and the size a worker must take.
 #include "worker/sim/models/defined_topology.h"
 
+#include <algorithm>
 #include <memory>
 #include <string>
 
@@ -75,7 +76,7 @@ std::string Refusal(const ModelDefinition& d) {
 }
 
 TEST(Expression, FollowsPrecedenceAndNamesItsErrors) {
-  const std::vector<std::string> names = {"l1", "l2"};
+  const Expression::Names names = {{"l1", 0}, {"l2", 1}};
   const std::vector<double> values = {1.25, 2.5};
   EXPECT_EQ(Expression::Parse("l1 + l2 * 2", names)->Evaluate(values), 6.25);
   EXPECT_EQ(Expression::Parse("-(l1 - l2) / 2", names)->Evaluate(values), 0.625);
@@ -269,6 +270,55 @@ TEST(DefinedTopology, RefusesAFreeMechanism) {
   d.bodies[0].dofs = {"z", "pitch"};
   for (DefinitionPoint& p : d.bodies[0].points) p.x = "0.5";
   EXPECT_THAT(Refusal(d), HasSubstr("the connections leave a combination of body.z, body.pitch"));
+}
+
+// Once a segfault: with no connection at all the restraint check read an empty column.
+TEST(DefinedTopology, RefusesAModelWithoutConnections) {
+  ModelDefinition d;
+  d.name = "m";
+  d.bodies.push_back({"b", "1", {}, "", "", "", {}});
+  EXPECT_THAT(Refusal(d), HasSubstr("no connection restrains the DOF b"));
+}
+
+TEST(DefinedTopology, RefusesAConnectionBetweenTwoPointsOfOneBody) {
+  ModelDefinition d = Base();
+  d.connections[4].from = "fl";
+  d.connections[4].to = "rr";
+  EXPECT_THAT(Refusal(d), HasSubstr("connections[4].to: 'fl' and 'rr' are on the same body body"));
+}
+
+// A role bound to a parameter keeps the role's own range (Maxwell's c must be >= 1e-3, where
+// the element divides by it) at the default and for every candidate.
+TEST(DefinedTopology, ARoleBoundToAParameterKeepsTheRolesRange) {
+  ModelDefinition d = Base();
+  d.parameters.push_back({"cd", "N s/m", "", 0.0, 0.0, 0.0});
+  d.connections[4].elements.push_back({"maxwell", "mx", {{"c", "cd"}}});
+  EXPECT_THAT(Refusal(d), HasSubstr("elements[1].parameters.c: parameter mx.c = 0 is outside"));
+  d.parameters.back().default_value = 500.0;
+  auto m = Compile(d);
+  ASSERT_TRUE(m.ok()) << m.status();
+  EXPECT_TRUE((*m)->Resolve({{"cd", 800.0}}).ok());
+  absl::StatusOr<std::vector<double>> bad = (*m)->Resolve({{"cd", -5.0}});
+  ASSERT_FALSE(bad.ok());
+  EXPECT_THAT(std::string(bad.status().message()),
+              HasSubstr("parameter mx.c = -5 is outside [0.001, "));
+  EXPECT_THAT(std::string(bad.status().message()), HasSubstr("(from parameter cd)"));
+}
+
+TEST(DefinedTopology, RefusesDefaultOutputNamesThatMeet) {
+  ModelDefinition d = Base();
+  d.inputs.push_back({"seat_z", "", "", ""});  // its "seat_z_disp" is the seat's too
+  EXPECT_THAT(Refusal(d), HasSubstr("model.definition.outputs: two outputs are called "
+                                    "'seat_z_disp'"));
+}
+
+TEST(DefinedTopology, APlusSignedMassIsAPlainNumberAndBecomesAParameter) {
+  ModelDefinition d = Base();
+  d.bodies[1].mass = "+80";
+  auto m = Compile(d);
+  ASSERT_TRUE(m.ok()) << m.status();
+  const std::vector<std::string> names = (*m)->ParameterNames();
+  EXPECT_NE(std::find(names.begin(), names.end(), "seat.mass"), names.end());
 }
 
 TEST(DefinedTopology, RefusesBadOutputs) {

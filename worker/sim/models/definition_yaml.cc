@@ -62,7 +62,9 @@ class Reader {
     const std::string text = Text(node, path);
     if (!ok() || text.empty()) return 0.0;
     double value = 0.0;
-    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+    // from_chars takes no '+'; YAML (and the CLI's reader) do.
+    const char* begin = text.data() + (text[0] == '+' && text.size() > 1 && text[1] != '-' ? 1 : 0);
+    const auto [end, error] = std::from_chars(begin, text.data() + text.size(), value);
     if (error != std::errc() || end != text.data() + text.size() || !std::isfinite(value)) {
       Fail(node, path, absl::StrCat("'", text, "' is not a finite number"));
     }
@@ -196,7 +198,7 @@ ModelDefinition Read(Reader& r, const YAML::Node& root) {
                                   const std::string& y_at) {
                                 if (ek == "type") e.type = r.Text(y, y_at);
                                 if (ek == "name") e.name = r.Text(y, y_at);
-                                if (ek != "parameters") return;
+                                if (ek != "parameters" || y.IsNull()) return;
                                 if (!y.IsMap()) {
                                   r.Map(y, y_at, {}, nullptr);  // names the error
                                   return;

@@ -1,6 +1,5 @@
 // Reads a model definition from YAML (or JSON) text straight into the sim structs: the built-in
-// catalogue (models/*.yaml, compiled into the library) and a worker's --models folder are read
-// here, without protobuf. The format is the protobuf JSON mapping of
+// catalogue (models/*.yaml, compiled into the library) is read here, without protobuf. The format is the protobuf JSON mapping of
 // proto/sprung/v1/model_definition.proto written as YAML, field names as in the .proto, which
 // is also what the CLI sends for a user's file; tests/defined_models_test.cc holds the two
 // readers equal on every catalogue file. docs/models.md ("Writing a model") describes it.

@@ -2,7 +2,9 @@
 
 #include <cctype>
 #include <charconv>
+#include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "absl/strings/str_cat.h"
 #include "common/status_macros.h"
@@ -18,7 +20,7 @@ namespace sprung::sim {
 // emitting postfix steps. Depth is bounded by the text length (kMaxLength).
 class ExpressionParser {
  public:
-  ExpressionParser(std::string_view text, const std::vector<std::string>& names)
+  ExpressionParser(std::string_view text, const Expression::Names& names)
       : text_(std::string(text)), names_(names) {}
 
   absl::StatusOr<Expression> Run() {
@@ -101,14 +103,17 @@ class ExpressionParser {
       ++pos_;
     }
     const std::string name(text_.substr(start, pos_ - start));
-    for (std::size_t i = 0; i < names_.size(); ++i) {
-      if (names_[i] == name) {
-        Emit({Op::kParameter, 0.0, static_cast<int>(i)});
-        return absl::OkStatus();
-      }
+    if (auto it = names_.find(name); it != names_.end()) {
+      Emit({Op::kParameter, 0.0, it->second});
+      return absl::OkStatus();
     }
+    std::vector<std::pair<int, std::string>> by_index;
+    for (const auto& [known, index] : names_) by_index.push_back({index, known});
+    std::sort(by_index.begin(), by_index.end());
+    std::vector<std::string> known;
+    for (const auto& [index, n] : by_index) known.push_back(n);
     return absl::InvalidArgumentError(absl::StrCat("unknown parameter '", name, "' in '", text_,
-                                                   "' ", text::KnownNamesHint(name, names_)));
+                                                   "' ", text::KnownNamesHint(name, known)));
   }
 
   void Skip() {
@@ -122,7 +127,7 @@ class ExpressionParser {
   }
 
   std::string text_;
-  const std::vector<std::string>& names_;
+  const Expression::Names& names_;
   std::size_t pos_ = 0;
   Expression out_;
 };
@@ -139,8 +144,7 @@ Expression Expression::Parameter(int index) {
   return e;
 }
 
-absl::StatusOr<Expression> Expression::Parse(std::string_view text,
-                                             const std::vector<std::string>& names) {
+absl::StatusOr<Expression> Expression::Parse(std::string_view text, const Names& names) {
   return ExpressionParser(text, names).Run();
 }
 

@@ -9,6 +9,7 @@
 #ifndef SPRUNG_WORKER_SIM_MODELS_EXPRESSION_H_
 #define SPRUNG_WORKER_SIM_MODELS_EXPRESSION_H_
 
+#include <map>
 #include <span>
 #include <string>
 #include <string_view>
@@ -25,16 +26,18 @@ class Expression {
   // The value of parameter `index` (of the values Evaluate gets).
   static Expression Parameter(int index);
 
-  // Parses `text`; names resolve to their index in `names`. Errors are INVALID_ARGUMENT
+  // Parameter name -> the index of its value in what Evaluate gets.
+  using Names = std::map<std::string, int, std::less<>>;
+
+  // Parses `text`; names resolve through `names`. Errors are INVALID_ARGUMENT
   // without a field prefix (the caller adds it), e.g. "unknown parameter 'l3' in 'l1 + l3'
   // (did you mean 'l1'? known: l1, l2)" or "expected a number, a parameter or '(' at
   // character 6 of 'l1 + '". At most kMaxLength characters.
-  static absl::StatusOr<Expression> Parse(std::string_view text,
-                                          const std::vector<std::string>& names);
+  static absl::StatusOr<Expression> Parse(std::string_view text, const Names& names);
 
   static constexpr std::size_t kMaxLength = 1000;
 
-  // REQUIRES: values has an entry for every index in `names` given to Parse.
+  // REQUIRES: values has an entry for every index of the `names` given to Parse.
   double Evaluate(std::span<const double> values) const;
 
   // Whether the value is the same for every candidate (no parameter appears).

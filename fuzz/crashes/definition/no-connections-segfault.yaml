@@ -1,0 +1,2 @@
+name: m
+bodies: [{name: b, mass: 1}]
