@@ -1,10 +1,10 @@
 // ModelDefinition conversions. The definition's numbers travel as google.protobuf.Value (a
 // number or an expression string) and live in the sim structs as expression text.
 #include <charconv>
-#include <cmath>
 #include <string>
 
 #include "worker/service/convert.h"
+#include "worker/sim/models/expression.h"
 
 namespace sprung::worker {
 namespace {
@@ -32,8 +32,7 @@ std::string ExpressionText(const google::protobuf::Value& value) {
 void SetExpression(const std::string& text, google::protobuf::Value* out) {
   if (text.empty()) return;
   double number = 0.0;
-  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), number);
-  if (error == std::errc() && end == text.data() + text.size() && std::isfinite(number)) {
+  if (sim::PlainNumber(text, &number)) {
     out->set_number_value(number);
   } else {
     out->set_string_value(text);

@@ -2,6 +2,7 @@
 
 #include "google/protobuf/util/message_differencer.h"
 #include "gtest/gtest.h"
+#include "worker/sim/model_definition.h"
 
 namespace sprung::worker {
 namespace {
@@ -59,6 +60,24 @@ TEST(Convert, RequestSurvivesARoundTripThroughSimTypes) {
   MessageDifferencer differencer;
   differencer.ReportDifferencesToString(&difference);
   EXPECT_TRUE(differencer.Compare(request, back)) << difference;
+}
+
+// A definition's numbers: plain numbers (a leading '+' too, as YAML writes them) travel as
+// numbers, expressions as text, and both come back as written or as the same value.
+TEST(Convert, DefinitionNumbersTravelAsNumbersAndExpressionsAsText) {
+  sim::ModelDefinition d;
+  d.name = "m";
+  d.bodies.push_back({"b", "+250", {"z", "pitch"}, "", "2 * a", "", {{"p", "1.5", "", ""}}});
+  const v1::ModelDefinition proto = ToProto(d);
+  EXPECT_EQ(proto.bodies(0).mass().number_value(), 250.0);
+  EXPECT_EQ(proto.bodies(0).iyy().string_value(), "2 * a");
+  EXPECT_EQ(proto.bodies(0).points(0).x().number_value(), 1.5);
+  EXPECT_FALSE(proto.bodies(0).has_ixx());
+  const sim::ModelDefinition back = ToSim(proto);
+  EXPECT_EQ(back.bodies[0].mass, "250");
+  EXPECT_EQ(back.bodies[0].iyy, "2 * a");
+  EXPECT_EQ(back.bodies[0].points[0].x, "1.5");
+  EXPECT_EQ(back.bodies[0].ixx, "");
 }
 
 TEST(Convert, EvaluationSurvivesARoundTripThroughSimTypes) {

@@ -6,7 +6,6 @@
 
 #include <array>
 #include <cctype>
-#include <charconv>
 #include <cmath>
 #include <map>
 #include <span>
@@ -68,16 +67,6 @@ inline absl::Status CheckName(const std::string& field, const std::string& name)
   return FieldError(field, absl::StrCat("'", name,
                                         "' is not a name (letters, digits and '_', not "
                                         "starting with a digit)"));
-}
-
-// The value when `text` is exactly a number.
-inline bool PlainNumber(const std::string& text, double* value) {
-  // from_chars takes no '+'; YAML and the CLI's reader do ("+250").
-  const char* begin = text.data() + (!text.empty() && text[0] == '+' ? 1 : 0);
-  const char* end = text.data() + text.size();
-  if (begin != text.data() && (begin == end || *begin == '-' || *begin == '+')) return false;
-  const auto [stop, error] = std::from_chars(begin, end, *value);
-  return error == std::errc() && stop == end && std::isfinite(*value);
 }
 
 inline int AxisIndex(const std::string& name) {

@@ -1,6 +1,5 @@
 #include "worker/sim/models/definition_yaml.h"
 
-#include <charconv>
 #include <cmath>
 #include <functional>
 #include <map>
@@ -8,6 +7,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "common/text/suggest.h"
+#include "worker/sim/models/expression.h"
 #include "yaml-cpp/yaml.h"
 
 namespace sprung::sim {
@@ -62,10 +62,7 @@ class Reader {
     const std::string text = Text(node, path);
     if (!ok() || text.empty()) return 0.0;
     double value = 0.0;
-    // from_chars takes no '+'; YAML (and the CLI's reader) do.
-    const char* begin = text.data() + (text[0] == '+' && text.size() > 1 && text[1] != '-' ? 1 : 0);
-    const auto [end, error] = std::from_chars(begin, text.data() + text.size(), value);
-    if (error != std::errc() || end != text.data() + text.size() || !std::isfinite(value)) {
+    if (!PlainNumber(text, &value)) {
       Fail(node, path, absl::StrCat("'", text, "' is not a finite number"));
     }
     return value;

@@ -132,6 +132,15 @@ class ExpressionParser {
   Expression out_;
 };
 
+bool PlainNumber(std::string_view text, double* value) {
+  // from_chars takes no '+'; YAML and the CLI's reader do.
+  const char* begin = text.data() + (!text.empty() && text[0] == '+' ? 1 : 0);
+  const char* end = text.data() + text.size();
+  if (begin != text.data() && (begin == end || *begin == '-' || *begin == '+')) return false;
+  const auto [stop, error] = std::from_chars(begin, end, *value);
+  return error == std::errc() && stop == end && std::isfinite(*value);
+}
+
 Expression Expression::Constant(double value) {
   Expression e;
   e.program_.push_back({Op::kNumber, value});

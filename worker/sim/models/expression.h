@@ -19,6 +19,11 @@
 
 namespace sprung::sim {
 
+// Whether `text` is exactly one finite number ("250", "+2e4", "-0.5"; not "2 * 3" or "inf"),
+// and its value. The one reading of a plain number for definitions: the expressions, the YAML
+// reader and the protobuf conversion all use it, so "+250" means the same everywhere.
+bool PlainNumber(std::string_view text, double* value);
+
 class Expression {
  public:
   // The constant `value`.
