@@ -75,6 +75,14 @@ struct GenerationCommit {
   std::vector<EvaluationRecord> evaluations;
   std::optional<FrontRecord> front;
   CheckpointRecord checkpoint;
+  // When set, the study's state and message change in the same transaction, with the rules of
+  // UpdateStudyState. A runner whose last state write failed while the database was away puts
+  // it here, so no reader ever sees the new generation next to the stale state.
+  struct StateChange {
+    StudyState state = StudyState::kRunning;
+    std::string message;
+  };
+  std::optional<StateChange> state;
 };
 
 // A stored decision: the method ("topsis"), what was asked and the ranking, both JSON.

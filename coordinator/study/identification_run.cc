@@ -106,8 +106,8 @@ absl::Status StudyRunner::RunIdentification() {
     if (best) commit.front = storage::FrontRecord{batch, {best->second}, 0.0};
     commit.checkpoint.generation = batch;
     commit.checkpoint.state = absl::StrCat("identification step ", b.step, ": ", b.phase);
+    commit.state = StaleStateFix();
     SPRUNG_RETURN_IF_ERROR(CommitWithRetry(commit));
-    MarkRunningIfStale();
     next_id += static_cast<int64_t>(b.points->size());
     done_ += batch_done;
     failed_ += batch_failed;

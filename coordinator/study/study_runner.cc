@@ -191,9 +191,9 @@ void StudyRunner::OnPoolWaiting(bool waiting, const std::string& why) {
   PublishProgress(waiting ? StudyState::kWaiting : StudyState::kRunning, why);
   // The stored state follows, so `sprung show` tells why the study is not moving.
   // PostgreSQL may be away as well (the store then gives up after its own retries): the
-  // stored state is stale until the next successful commit writes it again
-  // (MarkRunningIfStale). Without that, a study whose workers returned during a database
-  // outage went on running while GetStudy kept saying WAITING until it finished.
+  // stored state is stale until the next commit carries it (StaleStateFix). Without that,
+  // a study whose workers returned during a database outage went on running while GetStudy
+  // kept saying WAITING until it finished.
   state_stale_ = !store_
                       ->UpdateStudyState(plan_.study_id,
                                          waiting ? StudyState::kWaiting : StudyState::kRunning,
@@ -201,13 +201,11 @@ void StudyRunner::OnPoolWaiting(bool waiting, const std::string& why) {
                       .ok();
 }
 
-void StudyRunner::MarkRunningIfStale() {
-  // A batch was evaluated and stored, so the study is running, whatever the store last
-  // managed to record.
-  if (state_stale_ &&
-      store_->UpdateStudyState(plan_.study_id, StudyState::kRunning, "running").ok()) {
-    state_stale_ = false;
-  }
+std::optional<storage::GenerationCommit::StateChange> StudyRunner::StaleStateFix() const {
+  // A batch was evaluated, so the study is running, whatever the store last managed to
+  // record. Written with the batch, so no reader sees the new rows beside the old state.
+  if (!state_stale_) return std::nullopt;
+  return storage::GenerationCommit::StateChange{StudyState::kRunning, "running"};
 }
 
 absl::Status StudyRunner::CommitWithRetry(const storage::GenerationCommit& commit) {
@@ -216,6 +214,7 @@ absl::Status StudyRunner::CommitWithRetry(const storage::GenerationCommit& commi
   for (;;) {
     absl::Status s = store_->CommitGeneration(commit);
     if (s.ok()) {
+      if (commit.state.has_value()) state_stale_ = false;
       if (waiting) PublishProgress(StudyState::kRunning, "database reachable again");
       return s;
     }
@@ -381,13 +380,13 @@ absl::Status StudyRunner::RunLoop() {
     envelope_.algorithm_state = algorithm_->Checkpoint();
     commit.checkpoint.generation = commit.generation;
     commit.checkpoint.state = EncodeCheckpoint(envelope_);
+    commit.state = StaleStateFix();
 
     absl::Status cs = CommitWithRetry(commit);
     if (!cs.ok()) {
       if (Stopping()) break;
       return cs;
     }
-    MarkRunningIfStale();
     done_ += static_cast<int64_t>(points.size());
     failed_ += generation_failed;
     PublishProgress(StudyState::kRunning, absl::StrCat("generation ", commit.generation));

@@ -52,8 +52,8 @@ class StudyRunner {
   absl::Status CommitWithRetry(const storage::GenerationCommit& commit);
   // The evaluator's on_waiting: publishes and stores WAITING / RUNNING with the reason.
   void OnPoolWaiting(bool waiting, const std::string& why);
-  // After a committed batch: stores RUNNING if the last state change could not be stored.
-  void MarkRunningIfStale();
+  // For the next commit: RUNNING if the last state change could not be stored.
+  std::optional<storage::GenerationCommit::StateChange> StaleStateFix() const;
   // An identification study's loop instead of an algorithm's (identification_run.cc).
   absl::Status RunIdentification();
   // Retries `write` while the store is unavailable (until abandoned).

@@ -33,6 +33,18 @@ bool IsTerminal(StudyState s) {
   return s == StudyState::kCompleted || s == StudyState::kFailed || s == StudyState::kCancelled;
 }
 
+// The same rules as kUpdateStudyState (storage/postgres/queries.h).
+void SetState(StudyRecord& r, StudyState state, const std::string& message) {
+  if (state == StudyState::kRunning && r.started_at_ms == 0) r.started_at_ms = NowMs();
+  if (IsTerminal(state)) {
+    if (r.finished_at_ms == 0) r.finished_at_ms = NowMs();
+  } else {
+    r.finished_at_ms = 0;
+  }
+  r.state = state;
+  r.message = message;
+}
+
 }  // namespace
 
 MemoryStudyStore::Study* MemoryStudyStore::Find(const std::string& id) {
@@ -98,16 +110,7 @@ absl::Status MemoryStudyStore::UpdateStudyState(const std::string& id, StudyStat
   absl::MutexLock lock(&mu_);
   Study* study = Find(id);
   if (study == nullptr) return NotFound(id);
-  StudyRecord& r = study->record;
-  // The same rules as kUpdateStudyState (storage/postgres/queries.h).
-  if (state == StudyState::kRunning && r.started_at_ms == 0) r.started_at_ms = NowMs();
-  if (IsTerminal(state)) {
-    if (r.finished_at_ms == 0) r.finished_at_ms = NowMs();
-  } else {
-    r.finished_at_ms = 0;
-  }
-  r.state = state;
-  r.message = message;
+  SetState(study->record, state, message);
   return absl::OkStatus();
 }
 
@@ -129,6 +132,7 @@ absl::Status MemoryStudyStore::CommitGeneration(const GenerationCommit& commit) 
   if (commit.front.has_value()) study->fronts[commit.generation] = *commit.front;
   study->checkpoints[commit.generation] = commit.checkpoint;
   study->record.generation = std::max(study->record.generation, commit.generation);
+  if (commit.state.has_value()) SetState(study->record, commit.state->state, commit.state->message);
   return absl::OkStatus();
 }
 

@@ -103,6 +103,13 @@ absl::Status PostgresStudyStore::CommitGeneration(const GenerationCommit& commit
     SPRUNG_RETURN_IF_ERROR(conn.Exec(pg::kAdvanceGeneration,
                                      {Param::Text(commit.study_id), Param::Int(commit.generation)})
                                .status());
+    if (commit.state.has_value()) {
+      SPRUNG_RETURN_IF_ERROR(conn.Exec(pg::kUpdateStudyState,
+                                       {Param::Text(commit.study_id),
+                                        Param::Text(StudyStateName(commit.state->state)),
+                                        Param::Text(commit.state->message)})
+                                 .status());
+    }
     SPRUNG_RETURN_IF_ERROR(hook("checkpoint"));
     return txn.Commit();
   });

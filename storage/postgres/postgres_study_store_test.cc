@@ -138,13 +138,16 @@ TEST(PostgresStudyStoreOptions, ValidateNamesTheOffendingField) {
 TEST_F(PostgresStudyStoreTest, ACommitThatFailsAfterItsEvaluationsStoresNothing) {
   PostgresStudyStore::Options options;
   options.commit_hook = [](std::string_view step) {
-    return step == "front" ? absl::InternalError("injected after the front") : absl::OkStatus();
+    return step == "checkpoint" ? absl::InternalError("injected after the checkpoint")
+                                : absl::OkStatus();
   };
   auto store = PostgresStudyStore::Connect(conninfo_, options);
   ASSERT_TRUE(store.ok()) << store.status();
   ASSERT_TRUE((*store)->CreateStudy(MakeStudy("s1")).ok());
-  EXPECT_EQ((*store)->CommitGeneration(MakeCommit("s1", 0, 1, 100)).code(),
-            absl::StatusCode::kInternal);
+  GenerationCommit commit = MakeCommit("s1", 0, 1, 100);
+  commit.state = GenerationCommit::StateChange{StudyState::kRunning, "running"};
+  EXPECT_EQ((*store)->CommitGeneration(commit).code(), absl::StatusCode::kInternal);
+  EXPECT_EQ((*store)->GetStudy("s1")->state, StudyState::kPending);
   EXPECT_TRUE((*store)->ListEvaluations("s1", {})->empty());
   EXPECT_FALSE((*store)->GetFront("s1", std::nullopt)->has_value());
   EXPECT_FALSE((*store)->LatestCheckpoint("s1")->has_value());

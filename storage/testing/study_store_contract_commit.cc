@@ -46,6 +46,24 @@ TEST_P(StudyStoreContract, ACommitThatOverlapsAnEarlierOneAddsOnlyTheNewEvaluati
   EXPECT_EQ(store_->GetStudy("s1")->generation, 1);
 }
 
+TEST_P(StudyStoreContract, AStateChangeCarriedByACommitIsStoredWithItsGeneration) {
+  ASSERT_TRUE(store_->CreateStudy(MakeStudy("s1")).ok());
+  ASSERT_TRUE(store_->UpdateStudyState("s1", StudyState::kWaiting, "waiting: no worker").ok());
+  GenerationCommit commit = MakeCommit("s1", 0, 1, 4);
+  commit.state = GenerationCommit::StateChange{StudyState::kRunning, "running"};
+  ASSERT_TRUE(store_->CommitGeneration(commit).ok());
+  StudyRecord study = *store_->GetStudy("s1");
+  EXPECT_EQ(study.state, StudyState::kRunning);
+  EXPECT_EQ(study.message, "running");
+  EXPECT_GT(study.started_at_ms, 0);  // the rules of UpdateStudyState
+  EXPECT_EQ(study.generation, 0);
+  // Without one, a commit leaves the state as it was.
+  ASSERT_TRUE(store_->UpdateStudyState("s1", StudyState::kWaiting, "waiting again").ok());
+  ASSERT_TRUE(store_->CommitGeneration(MakeCommit("s1", 1, 5, 4)).ok());
+  EXPECT_EQ(store_->GetStudy("s1")->state, StudyState::kWaiting);
+  EXPECT_EQ(store_->GetStudy("s1")->message, "waiting again");
+}
+
 TEST_P(StudyStoreContract, AnInvalidCommitStoresNothing) {
   ASSERT_TRUE(store_->CreateStudy(MakeStudy("s1")).ok());
   GenerationCommit duplicate_ids = MakeCommit("s1", 0, 1, 5);
@@ -56,8 +74,10 @@ TEST_P(StudyStoreContract, AnInvalidCommitStoresNothing) {
   EXPECT_EQ(store_->CommitGeneration(wrong_checkpoint).code(), absl::StatusCode::kInvalidArgument);
   GenerationCommit wrong_front = MakeCommit("s1", 2, 1, 5);
   wrong_front.front->generation = 3;
+  wrong_front.state = GenerationCommit::StateChange{StudyState::kRunning, "running"};
   EXPECT_EQ(store_->CommitGeneration(wrong_front).code(), absl::StatusCode::kInvalidArgument);
   EXPECT_EQ(CountEvaluations(*store_, "s1"), 0);
+  EXPECT_EQ(store_->GetStudy("s1")->state, StudyState::kPending);
   EXPECT_FALSE(store_->LatestCheckpoint("s1")->has_value());
   EXPECT_FALSE(store_->GetFront("s1", std::nullopt)->has_value());
   EXPECT_EQ(store_->GetStudy("s1")->generation, -1);
