@@ -10,6 +10,7 @@
 namespace sprung::bench {
 
 void RunSimulationSection(const SuiteOptions& options);
+void RunAccuracySection(const SuiteOptions& options);
 void RunServiceSection(const SuiteOptions& options);
 void RunCoordinatorSection(const SuiteOptions& options);
 void RunStorageSection(const SuiteOptions& options);

@@ -23,20 +23,23 @@ namespace {
 constexpr double kRoadSeconds = 10.0;
 constexpr double kOutputHz = 500.0;
 
-// Internal RK4 steps one evaluation of `request`'s first scenario takes at catalogue defaults:
-// the solver's own step rule (worker/sim/solver/solver.h).
-double StepsPerEvaluation(const v1::EvaluateRequest& request) {
+// The method the solver chooses for `request`'s first scenario at catalogue defaults, and the
+// internal steps one evaluation takes (worker/sim/solver/solver.h).
+struct Steps {
+  std::string method = "-";
+  double count = 0.0;
+};
+Steps StepsPerEvaluation(const v1::EvaluateRequest& request) {
   const sim::EvaluateInput input = worker::ToSimInput(request);
   auto compiled = sim::CompiledModel::Compile(input.model);
-  if (!compiled.ok()) return 0.0;
+  if (!compiled.ok()) return {};
   auto values = (*compiled)->Resolve({});
-  if (!values.ok()) return 0.0;
+  if (!values.ok()) return {};
   const auto model = (*compiled)->Instantiate(*values);
   const sim::ScenarioSpec& s = input.scenarios[0];
-  const double interval = 1.0 / s.sample_rate;
-  const double substeps =
-      std::max(1.0, std::ceil(interval / sim::MaxStableStep(*model, {}) * (1.0 - 1e-12)));
-  return substeps * static_cast<double>(sim::NumSamples(s.duration, s.sample_rate) - 1);
+  const sim::StepPlan plan = sim::PlanSteps(*model, s.sample_rate, {});
+  return {plan.method == sim::SolverOptions::Method::kExact ? "exact" : "RK4",
+          plan.substeps * static_cast<double>(sim::NumSamples(s.duration, s.sample_rate) - 1)};
 }
 
 // Median seconds per evaluation of the request's candidates against one prepared plan.
@@ -70,17 +73,19 @@ void RunSimulationSection(const SuiteOptions& options) {
             << "Each model at its catalogue defaults over " << kRoadSeconds
             << " s of ISO 8608 class C road at 20 m/s, outputs at " << kOutputHz
             << " Hz, one RMS metric; median of " << runs
-            << " runs of this thread's CPU time. Steps: the solver's internal RK4 steps (fixed step, "
-               "worker/sim/solver/solver.h); ns per step = time per evaluation / steps.\n\n";
+            << " runs of this thread's CPU time. Method and steps: the solver's choice "
+               "(worker/sim/solver/solver.h: exact steps for linear models, RK4 otherwise) and "
+               "its internal steps; ns per step = time per evaluation / steps.\n\n";
   std::vector<std::vector<std::string>> rows;
   for (const std::string topology :
        {"quarter_car", "half_car", "quarter_car_top_mount", "cab_3dof", "cab_6dof"}) {
     Progress("simulation: " + topology);
     const v1::EvaluateRequest request = RoadRequest(topology, kRoadSeconds, kOutputHz, 8);
     const double seconds = SecondsPerEvaluation(request, options.quick ? 2 : 6, runs);
-    const double steps = StepsPerEvaluation(request);
+    const Steps steps = StepsPerEvaluation(request);
     rows.push_back({"`" + topology + "`", Fixed(seconds * 1e3, 2), Fixed(1.0 / seconds, 1),
-                    absl::StrFormat("%.0f", steps), Fixed(seconds / steps * 1e9, 1)});
+                    steps.method, absl::StrFormat("%.0f", steps.count),
+                    Fixed(seconds / steps.count * 1e9, 1)});
   }
   // Models defined in the spec (docs/models.md): the full vehicle of examples/models/.
   for (const std::string file : {"full_car_7dof.yaml", "full_car_seat_8dof.yaml"}) {
@@ -94,13 +99,13 @@ void RunSimulationSection(const SuiteOptions& options) {
       continue;
     }
     const double seconds = SecondsPerEvaluation(request, options.quick ? 2 : 6, runs);
-    const double steps = StepsPerEvaluation(request);
+    const Steps steps = StepsPerEvaluation(request);
     rows.push_back({"`" + request.model().definition().name() + "` (definition)",
-                    Fixed(seconds * 1e3, 2), Fixed(1.0 / seconds, 1),
-                    absl::StrFormat("%.0f", steps), Fixed(seconds / steps * 1e9, 1)});
+                    Fixed(seconds * 1e3, 2), Fixed(1.0 / seconds, 1), steps.method,
+                    absl::StrFormat("%.0f", steps.count), Fixed(seconds / steps.count * 1e9, 1)});
   }
-  PrintTable({"model", "ms / evaluation", "evaluations / s / core", "steps / evaluation",
-              "ns / step"},
+  PrintTable({"model", "ms / evaluation", "evaluations / s / core", "method",
+              "steps / evaluation", "ns / step"},
              rows);
 
   // Prepare: what a batch pays without the cache, and what a cache hit costs instead.
@@ -120,8 +125,8 @@ void RunSimulationSection(const SuiteOptions& options) {
       Median(prepare) * 1e3, 100.0 * Median(prepare) / eval, eval * 1e3, Median(hit) * 1e6);
 
   // Cost against duration (10 s at 500 Hz down to 2.5 s, up to 40 s) and against the output
-  // rate. Up to 10 kHz the internal step is max_step = 1e-4 s whatever the rate, so only the
-  // recording grows; above it the output interval sets the step and steps grow with the rate.
+  // rate. The quarter car steps exactly: up to 2 kHz the internal step is hold_step = 5e-4 s
+  // whatever the rate, so only the recording grows; above it one step per output interval.
   const std::vector<double> durations =
       options.quick ? std::vector<double>{2.5, 5, 10} : std::vector<double>{2.5, 5, 10, 20, 40};
   const std::vector<double> rates =
@@ -139,7 +144,7 @@ void RunSimulationSection(const SuiteOptions& options) {
                                         ? RoadRequest("quarter_car", x, kOutputHz, 4)
                                         : RoadRequest("quarter_car", kRateSweepSeconds, x, 4);
       const double ms = SecondsPerEvaluation(r, options.quick ? 1 : 3, runs) * 1e3;
-      const double steps = StepsPerEvaluation(r);
+      const double steps = StepsPerEvaluation(r).count;
       all_steps.push_back(steps);
       all_ms.push_back(ms);
       if (x >= fit_from) {
@@ -159,9 +164,9 @@ void RunSimulationSection(const SuiteOptions& options) {
             << " Hz):\n\n";
   sweep(durations, true, "duration", "s", 0.0);
   std::cout << "Quarter car, cost against output rate (" << kRateSweepSeconds
-            << " s of road). Up to 10 kHz the internal step stays at max_step = 1e-4 s and only "
-               "the recording grows; beyond, the output interval sets the step:\n\n";
-  sweep(rates, false, "output rate", "Hz", 10000.0);
+            << " s of road). Exact steps: up to 2 kHz the internal step stays at hold_step = "
+               "5e-4 s and only the recording grows; beyond, one step per output interval:\n\n";
+  sweep(rates, false, "output rate", "Hz", 2000.0);
   const LinearFit per_step = FitLine(all_steps, all_ms);
   std::cout << absl::StrFormat(
       "All %zu quarter-car points together against their step count: ms = %.4g + %.4g per "

@@ -1,7 +1,7 @@
 // sprung_bench_suite: the bench suite behind scripts/bench. Prints Markdown (the generated
 // block of docs/performance.md) to stdout, progress to stderr.
 //
-//   sprung_bench_suite [--quick] [--sections sim,service,coordinator,storage]
+//   sprung_bench_suite [--quick] [--sections sim,accuracy,service,coordinator,storage]
 //   sprung_bench_suite --profile-batches cached|uncached
 // The second form is for callgrind (scripts/bench): four batches of four quarter-car
 // candidates through the worker's path, with or without the prepared-request cache.
@@ -125,7 +125,7 @@ int ProfileBatches(bool cached) {
 
 int main(int argc, char** argv) {
   sprung::bench::SuiteOptions options;
-  std::set<std::string> sections = {"sim", "service", "coordinator", "storage"};
+  std::set<std::string> sections = {"sim", "accuracy", "service", "coordinator", "storage"};
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--quick") {
@@ -140,12 +140,13 @@ int main(int argc, char** argv) {
       sections.clear();
       for (auto s : absl::StrSplit(argv[++i], ',')) sections.insert(std::string(s));
     } else {
-      std::cerr << "usage: sprung_bench_suite [--quick] [--sections sim,service,coordinator,storage]\n";
+      std::cerr << "usage: sprung_bench_suite [--quick] [--sections sim,accuracy,service,coordinator,storage]\n";
       return 2;
     }
   }
   options.repetitions = options.quick ? 1 : 5;
   if (sections.count("sim")) sprung::bench::RunSimulationSection(options);
+  if (sections.count("accuracy")) sprung::bench::RunAccuracySection(options);
   if (sections.count("service")) sprung::bench::RunServiceSection(options);
   if (sections.count("coordinator")) sprung::bench::RunCoordinatorSection(options);
   if (sections.count("storage")) sprung::bench::RunStorageSection(options);

@@ -254,8 +254,10 @@ absl::Status PrepareDynamic(const EvaluateInput& input, const Limits& limits, Pl
 }  // namespace
 
 absl::StatusOr<std::unique_ptr<PreparedRequest>> Prepare(const EvaluateInput& input,
-                                                         const Limits& limits) {
+                                                         const Limits& limits,
+                                                         const SolverOptions& solver) {
   Plan plan;
+  plan.solver = solver;
   SPRUNG_ASSIGN_OR_RETURN(plan.model, CompiledModel::Compile(input.model));
   if (plan.model->dynamic()) {
     SPRUNG_RETURN_IF_ERROR(PrepareDynamic(input, limits, &plan));

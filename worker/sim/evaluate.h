@@ -14,6 +14,7 @@
 #include <memory>
 
 #include "absl/status/statusor.h"
+#include "worker/sim/solver/solver.h"
 #include "worker/sim/spec.h"
 
 namespace sprung::sim {
@@ -40,8 +41,11 @@ class PreparedRequest {
 // the nearest known one and the known names (common/text/suggest.h). Fixed parameter values
 // are checked per candidate (they may be overridden), so an out-of-range fixed value fails
 // every candidate, not the request.
+// `solver` chooses the integration method and its steps (worker/sim/solver/solver.h); the
+// defaults are what the service uses.
 absl::StatusOr<std::unique_ptr<PreparedRequest>> Prepare(const EvaluateInput& input,
-                                                         const Limits& limits = {});
+                                                         const Limits& limits = {},
+                                                         const SolverOptions& solver = {});
 
 }  // namespace sprung::sim
 

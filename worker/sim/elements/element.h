@@ -48,6 +48,13 @@ class ForceElement {
 
   virtual Linearisation Linearise() const = 0;
 
+  // True when Force(x, v, state) is exactly Linearise().stiffness x + Linearise().damping v for
+  // every x and v and StateSize() == 0, whatever the parameter values: a property of the type,
+  // so that every candidate of a plan runs under the same method and a fit never sees the
+  // objective jump where one parameter crosses zero. A model made only of such elements is
+  // stepped exactly (worker/sim/solver/linear_step.h). Default: false.
+  virtual bool IsLinear() const { return false; }
+
   // The fastest rate (1/s) of the element's own internal dynamics, e.g. k/c of a Maxwell
   // element; the solver keeps its step well below 1/rate. 0 for memoryless elements.
   virtual double InternalRate() const { return 0.0; }

@@ -11,6 +11,7 @@ class LinearDamper final : public ForceElement {
   explicit LinearDamper(double c) : c_(c) {}
   double Force(double x, double v, const double* state) const override { return c_ * v; }
   Linearisation Linearise() const override { return {0.0, c_}; }
+  bool IsLinear() const override { return true; }
 
  private:
   double c_;

@@ -13,6 +13,7 @@ class LinearSpring final : public ForceElement {
   explicit LinearSpring(double k) : k_(k) {}
   double Force(double x, double v, const double* state) const override { return k_ * x; }
   Linearisation Linearise() const override { return {k_, 0.0}; }
+  bool IsLinear() const override { return true; }
 
  private:
   double k_;

@@ -24,6 +24,12 @@ class Excitation {
   virtual double Displacement(double t) const = 0;
   // Rate of Displacement in m/s (analytic where the shape has one).
   virtual double Velocity(double t) const = 0;
+  // Both at once, as the solver asks for them; excitations that share work between the two
+  // override it. Must equal Displacement(t) and Velocity(t) bit for bit.
+  virtual void Sample(double t, double* displacement, double* velocity) const {
+    *displacement = Displacement(t);
+    *velocity = Velocity(t);
+  }
 };
 
 // Creates the excitation of one channel. `field` prefixes error messages

@@ -37,6 +37,13 @@ class Iso8608Road final : public Excitation {
     const double x = speed_ * t - axle_offset_;
     return speed_ * (FadeSlope(x) * road_.Height(x) + Fade(x) * road_.Slope(x));
   }
+  void Sample(double t, double* displacement, double* velocity) const override {
+    const double x = speed_ * t - axle_offset_;
+    double height, slope;
+    road_.HeightAndSlope(x, &height, &slope);
+    *displacement = Fade(x) * height;
+    *velocity = speed_ * (FadeSlope(x) * height + Fade(x) * slope);
+  }
 
  private:
   double Fade(double x) const {

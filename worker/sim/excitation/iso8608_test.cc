@@ -132,6 +132,20 @@ TEST(Iso8608, VelocityIsTheRateOfDisplacement) {
   }
 }
 
+TEST(Iso8608, SampleGivesDisplacementAndVelocityBitForBit) {
+  // The solver asks for both at once; the determinism contract needs the same numbers.
+  ExcitationSpec faded = Road(5);
+  faded.parameters["fade_in"] = 3.0;
+  for (const auto& road : {Make(Road(9), 25.0, 10.0, 1.3), Make(faded, 12.0, 10.0, 2.5)}) {
+    for (double t = -0.4; t < 10.0; t += 0.0137) {
+      double u = 0.0, ud = 0.0;
+      road->Sample(t, &u, &ud);
+      ASSERT_EQ(u, road->Displacement(t)) << t;
+      ASSERT_EQ(ud, road->Velocity(t)) << t;
+    }
+  }
+}
+
 TEST(Iso8608, FadeInStartsFlatAndReachesTheFullRoad) {
   ExcitationSpec faded = Road(4);
   faded.parameters["fade_in"] = 10.0;

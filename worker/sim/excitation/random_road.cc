@@ -73,30 +73,44 @@ void RandomRoad::Locate(double x, std::size_t* j, double* s) const {
   const double u = x / dx_;
   const double cell = std::floor(u);
   *s = u - cell;
-  const auto m = static_cast<long long>(z_.size());
-  long long i = static_cast<long long>(cell) % m;
-  if (i < 0) i += m;
-  *j = static_cast<std::size_t>(i);
+  // The grid has a power-of-two size, so the wrap is a mask (two's complement for cells < 0).
+  *j = static_cast<std::size_t>(static_cast<long long>(cell)) & (z_.size() - 1);
+}
+
+double RandomRoad::HermiteHeight(std::size_t j, double s) const {
+  const std::size_t k = (j + 1) & (z_.size() - 1);
+  const double s2 = s * s, s3 = s2 * s;
+  return (2 * s3 - 3 * s2 + 1) * z_[j] + (s3 - 2 * s2 + s) * dx_ * dz_[j] +
+         (-2 * s3 + 3 * s2) * z_[k] + (s3 - s2) * dx_ * dz_[k];
+}
+
+double RandomRoad::HermiteSlope(std::size_t j, double s) const {
+  const std::size_t k = (j + 1) & (z_.size() - 1);
+  const double s2 = s * s;
+  return (6 * s2 - 6 * s) * (z_[j] - z_[k]) / dx_ + (3 * s2 - 4 * s + 1) * dz_[j] +
+         (3 * s2 - 2 * s) * dz_[k];
 }
 
 double RandomRoad::Height(double x) const {
   std::size_t j;
   double s;
   Locate(x, &j, &s);
-  const std::size_t k = (j + 1) % z_.size();
-  const double s2 = s * s, s3 = s2 * s;
-  return (2 * s3 - 3 * s2 + 1) * z_[j] + (s3 - 2 * s2 + s) * dx_ * dz_[j] +
-         (-2 * s3 + 3 * s2) * z_[k] + (s3 - s2) * dx_ * dz_[k];
+  return HermiteHeight(j, s);
 }
 
 double RandomRoad::Slope(double x) const {
   std::size_t j;
   double s;
   Locate(x, &j, &s);
-  const std::size_t k = (j + 1) % z_.size();
-  const double s2 = s * s;
-  return (6 * s2 - 6 * s) * (z_[j] - z_[k]) / dx_ + (3 * s2 - 4 * s + 1) * dz_[j] +
-         (3 * s2 - 2 * s) * dz_[k];
+  return HermiteSlope(j, s);
+}
+
+void RandomRoad::HeightAndSlope(double x, double* height, double* slope) const {
+  std::size_t j;
+  double s;
+  Locate(x, &j, &s);
+  *height = HermiteHeight(j, s);
+  *slope = HermiteSlope(j, s);
 }
 
 }  // namespace sprung::sim

@@ -53,6 +53,8 @@ class RandomRoad {
   // Height (m) and slope dz/dx at distance x (m); periodic with Period().
   double Height(double x) const;
   double Slope(double x) const;
+  // Both at once (one grid lookup), bit-identical to Height and Slope.
+  void HeightAndSlope(double x, double* height, double* slope) const;
   double Period() const { return dx_ * static_cast<double>(z_.size()); }
   double GridSpacing() const { return dx_; }
 
@@ -61,6 +63,9 @@ class RandomRoad {
       : dx_(dx), z_(std::move(z)), dz_(std::move(dz)) {}
   // Grid index j and fraction s in [0, 1) with x = (j + s) dx modulo the period.
   void Locate(double x, std::size_t* j, double* s) const;
+  // The Hermite interpolants on cell j at fraction s.
+  double HermiteHeight(std::size_t j, double s) const;
+  double HermiteSlope(std::size_t j, double s) const;
 
   double dx_;
   std::vector<double> z_;   // m

@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
 
 #include "Eigen/Eigenvalues"
 #include "absl/strings/str_format.h"
 #include "common/status_macros.h"
+#include "worker/sim/solver/linear_step.h"
 
 namespace sprung::sim {
 namespace {
@@ -94,8 +96,11 @@ class Integrator {
   void Inputs(double t, double* u, double* ud) const {
     for (int j = 0; j < ni_; ++j) {
       const Excitation* e = drives_[j].excitation;
-      u[j] = e != nullptr ? e->Displacement(t - drives_[j].delay) : 0.0;
-      ud[j] = e != nullptr ? e->Velocity(t - drives_[j].delay) : 0.0;
+      if (e != nullptr) {
+        e->Sample(t - drives_[j].delay, &u[j], &ud[j]);
+      } else {
+        u[j] = ud[j] = 0.0;
+      }
     }
   }
 
@@ -119,6 +124,15 @@ class Integrator {
     std::swap(u0_, u1_);
     std::swap(ud0_, ud1_);
     if (model_.num_element_states() > 0) AfterStep();
+  }
+
+  // One exact step of a linear model from t to t + h (linear_step.h); the inputs at t + h
+  // become those at t of the next step, as in Step.
+  void StepExact(double t, double h, LinearStepper& stepper) {
+    Inputs(t + h, u1_.data(), ud1_.data());
+    stepper.Step(u0_.data(), ud0_.data(), u1_.data(), ud1_.data(), y_.data());
+    std::swap(u0_, u1_);
+    std::swap(ud0_, ud1_);
   }
 
   // True, with the reason in *why, when the state is non-finite or beyond the limit.
@@ -263,21 +277,67 @@ double MaxStableStep(const DynamicModel& model, const SolverOptions& options) {
   return step;
 }
 
+namespace {
+
+// Smallest m with interval / m <= step (at least 1).
+double StepsPerInterval(double interval, double step) {
+  return std::max(1.0, std::ceil(interval / step * (1.0 - 1e-12)));
+}
+
+// Multiply-adds of one RK4 step: four derivatives, each the connections' kinematics and forces
+// (about two per coefficient and a few per force) and the product with M^-1, over the non-zero
+// coefficients as the step loop runs them. (A coefficient is zero by the model's structure, a
+// body a connection does not reach, or in the rare case of a geometric value exactly zero.)
+double RungeKuttaCostPerStep(const DynamicModel& model) {
+  double terms = 0.0;
+  for (const ModelConnection& c : model.connections()) {
+    for (double a : c.dof) terms += a != 0.0 ? 3.0 : 0.0;
+    for (double b : c.input) terms += b != 0.0 ? 2.0 : 0.0;
+    terms += 4.0;
+  }
+  terms += static_cast<double>((model.inverse_mass().array() != 0.0).count());
+  return 4.0 * (terms + 2.0 * model.num_dofs());
+}
+
+}  // namespace
+
+StepPlan PlanSteps(const DynamicModel& model, double sample_rate, const SolverOptions& options) {
+  using Method = SolverOptions::Method;
+  const double interval = 1.0 / sample_rate;
+  StepPlan rk4{Method::kRungeKutta4, StepsPerInterval(interval, MaxStableStep(model, options))};
+  if (options.method == Method::kRungeKutta4 || !IsLinearModel(model)) return rk4;
+  StepPlan exact{Method::kExact, StepsPerInterval(interval, options.hold_step)};
+  if (options.method == Method::kExact) return exact;
+  // RK4 at max_step, not at its stability limit, which depends on the candidate's values.
+  const double rk4_steps = StepsPerInterval(interval, options.max_step);
+  const bool cheaper = exact.substeps * LinearStepper::CostPerStep(model) <
+                       rk4_steps * RungeKuttaCostPerStep(model);
+  return cheaper ? exact : rk4;
+}
+
 SimulationSummary Simulate(const DynamicModel& model, std::span<const ChannelDrive> drives,
                            double duration, double sample_rate, std::span<const int> outputs,
                            std::vector<std::vector<double>>* records,
                            const SolverOptions& options) {
+  using Method = SolverOptions::Method;
   SPRUNG_CHECK(static_cast<int>(drives.size()) == model.num_inputs());
   SPRUNG_CHECK(duration > 0.0 && sample_rate > 0.0);
   SimulationSummary summary;
+  records->assign(outputs.size(), {});
+  if (options.method == Method::kExact && !IsLinearModel(model)) {
+    summary.termination = SimulationSummary::Termination::kUnsupported;
+    summary.message =
+        "the exact method needs a linear model: every element linear and without internal "
+        "states";
+    return summary;
+  }
   const std::int64_t samples = NumSamples(duration, sample_rate);
   const double interval = 1.0 / sample_rate;
-  const double max_step = MaxStableStep(model, options);
-  const double substeps = std::max(1.0, std::ceil(interval / max_step * (1.0 - 1e-12)));
-  summary.substeps = static_cast<int>(std::min(substeps, 2.0e9));
+  const StepPlan plan = PlanSteps(model, sample_rate, options);
+  summary.method = plan.method;
+  summary.substeps = static_cast<int>(std::min(plan.substeps, 2.0e9));
   summary.step = interval / summary.substeps;
-  const double total = substeps * static_cast<double>(samples - 1);
-  records->assign(outputs.size(), {});
+  const double total = plan.substeps * static_cast<double>(samples - 1);
   if (total > options.max_steps) {
     summary.termination = SimulationSummary::Termination::kTooManySteps;
     summary.message = absl::StrFormat(
@@ -290,6 +350,8 @@ SimulationSummary Simulate(const DynamicModel& model, std::span<const ChannelDri
 
   Integrator integrator(model, drives);
   integrator.Start();
+  std::optional<LinearStepper> exact;
+  if (plan.method == Method::kExact) exact.emplace(model, summary.step);
   auto record = [&](double t) {
     const std::vector<double>& all = integrator.Sample(t);
     for (size_t k = 0; k < outputs.size(); ++k) (*records)[k].push_back(all[outputs[k]]);
@@ -302,7 +364,12 @@ SimulationSummary Simulate(const DynamicModel& model, std::span<const ChannelDri
     for (std::int64_t s = 0; s < per_sample; ++s) {
       // Time from the integer step count, so that sample times do not drift.
       const std::int64_t i = (k - 1) * per_sample + s;
-      integrator.Step(static_cast<double>(i) * h, h);
+      const double t = static_cast<double>(i) * h;
+      if (exact) {
+        integrator.StepExact(t, h, *exact);
+      } else {
+        integrator.Step(t, h);
+      }
       ++summary.steps;
       if (integrator.Diverged(options.max_displacement, &why)) {
         summary.termination = SimulationSummary::Termination::kDiverged;

@@ -1,12 +1,16 @@
-// The time-domain solver: integrates a DynamicModel driven by its input channels with classic
-// fourth-order Runge-Kutta at a fixed internal step, and samples chosen outputs at a fixed
-// rate. Deterministic: the same model, inputs and options give bit-identical samples.
+// The time-domain solver: integrates a DynamicModel driven by its input channels at a fixed
+// internal step and samples chosen outputs at a fixed rate. Two methods:
+//  - exact steps (linear_step.h) when every element is linear and memoryless: no truncation
+//    error, the input held as a cubic between steps of h <= hold_step;
+//  - classic fourth-order Runge-Kutta otherwise, at h <= max_step and
+//    h <= 2 pi / (steps_per_period * |lambda|max), lambda the eigenvalues of the linearised
+//    state matrix [0 I; -M^-1 K, -M^-1 C] and the elements' internal rates.
+// Either way h = (1 / sample_rate) / m for the smallest integer m that meets the bound, so
+// samples land exactly on step boundaries. Deterministic: the same model, inputs and options
+// give bit-identical samples.
 //
 // Start: static equilibrium at zero input (q = q' = 0, element states at their initial value).
-// Step: h = (1 / sample_rate) / m for the smallest integer m such that h <= max_step and
-// h <= 2 pi / (steps_per_period * |lambda|max), lambda the eigenvalues of the linearised state
-// matrix [0 I; -M^-1 K, -M^-1 C] and the elements' internal rates. Samples land exactly on
-// step boundaries. Any non-finite state or |q_i| > max_displacement ends the run as diverged.
+// Any non-finite state or |q_i| > max_displacement ends the run as diverged.
 //
 // Simulate allocates its working arrays once before the loop, never inside it. It is a pure
 // function of its arguments and safe to call from several threads at once.
@@ -24,6 +28,17 @@
 namespace sprung::sim {
 
 struct SolverOptions {
+  enum class Method {
+    kAuto,         // exact steps for a linear model when they cost less than RK4, else RK4
+    kRungeKutta4,  // RK4 whatever the model
+    kExact,        // exact steps; a model that is not linear ends as kUnsupported
+  };
+  Method method = Method::kAuto;
+  // Upper bound on the exact method's step (s). Its only error is the cubic hold of the input
+  // between steps: nil for piecewise-cubic roads whose pieces the steps resolve, O(h^4) for
+  // smooth inputs. 2.5e-4 s keeps every metric of the quarter car on class C road at 20 m/s
+  // within 1e-7 relative of a 1e-6 s RK4 reference (docs/performance.md, "Accuracy").
+  double hold_step = 5e-4;
   // Upper bound on the internal step (s). 1e-4 s keeps RK4's error on a 30 Hz input below
   // 1e-8 relative; smaller costs time linearly.
   double max_step = 1e-4;
@@ -47,8 +62,9 @@ struct ChannelDrive {
 };
 
 struct SimulationSummary {
-  enum class Termination { kCompleted, kDiverged, kTooManySteps };
+  enum class Termination { kCompleted, kDiverged, kTooManySteps, kUnsupported };
   Termination termination = Termination::kCompleted;
+  SolverOptions::Method method = SolverOptions::Method::kRungeKutta4;  // the one used
   std::string message;        // empty when completed
   double failure_time = 0.0;  // s, when diverged
   double step = 0.0;          // internal step used (s)
@@ -61,9 +77,17 @@ struct SimulationSummary {
 // for k = 0 .. n-1 with n = floor(duration * sample_rate) (at least 1).
 std::int64_t NumSamples(double duration, double sample_rate);
 
-// The largest step the solver accepts for `model` under `options` (before fitting it to the
-// output interval).
+// The largest RK4 step the solver accepts for `model` under `options` (before fitting it to
+// the output interval).
 double MaxStableStep(const DynamicModel& model, const SolverOptions& options);
+
+// The method Simulate uses for `model` at `sample_rate` (never kAuto), and its internal steps
+// per output interval.
+struct StepPlan {
+  SolverOptions::Method method = SolverOptions::Method::kRungeKutta4;
+  double substeps = 1.0;
+};
+StepPlan PlanSteps(const DynamicModel& model, double sample_rate, const SolverOptions& options);
 
 // Simulates `duration` s and records outputs[k] (indices into the model's outputs) into
 // (*records)[k], NumSamples(duration, sample_rate) values each (fewer when it diverges).

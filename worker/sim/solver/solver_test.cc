@@ -37,11 +37,22 @@ TEST(Simulate, SubstepsDivideTheOutputIntervalExactly) {
   const ChannelDrive none{};
   const int outputs[] = {0};
   std::vector<std::vector<double>> r;
-  SimulationSummary s = Simulate(*model, {&none, 1}, 1.0, 300.0, outputs, &r);
+  SolverOptions rk4;
+  rk4.method = SolverOptions::Method::kRungeKutta4;
+  SimulationSummary s = Simulate(*model, {&none, 1}, 1.0, 300.0, outputs, &r, rk4);
   ASSERT_TRUE(s.ok());
+  EXPECT_EQ(s.method, SolverOptions::Method::kRungeKutta4);
   EXPECT_EQ(s.substeps, 34);  // ceil((1/300) / 1e-4)
   EXPECT_DOUBLE_EQ(s.step * s.substeps, 1.0 / 300.0);
   EXPECT_EQ(s.steps, 34 * 299);
+  EXPECT_EQ(r[0].size(), 300u);
+  // The linear quarter car steps exactly by default, at the hold step.
+  s = Simulate(*model, {&none, 1}, 1.0, 300.0, outputs, &r);
+  ASSERT_TRUE(s.ok());
+  EXPECT_EQ(s.method, SolverOptions::Method::kExact);
+  EXPECT_EQ(s.substeps, 7);  // ceil((1/300) / 5e-4)
+  EXPECT_DOUBLE_EQ(s.step * s.substeps, 1.0 / 300.0);
+  EXPECT_EQ(s.steps, 7 * 299);
   EXPECT_EQ(r[0].size(), 300u);
 }
 
@@ -93,14 +104,22 @@ TEST(Simulate, ChannelDelayShiftsTheInputInTime) {
   testing::TestStep road(0.05);
   const ChannelDrive drives[] = {{nullptr, 0.0}, {&road, 0.5}};
   const int outputs[] = {15, 11};  // rear_road, rear_travel
-  std::vector<std::vector<double>> r;
-  ASSERT_TRUE(Simulate(*model, drives, 2.0, 100.0, outputs, &r).ok());
-  for (int k = 0; k < 50; ++k) {
-    EXPECT_EQ(r[0][k], 0.0) << k;
-    EXPECT_EQ(r[1][k], 0.0) << k;
+  for (const auto method : {SolverOptions::Method::kRungeKutta4, SolverOptions::Method::kExact}) {
+    SCOPED_TRACE(method == SolverOptions::Method::kExact ? "exact" : "rk4");
+    SolverOptions options;
+    options.method = method;
+    std::vector<std::vector<double>> r;
+    ASSERT_TRUE(Simulate(*model, drives, 2.0, 100.0, outputs, &r, options).ok());
+    for (int k = 0; k < 50; ++k) {
+      EXPECT_EQ(r[0][k], 0.0) << k;
+      EXPECT_EQ(r[1][k], 0.0) << k;
+    }
+    EXPECT_EQ(r[0][50], 0.05);
+    // Body still, road up 50 mm: compression. RK4 sees the jump only in its last stage; the
+    // exact method holds it as a cubic over the last 0.5 ms step, in which the wheel starts
+    // to follow (by 53 um).
+    EXPECT_NEAR(r[1][50], -0.05, method == SolverOptions::Method::kExact ? 1e-4 : 1e-12);
   }
-  EXPECT_EQ(r[0][50], 0.05);
-  EXPECT_NEAR(r[1][50], -0.05, 1e-12);  // body still, road up 50 mm: compression
 }
 
 }  // namespace

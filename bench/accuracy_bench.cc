@@ -1,0 +1,200 @@
+// Section "Accuracy": how far each model's metrics are from a reference solution under the
+// solver's default steps and under coarser and finer ones, and what each costs. Reference: the
+// same model and road under RK4 at a 1e-6 s step (its truncation error, about (h w)^4, is far
+// below 1e-12 there), so the table measures the method's own error, the input hold included.
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+
+#include "absl/strings/str_cat.h"
+#include "absl/strings/str_format.h"
+#include "bench/bench_util.h"
+#include "bench/sections.h"
+#include "cli/client/proto_file.h"
+#include "worker/service/convert.h"
+#include "worker/sim/catalogue.h"
+#include "worker/sim/evaluate.h"
+#include "worker/sim/models/compiled_model.h"
+
+namespace sprung::bench {
+namespace {
+
+using Method = sim::SolverOptions::Method;
+
+struct Case {
+  std::string label;
+  v1::EvaluateRequest request;
+};
+
+// Every output's RMS and the first output's power in three bands, over 10 s of class C road.
+v1::EvaluateRequest AccuracyRequest(const std::string& topology, double seconds,
+                                    const std::vector<std::string>& outputs) {
+  v1::EvaluateRequest request = RoadRequest(topology, seconds, 1000.0, 1, outputs[0]);
+  request.clear_metrics();
+  for (const std::string& o : outputs) {
+    v1::Metric* m = request.add_metrics();
+    m->set_output(o);
+    m->set_kind("rms");
+  }
+  for (auto [lo, hi] : {std::pair{0.5, 2.0}, {2.0, 8.0}, {8.0, 20.0}}) {
+    v1::Metric* m = request.add_metrics();
+    m->set_name(absl::StrCat(outputs[0], "_psd_", lo, "_", hi));
+    m->set_output(outputs[0]);
+    m->set_kind("psd_band");
+    m->set_f_low(lo);
+    m->set_f_high(hi);
+  }
+  return request;
+}
+
+std::vector<std::string> OutputNames(const std::string& topology) {
+  for (const sim::ModelInfo& m : sim::GetCatalogue().models) {
+    if (m.name != topology) continue;
+    std::vector<std::string> names;
+    for (const sim::OutputInfo& o : m.outputs) names.push_back(o.name);
+    return names;
+  }
+  return {};
+}
+
+struct Measured {
+  std::map<std::string, double> metrics;
+  double seconds = NAN;  // CPU per evaluation
+  bool ok = false;
+};
+
+Measured Evaluate(const v1::EvaluateRequest& request, const sim::SolverOptions& solver,
+                  int runs) {
+  Measured out;
+  auto prepared = sim::Prepare(worker::ToSimInput(request), {}, solver);
+  if (!prepared.ok()) {
+    Progress(std::string(prepared.status().message()));
+    return out;
+  }
+  const sim::Candidate candidate = worker::ToSimCandidates(request)[0];
+  std::vector<double> times;
+  for (int r = 0; r < runs; ++r) {
+    sim::CandidateResult result;
+    times.push_back(CpuSeconds([&] { result = (*prepared)->Evaluate(candidate); }));
+    if (result.status != sim::EvaluationStatus::kOk) {
+      Progress(result.message);
+      return out;
+    }
+    out.metrics = result.metrics;
+  }
+  out.seconds = Median(times);
+  out.ok = true;
+  return out;
+}
+
+// Worst and median |metric - reference| / |reference| over the metrics whose reference is not
+// zero (an input channel nobody drives has RMS 0).
+std::pair<double, double> RelativeErrors(const Measured& m, const Measured& reference) {
+  std::vector<double> errors;
+  for (const auto& [name, ref] : reference.metrics) {
+    auto it = m.metrics.find(name);
+    if (it == m.metrics.end() || ref == 0.0) continue;
+    errors.push_back(std::abs(it->second - ref) / std::abs(ref));
+  }
+  if (errors.empty()) return {NAN, NAN};
+  std::sort(errors.begin(), errors.end());
+  return {errors.back(), errors[errors.size() / 2]};
+}
+
+// The method and steps per output interval the solver plans for the request at defaults.
+std::string PlannedSteps(const v1::EvaluateRequest& request, const sim::SolverOptions& solver) {
+  const sim::EvaluateInput input = worker::ToSimInput(request);
+  auto compiled = sim::CompiledModel::Compile(input.model);
+  if (!compiled.ok()) return "-";
+  auto values = (*compiled)->Resolve({});
+  if (!values.ok()) return "-";
+  const sim::StepPlan plan =
+      sim::PlanSteps(*(*compiled)->Instantiate(*values), input.scenarios[0].sample_rate, solver);
+  return absl::StrFormat("%s, %g per ms", plan.method == Method::kExact ? "exact" : "RK4",
+                         plan.substeps * input.scenarios[0].sample_rate / 1000.0);
+}
+
+// The figures issue 17 set for the default steps (docs/performance.md).
+void RecordTargets(const std::string& label, double worst_error, double per_second) {
+  if (label == "`quarter_car`") {
+    RecordTarget("quarter car, 10 s class C, 1 kHz, RMS + 3 PSD bands: evaluations / s / core",
+                 ">= 5000", per_second, 5000.0, true, 0);
+  } else if (label == "`cab_6dof`") {
+    RecordTarget("cab_6dof, the same: evaluations / s / core", ">= 500", per_second, 500.0, true,
+                 0);
+  } else if (label == "`quarter_car` + `bump_stop`") {
+    RecordTarget("quarter car on a bump stop, the same: evaluations / s / core", ">= 1000",
+                 per_second, 1000.0, true, 0);
+  }
+  RecordTarget(label + ": worst metric error at the default steps", "<= 1e-6", worst_error,
+               1e-6, false, 9);
+}
+
+std::string Sci(double v) { return std::isfinite(v) ? absl::StrFormat("%.1e", v) : "-"; }
+
+}  // namespace
+
+void RunAccuracySection(const SuiteOptions& options) {
+  const double seconds = options.quick ? 2.0 : 10.0;
+  std::cout << "### Accuracy\n\n"
+            << "Each model at its catalogue defaults over " << seconds
+            << " s of ISO 8608 class C road at 20 m/s, outputs at 1 kHz; metrics: the RMS of "
+               "every output and the first output's power in 0.5-2, 2-8 and 8-20 Hz. Error: "
+               "|metric - reference| / |reference|, worst and median over the metrics; "
+               "reference: RK4 at a 1e-6 s step. The method is the solver's choice "
+               "(worker/sim/solver/solver.h): exact steps for linear models, RK4 otherwise.\n\n";
+  std::vector<Case> cases;
+  for (const std::string topology :
+       {"quarter_car", "half_car", "cab_3dof", "quarter_car_top_mount", "cab_6dof"}) {
+    cases.push_back({"`" + topology + "`",
+                     AccuracyRequest(topology, seconds, OutputNames(topology))});
+  }
+  {
+    // The quarter car on a bump stop (seed 004's), the nonlinear variant of the linear one.
+    v1::EvaluateRequest r = AccuracyRequest("quarter_car", seconds, OutputNames("quarter_car"));
+    v1::Connection* c = r.mutable_model()->add_connections();
+    c->set_name("suspension");
+    v1::ForceElement* stop = c->add_elements();
+    stop->set_type("bump_stop");
+    stop->set_name("stop");
+    cases.push_back({"`quarter_car` + `bump_stop`", r});
+  }
+  {
+    v1::EvaluateRequest r = AccuracyRequest("", seconds, {"body_acc", "pitch_acc", "roll_acc", "travel_fl", "travel_rr", "tyre_force_fl"});
+    const absl::Status read = cli::ReadMessageFile(
+        absl::StrCat(SPRUNG_BENCH_SOURCE_DIR, "/../examples/models/full_car_7dof.yaml"),
+        r.mutable_model()->mutable_definition());
+    if (read.ok()) cases.push_back({"`full_car_7dof` (definition)", r});
+    if (!read.ok()) std::cerr << read << "\n";
+  }
+
+  std::vector<std::vector<std::string>> rows;
+  const int runs = options.repetitions;
+  for (const Case& c : cases) {
+    Progress("accuracy: " + c.label);
+    sim::SolverOptions reference_options;
+    reference_options.method = Method::kRungeKutta4;
+    reference_options.max_step = 1e-6;
+    const Measured reference = Evaluate(c.request, reference_options, 1);
+    if (!reference.ok) continue;
+    // The defaults, then a quarter and four times the default step of whichever method runs.
+    for (double factor : {1.0, 4.0, 0.25}) {
+      sim::SolverOptions solver;
+      solver.hold_step *= factor;
+      solver.max_step *= factor;
+      const Measured m = Evaluate(c.request, solver, runs);
+      if (!m.ok) continue;
+      const auto [worst, median] = RelativeErrors(m, reference);
+      const std::string setting =
+          factor == 1.0 ? "default" : absl::StrFormat("%g x default step", factor);
+      if (factor == 1.0 && !options.quick) RecordTargets(c.label, worst, 1.0 / m.seconds);
+      rows.push_back({c.label, setting, PlannedSteps(c.request, solver), Sci(worst), Sci(median), Fixed(m.seconds * 1e3, 3),
+                      Fixed(1.0 / m.seconds, 0)});
+    }
+  }
+  PrintTable({"model", "steps", "method", "worst metric error", "median", "ms / evaluation",
+              "evaluations / s / core"},
+             rows);
+}
+
+}  // namespace sprung::bench

@@ -1,0 +1,98 @@
+#include "worker/sim/solver/linear_step.h"
+
+#include "Eigen/Core"
+#include "unsupported/Eigen/MatrixFunctions"
+
+namespace sprung::sim {
+
+bool IsLinearModel(const DynamicModel& model) {
+  if (model.num_element_states() > 0) return false;
+  for (const ModelConnection& c : model.connections()) {
+    for (int e = 0; e < c.forces.num_elements(); ++e) {
+      if (!c.forces.element(e).IsLinear()) return false;
+    }
+  }
+  return true;
+}
+
+LinearStepper::LinearStepper(const DynamicModel& model, double h)
+    : size_(2 * model.num_dofs()),
+      inputs_(model.num_inputs()),
+      cols_(size_ + 4 * inputs_),
+      step_(static_cast<size_t>(size_) * cols_),
+      w_(cols_) {
+  const int n = model.num_dofs();
+  const int ni = inputs_;
+  // Input coupling: the forces a unit input displacement / rate puts on the DOFs.
+  Eigen::MatrixXd ku = Eigen::MatrixXd::Zero(n, ni);
+  Eigen::MatrixXd cu = Eigen::MatrixXd::Zero(n, ni);
+  for (const ModelConnection& c : model.connections()) {
+    const Linearisation l = c.forces.Linearise();
+    const Eigen::Map<const Eigen::VectorXd> a(c.dof.data(), n);
+    const Eigen::Map<const Eigen::VectorXd> b(c.input.data(), ni);
+    ku.noalias() += l.stiffness * a * b.transpose();
+    cu.noalias() += l.damping * a * b.transpose();
+  }
+  const Eigen::MatrixXd& minv = model.inverse_mass();
+
+  // The augmented system [z; s] with s = [u; u'; u''; u'''] and s' = shift(s): its exponential
+  // carries the exact response to a cubic input in its top-right block.
+  const int m = size_ + 4 * ni;
+  Eigen::MatrixXd aug = Eigen::MatrixXd::Zero(m, m);
+  aug.block(0, n, n, n).setIdentity();
+  aug.block(n, 0, n, n) = -minv * model.Stiffness();
+  aug.block(n, n, n, n) = -minv * model.Damping();
+  aug.block(n, size_, n, ni) = -minv * ku;
+  aug.block(n, size_ + ni, n, ni) = -minv * cu;
+  for (int k = 0; k < 3; ++k) {
+    aug.block(size_ + k * ni, size_ + (k + 1) * ni, ni, ni).setIdentity();
+  }
+  const Eigen::MatrixXd e = (aug * h).exp();
+
+  // s(0) of the cubic Hermite polynomial through (u0, u0') at 0 and (u1, u1') at h.
+  Eigen::MatrixXd hermite = Eigen::MatrixXd::Zero(4 * ni, 4 * ni);
+  const Eigen::MatrixXd id = Eigen::MatrixXd::Identity(ni, ni);
+  const double h2 = h * h, h3 = h2 * h;
+  auto set = [&](int row, int col, double v) { hermite.block(row * ni, col * ni, ni, ni) = v * id; };
+  set(0, 0, 1.0);
+  set(1, 1, 1.0);
+  set(2, 0, -6.0 / h2);  // u'' = 6 (u1 - u0) / h^2 - (4 u0' + 2 u1') / h
+  set(2, 1, -4.0 / h);
+  set(2, 2, 6.0 / h2);
+  set(2, 3, -2.0 / h);
+  set(3, 0, 12.0 / h3);  // u''' = -12 (u1 - u0) / h^3 + 6 (u0' + u1') / h^2
+  set(3, 1, 6.0 / h2);
+  set(3, 2, -12.0 / h3);
+  set(3, 3, 6.0 / h2);
+  Eigen::MatrixXd step(size_, cols_);
+  step << e.topLeftCorner(size_, size_), e.topRightCorner(size_, 4 * ni) * hermite;
+  Eigen::Map<Eigen::MatrixXd>(step_.data(), size_, cols_) = step;
+}
+
+void LinearStepper::Step(const double* u0, const double* ud0, const double* u1,
+                         const double* ud1, double* z) {
+  // Plain loops: at these sizes library copies and fills cost more than the arithmetic.
+  double* w = w_.data();
+  for (int i = 0; i < size_; ++i) w[i] = z[i];
+  double* input = w + size_;
+  for (int j = 0; j < inputs_; ++j) {
+    input[j] = u0[j];
+    input[inputs_ + j] = ud0[j];
+    input[2 * inputs_ + j] = u1[j];
+    input[3 * inputs_ + j] = ud1[j];
+  }
+  // Column by column, so that the rows accumulate independently (and in SIMD lanes).
+  for (int i = 0; i < size_; ++i) z[i] = 0.0;
+  const double* column = step_.data();
+  for (int k = 0; k < cols_; ++k, column += size_) {
+    const double wk = w[k];
+    for (int i = 0; i < size_; ++i) z[i] += column[i] * wk;
+  }
+}
+
+double LinearStepper::CostPerStep(const DynamicModel& model) {
+  const double size = 2.0 * model.num_dofs();
+  return size * (size + 4.0 * model.num_inputs());
+}
+
+}  // namespace sprung::sim
