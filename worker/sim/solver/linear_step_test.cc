@@ -18,14 +18,7 @@ namespace {
 using Method = SolverOptions::Method;
 using testing::BuildModel;
 
-int Output(const char* name) {
-  const std::vector<OutputInfo>& outs = FindTopology("quarter_car")->info().outputs;
-  for (size_t i = 0; i < outs.size(); ++i) {
-    if (outs[i].name == name) return static_cast<int>(i);
-  }
-  ADD_FAILURE() << "no output " << name;
-  return 0;
-}
+int Output(const char* name) { return testing::OutputIndex("quarter_car", name); }
 
 // u = a t^3 + b t^2 + c t for t >= 0, 0 before: a cubic piece with its exact rate.
 class Cubic final : public Excitation {

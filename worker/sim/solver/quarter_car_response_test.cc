@@ -24,14 +24,7 @@ using testing::BuildModel;
 // Seed 004 defaults.
 constexpr double kMs = 395.0, kMu = 38.0, kKs = 29300.0, kCs = 3000.0, kKt = 290000.0, kCt = 3100.0;
 
-int Output(const char* name) {
-  const std::vector<OutputInfo>& outs = FindTopology("quarter_car")->info().outputs;
-  for (size_t i = 0; i < outs.size(); ++i) {
-    if (outs[i].name == name) return static_cast<int>(i);
-  }
-  ADD_FAILURE() << "no output " << name;
-  return 0;
-}
+int Output(const char* name) { return testing::OutputIndex("quarter_car", name); }
 
 // Body displacement / road displacement at angular frequency w, from the 2x2 complex system.
 Complex BodyTransfer(double w) {

@@ -44,6 +44,9 @@ inline ModelSpec Spec(std::string topology) {
 std::unique_ptr<DynamicModel> BuildModel(const ModelSpec& spec,
                                          const std::map<std::string, double>& overrides = {});
 
+// The index of output `name` of built-in `topology` (a test failure, and 0, when unknown).
+int OutputIndex(const std::string& topology, const std::string& name);
+
 }  // namespace sprung::sim::testing
 
 #endif  // SPRUNG_WORKER_SIM_SOLVER_TEST_UTIL_H_

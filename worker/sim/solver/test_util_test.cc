@@ -2,6 +2,8 @@
 #include "worker/sim/solver/test_util.h"
 
 #include "common/status_macros.h"
+#include "gtest/gtest.h"
+#include "worker/sim/models/topology.h"
 
 namespace sprung::sim::testing {
 
@@ -12,6 +14,15 @@ std::unique_ptr<DynamicModel> BuildModel(const ModelSpec& spec,
   absl::StatusOr<std::vector<double>> values = (*compiled)->Resolve(overrides);
   SPRUNG_CHECK(values.ok());
   return (*compiled)->Instantiate(*values);
+}
+
+int OutputIndex(const std::string& topology, const std::string& name) {
+  const std::vector<OutputInfo>& outs = FindTopology(topology)->info().outputs;
+  for (size_t i = 0; i < outs.size(); ++i) {
+    if (outs[i].name == name) return static_cast<int>(i);
+  }
+  ADD_FAILURE() << "no output " << name << " in " << topology;
+  return 0;
 }
 
 }  // namespace sprung::sim::testing
