@@ -108,10 +108,11 @@ std::string PlannedSteps(const v1::EvaluateRequest& request, const sim::SolverOp
   if (!compiled.ok()) return "-";
   auto values = (*compiled)->Resolve({});
   if (!values.ok()) return "-";
+  const sim::ScenarioSpec& s = input.scenarios[0];
   const sim::StepPlan plan =
-      sim::PlanSteps(*(*compiled)->Instantiate(*values), input.scenarios[0].sample_rate, solver);
+      sim::PlanSteps(*(*compiled)->Instantiate(*values), s.duration, s.sample_rate, solver);
   return absl::StrFormat("%s, %g per ms", plan.method == Method::kExact ? "exact" : "RK4",
-                         plan.substeps * input.scenarios[0].sample_rate / 1000.0);
+                         plan.substeps * s.sample_rate / 1000.0);
 }
 
 // The figures issue 17 set for the default steps (docs/performance.md).

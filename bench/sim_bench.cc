@@ -37,7 +37,7 @@ Steps StepsPerEvaluation(const v1::EvaluateRequest& request) {
   if (!values.ok()) return {};
   const auto model = (*compiled)->Instantiate(*values);
   const sim::ScenarioSpec& s = input.scenarios[0];
-  const sim::StepPlan plan = sim::PlanSteps(*model, s.sample_rate, {});
+  const sim::StepPlan plan = sim::PlanSteps(*model, s.duration, s.sample_rate, {});
   return {plan.method == sim::SolverOptions::Method::kExact ? "exact" : "RK4",
           plan.substeps * static_cast<double>(sim::NumSamples(s.duration, s.sample_rate) - 1)};
 }

@@ -95,4 +95,9 @@ double LinearStepper::CostPerStep(const DynamicModel& model) {
   return size * (size + 4.0 * model.num_inputs());
 }
 
+double LinearStepper::SetUpCost(const DynamicModel& model) {
+  const double m = 2.0 * model.num_dofs() + 4.0 * model.num_inputs();
+  return 20.0 * m * m * m;
+}
+
 }  // namespace sprung::sim

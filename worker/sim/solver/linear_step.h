@@ -35,8 +35,10 @@ class LinearStepper {
   // the start / end of the step (num_inputs() values each). Does not allocate.
   void Step(const double* u0, const double* ud0, const double* u1, const double* ud1, double* z);
 
-  // Multiply-adds per step (for choosing between this and the Runge-Kutta step).
+  // Multiply-adds per step, and of the constructor's matrix exponential (Pade 13 with scaling
+  // and squaring: about 20 m^3 for the augmented size m), for choosing between this and RK4.
   static double CostPerStep(const DynamicModel& model);
+  static double SetUpCost(const DynamicModel& model);
 
  private:
   const int size_;    // 2n

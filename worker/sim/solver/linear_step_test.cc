@@ -124,25 +124,25 @@ TEST(ExactSteps, AreUsedOnlyForLinearMemorylessModels) {
   SimulationSummary s = Simulate(*BuildModel(stop), {&none, 1}, 1.0, 100.0, outputs, &r, exact);
   EXPECT_EQ(s.termination, SimulationSummary::Termination::kUnsupported);
   EXPECT_NE(s.message.find("linear model"), std::string::npos) << s.message;
-  EXPECT_EQ(PlanSteps(*BuildModel(stop), 100.0, {}).method, Method::kRungeKutta4);
+  EXPECT_EQ(PlanSteps(*BuildModel(stop), 1.0, 100.0, {}).method, Method::kRungeKutta4);
 }
 
 TEST(ExactSteps, GiveWayToRungeKuttaWhenTheyWouldCostMore) {
   std::unique_ptr<DynamicModel> model = BuildModel(testing::Spec("quarter_car"));
   SolverOptions options;
-  EXPECT_EQ(PlanSteps(*model, 1000.0, options).method, Method::kExact);
-  EXPECT_EQ(PlanSteps(*model, 1000.0, options).substeps, 2.0);  // 1 ms / 0.5 ms
+  EXPECT_EQ(PlanSteps(*model, 10.0, 1000.0, options).method, Method::kExact);
+  EXPECT_EQ(PlanSteps(*model, 10.0, 1000.0, options).substeps, 2.0);  // 1 ms / 0.5 ms
   options.hold_step = 1e-6;  // 100 dense 4x8 products per RK4 step of 1e-4 s
-  EXPECT_EQ(PlanSteps(*model, 1000.0, options).method, Method::kRungeKutta4);
+  EXPECT_EQ(PlanSteps(*model, 10.0, 1000.0, options).method, Method::kRungeKutta4);
   options.method = Method::kExact;
-  EXPECT_EQ(PlanSteps(*model, 1000.0, options).method, Method::kExact);
+  EXPECT_EQ(PlanSteps(*model, 10.0, 1000.0, options).method, Method::kExact);
   // The choice rests on the structure alone: a stiff light wheel, whose RK4 step is 30 times
   // shorter, changes nothing, so every candidate of a plan runs under one method.
   options = {};
   options.hold_step = 1e-6;
   std::unique_ptr<DynamicModel> stiff =
       BuildModel(testing::Spec("quarter_car"), {{"kt", 1e8}, {"mu", 0.1}, {"ct", 0.0}});
-  EXPECT_EQ(PlanSteps(*stiff, 1000.0, options).method, Method::kRungeKutta4);
+  EXPECT_EQ(PlanSteps(*stiff, 10.0, 1000.0, options).method, Method::kRungeKutta4);
 }
 
 }  // namespace

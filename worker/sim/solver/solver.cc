@@ -301,7 +301,8 @@ double RungeKuttaCostPerStep(const DynamicModel& model) {
 
 }  // namespace
 
-StepPlan PlanSteps(const DynamicModel& model, double sample_rate, const SolverOptions& options) {
+StepPlan PlanSteps(const DynamicModel& model, double duration, double sample_rate,
+                   const SolverOptions& options) {
   using Method = SolverOptions::Method;
   const double interval = 1.0 / sample_rate;
   StepPlan rk4{Method::kRungeKutta4, StepsPerInterval(interval, MaxStableStep(model, options))};
@@ -309,10 +310,12 @@ StepPlan PlanSteps(const DynamicModel& model, double sample_rate, const SolverOp
   StepPlan exact{Method::kExact, StepsPerInterval(interval, options.hold_step)};
   if (options.method == Method::kExact) return exact;
   // RK4 at max_step, not at its stability limit, which depends on the candidate's values.
-  const double rk4_steps = StepsPerInterval(interval, options.max_step);
-  const bool cheaper = exact.substeps * LinearStepper::CostPerStep(model) <
-                       rk4_steps * RungeKuttaCostPerStep(model);
-  return cheaper ? exact : rk4;
+  const double intervals = static_cast<double>(NumSamples(duration, sample_rate) - 1);
+  const double rk4_cost =
+      intervals * StepsPerInterval(interval, options.max_step) * RungeKuttaCostPerStep(model);
+  const double exact_cost = LinearStepper::SetUpCost(model) +
+                            intervals * exact.substeps * LinearStepper::CostPerStep(model);
+  return exact_cost < rk4_cost ? exact : rk4;
 }
 
 SimulationSummary Simulate(const DynamicModel& model, std::span<const ChannelDrive> drives,
@@ -333,7 +336,7 @@ SimulationSummary Simulate(const DynamicModel& model, std::span<const ChannelDri
   }
   const std::int64_t samples = NumSamples(duration, sample_rate);
   const double interval = 1.0 / sample_rate;
-  const StepPlan plan = PlanSteps(model, sample_rate, options);
+  const StepPlan plan = PlanSteps(model, duration, sample_rate, options);
   summary.method = plan.method;
   summary.substeps = static_cast<int>(std::min(plan.substeps, 2.0e9));
   summary.step = interval / summary.substeps;

@@ -81,13 +81,14 @@ std::int64_t NumSamples(double duration, double sample_rate);
 // the output interval).
 double MaxStableStep(const DynamicModel& model, const SolverOptions& options);
 
-// The method Simulate uses for `model` at `sample_rate` (never kAuto), and its internal steps
-// per output interval.
+// The method Simulate uses for `model` over `duration` s at `sample_rate` (never kAuto), and
+// its internal steps per output interval.
 struct StepPlan {
   SolverOptions::Method method = SolverOptions::Method::kRungeKutta4;
   double substeps = 1.0;
 };
-StepPlan PlanSteps(const DynamicModel& model, double sample_rate, const SolverOptions& options);
+StepPlan PlanSteps(const DynamicModel& model, double duration, double sample_rate,
+                   const SolverOptions& options);
 
 // Simulates `duration` s and records outputs[k] (indices into the model's outputs) into
 // (*records)[k], NumSamples(duration, sample_rate) values each (fewer when it diverges).
