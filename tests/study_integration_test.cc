@@ -364,7 +364,10 @@ TEST(StudyIntegration, APoolTargetBalancedByRoundRobinSpreadsBatchesOverBothWork
   auto coordinator = CoordinatorProcess::Start(options);
   ASSERT_TRUE(coordinator.ok()) << coordinator.status();
   StudiesClient client((*coordinator)->address());
-  v1::StudySpec spec = Zdt1Spec(5, 40, 5, 4);
+  // round_robin picks only among connected addresses, so batches sent before the second
+  // connection is up all go to the first. 40 generations of 10 batches last long enough for
+  // both to connect on a loaded machine (5 generations once finished first).
+  v1::StudySpec spec = Zdt1Spec(5, 40, 40, 4);
   spec.set_batch_size(4);
   auto study = client.Create(spec);
   ASSERT_TRUE(study.ok()) << study.status();
