@@ -165,8 +165,11 @@ void RunAccuracySection(const SuiteOptions& options) {
     const absl::Status read = cli::ReadMessageFile(
         absl::StrCat(SPRUNG_BENCH_SOURCE_DIR, "/../examples/models/full_car_7dof.yaml"),
         r.mutable_model()->mutable_definition());
-    if (read.ok()) cases.push_back({"`full_car_7dof` (definition)", r});
-    if (!read.ok()) std::cerr << read << "\n";
+    if (read.ok()) {
+      cases.push_back({"`full_car_7dof` (definition)", r});
+    } else {
+      std::cerr << read << "\n";
+    }
   }
 
   std::vector<std::vector<std::string>> rows;

@@ -9,7 +9,7 @@
 #include "coordinator/identification/identify.h"
 #include "coordinator/identification/result_json.h"
 #include "coordinator/identification/synthetic.h"
-#include "coordinator/identification/virtual_iteration.h"
+#include "coordinator/identification/testing_virtual_iteration.h"
 #include "gtest/gtest.h"
 #include "worker/sim/model_definition.h"
 
@@ -110,33 +110,12 @@ TEST(DefinedModelIdentification, FindsTheHiddenBumpStopAtTheUsersOwnSiteAndRecov
 // chassis acceleration it caused, the error falling every iteration to below 2 % of the
 // target's RMS (as for the built-in quarter car, virtual_iteration_test.cc).
 TEST(DefinedModelIdentification, VirtualIterationRebuildsTheInputOfAUserDefinedCorner) {
-  const double rate = 100.0;
   sim::ModelSpec model;
   model.definition = Corner();
-  SyntheticOptions options;
-  options.sample_rate = rate;
-  options.noise = 0.0;
-  absl::StatusOr<Record> target =
-      SimulateRecord(model, {{"ground_motion", BandLimitedNoise(1024, rate, 1.0, 12.0, 0.01, 5)}},
-                     {"chassis_acc"}, options, "t");
-  ASSERT_TRUE(target.ok()) << target.status();
-  VirtualIterationProblem p;
-  p.model = model;
-  p.sample_rate = rate;
-  p.inputs = {"ground_motion"};
-  p.outputs = {"chassis_acc"};
-  p.targets = {target->columns.at("chassis_acc")};
-  p.iterations = 5;
-  p.f_low = 0.8;
-  p.f_high = 20.0;
-  InProcessEvaluator evaluator(1);
-  absl::StatusOr<VirtualIterationResult> r = VirtualIteration(p, evaluator);
+  absl::StatusOr<VirtualIterationResult> r =
+      testing::IterateOnNoise(model, "ground_motion", "chassis_acc");
   ASSERT_TRUE(r.ok()) << r.status();
-  ASSERT_EQ(r->steps.size(), 6u);
-  for (std::size_t i = 1; i < r->steps.size(); ++i) {
-    EXPECT_LT(r->steps[i].error, r->steps[i - 1].error) << "iteration " << i;
-  }
-  EXPECT_LT(r->steps.back().error, 0.02);
+  testing::ExpectConvergesBelowTwoPercent(*r);
 }
 
 }  // namespace

@@ -64,9 +64,9 @@ LinearStepper::LinearStepper(const DynamicModel& model, double h)
   set(3, 1, 6.0 / h2);
   set(3, 2, -12.0 / h3);
   set(3, 3, 6.0 / h2);
-  Eigen::MatrixXd step(size_, cols_);
-  step << e.topLeftCorner(size_, size_), e.topRightCorner(size_, 4 * ni) * hermite;
-  Eigen::Map<Eigen::MatrixXd>(step_.data(), size_, cols_) = step;
+  Eigen::Map<Eigen::MatrixXd> step(step_.data(), size_, cols_);
+  step.leftCols(size_) = e.topLeftCorner(size_, size_);
+  if (ni > 0) step.rightCols(4 * ni) = e.topRightCorner(size_, 4 * ni) * hermite;
 }
 
 void LinearStepper::Step(const double* u0, const double* ud0, const double* u1,

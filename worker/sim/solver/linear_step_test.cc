@@ -5,9 +5,12 @@
 
 #include <cmath>
 #include <complex>
+#include <memory>
 #include <vector>
 
 #include "gtest/gtest.h"
+#include "worker/sim/elements/linear_damper.h"
+#include "worker/sim/elements/linear_spring.h"
 #include "worker/sim/models/topology.h"
 #include "worker/sim/solver/solver.h"
 #include "worker/sim/solver/test_util.h"
@@ -125,6 +128,39 @@ TEST(ExactSteps, AreUsedOnlyForLinearMemorylessModels) {
   EXPECT_EQ(s.termination, SimulationSummary::Termination::kUnsupported);
   EXPECT_NE(s.message.find("linear model"), std::string::npos) << s.message;
   EXPECT_EQ(PlanSteps(*BuildModel(stop), 1.0, 100.0, {}).method, Method::kRungeKutta4);
+}
+
+// One mass on a spring and a damper to ground, no input channel at all: each step from
+// (q, q') = (1, 0) must land on the closed-form damped cosine, whatever its length.
+class Oscillator final : public DynamicModel {
+ public:
+  Oscillator() : DynamicModel({"q"}, Eigen::MatrixXd::Constant(1, 1, 2.0), {}, Springs(), 0) {}
+  void Outputs(const Snapshot&, double*) const override {}
+
+ private:
+  static std::vector<ModelConnection> Springs() {
+    std::vector<ModelConnection> c;
+    c.push_back({Connection("mount"), {1.0}, {}});
+    c[0].forces.Add(std::make_unique<LinearSpring>(50.0));
+    c[0].forces.Add(std::make_unique<LinearDamper>(4.0));
+    return c;
+  }
+};
+
+TEST(ExactSteps, TakeAModelWithoutInputsAlongItsClosedFormFreeDecay) {
+  // m = 2, k = 50, c = 4: zeta w = 1, wd = sqrt(25 - 1).
+  const Oscillator model;
+  ASSERT_TRUE(IsLinearModel(model));
+  const double wd = std::sqrt(24.0);
+  for (double h : {1e-3, 0.1, 0.7}) {
+    LinearStepper stepper(model, h);
+    double z[2] = {1.0, 0.0};
+    stepper.Step(nullptr, nullptr, nullptr, nullptr, z);
+    const double q = std::exp(-h) * (std::cos(wd * h) + std::sin(wd * h) / wd);
+    const double qd = -std::exp(-h) * (wd + 1.0 / wd) * std::sin(wd * h);
+    EXPECT_NEAR(z[0], q, 1e-13) << h;
+    EXPECT_NEAR(z[1], qd, 1e-12) << h;
+  }
 }
 
 TEST(ExactSteps, GiveWayToRungeKuttaWhenTheyWouldCostMore) {

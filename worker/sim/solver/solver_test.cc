@@ -37,23 +37,24 @@ TEST(Simulate, SubstepsDivideTheOutputIntervalExactly) {
   const ChannelDrive none{};
   const int outputs[] = {0};
   std::vector<std::vector<double>> r;
-  SolverOptions rk4;
-  rk4.method = SolverOptions::Method::kRungeKutta4;
-  SimulationSummary s = Simulate(*model, {&none, 1}, 1.0, 300.0, outputs, &r, rk4);
-  ASSERT_TRUE(s.ok());
-  EXPECT_EQ(s.method, SolverOptions::Method::kRungeKutta4);
-  EXPECT_EQ(s.substeps, 34);  // ceil((1/300) / 1e-4)
-  EXPECT_DOUBLE_EQ(s.step * s.substeps, 1.0 / 300.0);
-  EXPECT_EQ(s.steps, 34 * 299);
-  EXPECT_EQ(r[0].size(), 300u);
-  // The linear quarter car steps exactly by default, at the hold step.
-  s = Simulate(*model, {&none, 1}, 1.0, 300.0, outputs, &r);
-  ASSERT_TRUE(s.ok());
-  EXPECT_EQ(s.method, SolverOptions::Method::kExact);
-  EXPECT_EQ(s.substeps, 7);  // ceil((1/300) / 5e-4)
-  EXPECT_DOUBLE_EQ(s.step * s.substeps, 1.0 / 300.0);
-  EXPECT_EQ(s.steps, 7 * 299);
-  EXPECT_EQ(r[0].size(), 300u);
+  // RK4 at max_step, ceil((1/300) / 1e-4) = 34; the linear quarter car's default, exact steps
+  // at the hold step, ceil((1/300) / 5e-4) = 7.
+  const struct {
+    SolverOptions::Method asked, used;
+    int substeps;
+  } cases[] = {{SolverOptions::Method::kRungeKutta4, SolverOptions::Method::kRungeKutta4, 34},
+               {SolverOptions::Method::kAuto, SolverOptions::Method::kExact, 7}};
+  for (const auto& c : cases) {
+    SolverOptions options;
+    options.method = c.asked;
+    SimulationSummary s = Simulate(*model, {&none, 1}, 1.0, 300.0, outputs, &r, options);
+    ASSERT_TRUE(s.ok());
+    EXPECT_EQ(s.method, c.used);
+    EXPECT_EQ(s.substeps, c.substeps);
+    EXPECT_DOUBLE_EQ(s.step * s.substeps, 1.0 / 300.0);
+    EXPECT_EQ(s.steps, c.substeps * 299);
+    EXPECT_EQ(r[0].size(), 300u);
+  }
 }
 
 TEST(Simulate, IsBitIdenticalWhenRepeated) {
