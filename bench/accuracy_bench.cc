@@ -1,7 +1,8 @@
 // Section "Accuracy": how far each model's metrics are from a reference solution under the
-// solver's default steps and under coarser and finer ones, and what each costs. Reference: the
-// same model and road under RK4 at a 1e-6 s step (its truncation error, about (h w)^4, is far
-// below 1e-12 there), so the table measures the method's own error, the input hold included.
+// solver's defaults, under adaptive steps at looser and tighter tolerances, and under RK4 at
+// its default step, and what each costs. Reference: the same model and road under adaptive
+// steps at rtol 1e-12, atol 1e-14; its agreement with RK4 at a 1e-6 s step (a method of
+// another order and step sequence) is given beside it, as the reference's own error bound.
 #include <algorithm>
 #include <cmath>
 #include <iostream>
@@ -101,7 +102,8 @@ std::pair<double, double> RelativeErrors(const Measured& m, const Measured& refe
   return {errors.back(), errors[errors.size() / 2]};
 }
 
-// The method and steps per output interval the solver plans for the request at defaults.
+// The method the solver plans for the request under `solver`, with the fixed-step methods'
+// steps per ms.
 std::string PlannedSteps(const v1::EvaluateRequest& request, const sim::SolverOptions& solver) {
   const sim::EvaluateInput input = worker::ToSimInput(request);
   auto compiled = sim::CompiledModel::Compile(input.model);
@@ -111,8 +113,11 @@ std::string PlannedSteps(const v1::EvaluateRequest& request, const sim::SolverOp
   const sim::ScenarioSpec& s = input.scenarios[0];
   const sim::StepPlan plan =
       sim::PlanSteps(*(*compiled)->Instantiate(*values), s.duration, s.sample_rate, solver);
-  return absl::StrFormat("%s, %g per ms", plan.method == Method::kExact ? "exact" : "RK4",
-                         plan.substeps * s.sample_rate / 1000.0);
+  const std::string name(sim::MethodName(plan.method));
+  if (plan.method == Method::kAdaptive) {
+    return absl::StrFormat("adaptive, rtol %g, atol %g", solver.rtol, solver.atol);
+  }
+  return absl::StrFormat("%s, %g per ms", name, plan.substeps * s.sample_rate / 1000.0);
 }
 
 // The figures issue 17 set for the default steps (docs/performance.md).
@@ -142,8 +147,10 @@ void RunAccuracySection(const SuiteOptions& options) {
             << " s of ISO 8608 class C road at 20 m/s, outputs at 1 kHz; metrics: the RMS of "
                "every output and the first output's power in 0.5-2, 2-8 and 8-20 Hz. Error: "
                "|metric - reference| / |reference|, worst and median over the metrics; "
-               "reference: RK4 at a 1e-6 s step. The method is the solver's choice "
-               "(worker/sim/solver/solver.h): exact steps for linear models, RK4 otherwise.\n\n";
+               "reference: adaptive steps at rtol 1e-12, atol 1e-14, whose worst difference "
+               "from RK4 at a 1e-6 s step is the last column. The default method is the "
+               "solver's choice (worker/sim/solver/solver.h): exact steps for linear models, "
+               "RK4 at its default step otherwise; adaptive rows use atol = 1e-4 rtol.\n\n";
   std::vector<Case> cases;
   for (const std::string topology :
        {"quarter_car", "half_car", "cab_3dof", "quarter_car_top_mount", "cab_6dof"}) {
@@ -177,27 +184,40 @@ void RunAccuracySection(const SuiteOptions& options) {
   for (const Case& c : cases) {
     Progress("accuracy: " + c.label);
     sim::SolverOptions reference_options;
-    reference_options.method = Method::kRungeKutta4;
-    reference_options.max_step = 1e-6;
+    reference_options.method = Method::kAdaptive;
+    reference_options.rtol = 1e-12;
+    reference_options.atol = 1e-14;
     const Measured reference = Evaluate(c.request, reference_options, 1);
     if (!reference.ok) continue;
-    // The defaults, then a quarter and four times the default step of whichever method runs.
-    for (double factor : {1.0, 4.0, 0.25}) {
-      sim::SolverOptions solver;
-      solver.hold_step *= factor;
-      solver.max_step *= factor;
+    sim::SolverOptions fine_rk4;
+    fine_rk4.method = Method::kRungeKutta4;
+    fine_rk4.max_step = 1e-6;
+    const Measured cross_check = Evaluate(c.request, fine_rk4, 1);
+    const std::string agreement =
+        cross_check.ok ? Sci(RelativeErrors(cross_check, reference).first) : "-";
+    // The defaults, adaptive steps at three tolerances (the default's among them) and RK4.
+    std::vector<std::pair<std::string, sim::SolverOptions>> settings = {{"default", {}}};
+    for (double rtol : {1e-6, 1e-8, 1e-10}) {
+      sim::SolverOptions s;
+      s.method = Method::kAdaptive;
+      s.rtol = rtol;
+      s.atol = rtol * 1e-4;
+      settings.push_back({"adaptive", s});
+    }
+    sim::SolverOptions rk4;
+    rk4.method = Method::kRungeKutta4;
+    settings.push_back({"RK4", rk4});
+    for (const auto& [name, solver] : settings) {
       const Measured m = Evaluate(c.request, solver, runs);
       if (!m.ok) continue;
       const auto [worst, median] = RelativeErrors(m, reference);
-      const std::string setting =
-          factor == 1.0 ? "default" : absl::StrFormat("%g x default step", factor);
-      if (factor == 1.0 && !options.quick) RecordTargets(c.label, worst, 1.0 / m.seconds);
-      rows.push_back({c.label, setting, PlannedSteps(c.request, solver), Sci(worst), Sci(median), Fixed(m.seconds * 1e3, 3),
-                      Fixed(1.0 / m.seconds, 0)});
+      if (name == "default" && !options.quick) RecordTargets(c.label, worst, 1.0 / m.seconds);
+      rows.push_back({c.label, name, PlannedSteps(c.request, solver), Sci(worst), Sci(median),
+                      Fixed(m.seconds * 1e3, 3), Fixed(1.0 / m.seconds, 0), agreement});
     }
   }
-  PrintTable({"model", "steps", "method", "worst metric error", "median", "ms / evaluation",
-              "evaluations / s / core"},
+  PrintTable({"model", "setting", "method", "worst metric error", "median", "ms / evaluation",
+              "evaluations / s / core", "reference against RK4 at 1e-6 s"},
              rows);
 }
 

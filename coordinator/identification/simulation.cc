@@ -110,6 +110,10 @@ absl::StatusOr<std::unique_ptr<Simulation>> Simulation::Create(
                               static_cast<int>(r.time.size()) - 1);
     scenario.duration = (last + 1.5) * dt;
     scenario.excitation = {"step", {{"height", 0.0}}, "", {}, {}};
+    // Levenberg-Marquardt differences the residual at a relative step of 1e-6; an adaptive
+    // step sequence that changes with the parameters would put noise of the tolerance's size
+    // into those differences.
+    scenario.solver.method = "fixed";
     for (const ChannelMap& m : problem.inputs) {
       sim::ExcitationSpec e;
       e.type = "series";

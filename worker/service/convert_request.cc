@@ -59,6 +59,8 @@ sim::ScenarioSpec ToSim(const v1::Scenario& scenario) {
   for (const auto& [channel, excitation] : scenario.channels()) {
     out.channels[channel] = ToSim(excitation);
   }
+  out.solver = {scenario.solver().method(), scenario.solver().rtol(), scenario.solver().atol(),
+                scenario.solver().max_step()};
   return out;
 }
 
@@ -138,6 +140,14 @@ v1::Scenario ToProto(const sim::ScenarioSpec& scenario) {
   *out.mutable_excitation() = ToProto(scenario.excitation);
   for (const auto& [channel, excitation] : scenario.channels) {
     (*out.mutable_channels())[channel] = ToProto(excitation);
+  }
+  if (scenario.solver.method != "" || scenario.solver.rtol != 0.0 ||
+      scenario.solver.atol != 0.0 || scenario.solver.max_step != 0.0) {
+    v1::Solver* solver = out.mutable_solver();
+    solver->set_method(scenario.solver.method);
+    solver->set_rtol(scenario.solver.rtol);
+    solver->set_atol(scenario.solver.atol);
+    solver->set_max_step(scenario.solver.max_step);
   }
   return out;
 }

@@ -12,6 +12,7 @@
 #include "common/text/suggest.h"
 #include "worker/sim/metrics/metric.h"
 #include "worker/sim/prepared_request.h"
+#include "worker/sim/solver/solver_settings.h"
 
 namespace sprung::sim {
 namespace {
@@ -55,7 +56,7 @@ std::vector<double> Offsets(const std::vector<InputChannel>& inputs) {
 
 absl::Status PrepareScenario(const ScenarioSpec& spec, int index, const CompiledModel& model,
                              const std::vector<InputChannel>& inputs, const Limits& limits,
-                             PreparedScenario* out) {
+                             const SolverOptions& solver, PreparedScenario* out) {
   const std::string field = absl::StrCat("scenarios[", index, "]");
   if (!PositiveFinite(spec.duration)) {
     return FieldError(field + ".duration",
@@ -77,6 +78,7 @@ absl::Status PrepareScenario(const ScenarioSpec& spec, int index, const Compiled
                        text::KnownNamesHint(channel, model.info().input_channels)));
     }
   }
+  SPRUNG_ASSIGN_OR_RETURN(out->solver, ResolveSolver(spec.solver, solver, field + ".solver"));
   out->spec = spec;
   const std::vector<double> offsets = Offsets(inputs);
   out->nominal_offsets = offsets;
@@ -207,7 +209,8 @@ absl::Status PrepareDynamic(const EvaluateInput& input, const Limits& limits, Pl
     }
     PreparedScenario s;
     SPRUNG_RETURN_IF_ERROR(
-        PrepareScenario(input.scenarios[i], static_cast<int>(i), model, inputs, limits, &s));
+        PrepareScenario(input.scenarios[i], static_cast<int>(i), model, inputs, limits,
+                        plan->solver, &s));
     plan->scenarios.push_back(std::move(s));
   }
   std::set<std::string> metric_names;

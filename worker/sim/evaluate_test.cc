@@ -52,6 +52,39 @@ TEST(Evaluate, BatchWithOneNegativeMassMarksOnlyThatCandidateInvalidOthersMatchT
   }
 }
 
+TEST(Evaluate, EachScenarioRunsUnderItsOwnSolverSettings) {
+  EvaluateInput in = QuarterCarSine(2.0, 0.01, 12.0);
+  in.scenarios.push_back(in.scenarios[0]);
+  in.scenarios[1].name = "loose";
+  in.scenarios[1].solver = {"adaptive", 1e-3, 1e-5, 0.0};
+  in.metrics[0].scenario = "sine";
+  in.metrics.push_back(in.metrics[0]);
+  in.metrics[1].scenario = "loose";
+  std::unique_ptr<PreparedRequest> p = MustPrepare(in);
+  ASSERT_NE(p, nullptr);
+  const CandidateResult r = p->Evaluate(MakeCandidate("a", {}));
+  ASSERT_EQ(r.status, EvaluationStatus::kOk) << r.message;
+  const double exact = r.metrics.at("sine/body_disp/max_abs");
+  const double loose = r.metrics.at("loose/body_disp/max_abs");
+  const double theory = 0.01 * BodyGain(29300.0, 2.0);
+  EXPECT_NEAR(exact, theory, 0.005 * theory);
+  EXPECT_NEAR(loose, theory, 0.005 * theory);
+  // The loose tolerance shows: the two runs are different computations.
+  EXPECT_NE(exact, loose);
+
+  // Exact steps asked of a nonlinear model fail every candidate with the reason.
+  in = QuarterCarSine(2.0, 0.01, 6.0);
+  in.model.topology = "quarter_car_top_mount";
+  in.scenarios[0].solver.method = "exact";
+  p = MustPrepare(in);
+  ASSERT_NE(p, nullptr);
+  const CandidateResult f = p->Evaluate(MakeCandidate("f", {}));
+  EXPECT_EQ(f.status, EvaluationStatus::kFailed);
+  EXPECT_NE(f.message.find("scenario 'sine': the exact method needs a linear model"),
+            std::string::npos)
+      << f.message;
+}
+
 TEST(Evaluate, NanAndUnknownParametersAreInvalidWithTheParameterNamed) {
   std::unique_ptr<PreparedRequest> p = MustPrepare(QuarterCarSine(2.0, 0.01, 6.0));
   ASSERT_NE(p, nullptr);

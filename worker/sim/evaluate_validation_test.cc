@@ -126,6 +126,22 @@ TEST(Prepare, ScenarioFieldsAreCheckedWithTheirPaths) {
   EXPECT_EQ(PrepareError(in), "scenarios: dynamic model quarter_car needs at least one scenario");
 }
 
+TEST(Prepare, SolverSettingsAreCheckedWithTheirPaths) {
+  EvaluateInput in = QuarterCarSine(2.0, 0.01, 10.0);
+  in.scenarios[0].solver = {"adaptive", 1e-6, 1e-9, 1e-3};
+  EXPECT_EQ(PrepareError(in), "OK");
+  in.scenarios[0].solver = {"dopri", 0.0, 0.0, 0.0};
+  EXPECT_EQ(PrepareError(in),
+            "scenarios[0].solver.method: unknown method 'dopri' (known: auto, adaptive, exact, "
+            "rk4, fixed)");
+  in.scenarios[0].solver = {"", 0.5, 0.0, 0.0};
+  EXPECT_EQ(PrepareError(in), "scenarios[0].solver.rtol: must be in (0, 0.1] (got 0.5)");
+  in.scenarios[0].solver = {"", 0.0, -1e-9, 0.0};
+  EXPECT_EQ(PrepareError(in), "scenarios[0].solver.atol: must be positive and finite (got -1e-09)");
+  in.scenarios[0].solver = {"", 0.0, 0.0, -2.0};
+  EXPECT_EQ(PrepareError(in), "scenarios[0].solver.max_step: must be positive and finite (got -2 s)");
+}
+
 TEST(Prepare, SeriesOutputMustExist) {
   EvaluateInput in = QuarterCarSine(2.0, 0.01, 10.0);
   in.series.push_back({"sine", "pitch_angle"});

@@ -69,7 +69,7 @@ void PreparedRequestImpl::EvaluateDynamic(std::span<const double> values,
       drives[j].delay = s.spec.speed > 0.0 ? extra / s.spec.speed : 0.0;
     }
     SimulationSummary summary = Simulate(*model, drives, s.spec.duration, s.spec.sample_rate,
-                                         s.outputs, &records[si], plan_.solver);
+                                         s.outputs, &records[si], s.solver);
     if (!summary.ok()) {
       return Fail(EvaluationStatus::kFailed,
                   absl::StrCat("scenario '", s.spec.name, "': ", summary.message), result);

@@ -27,6 +27,7 @@ struct PreparedScenario {
   std::vector<std::unique_ptr<Excitation>> excitations;  // one per input channel
   std::vector<double> nominal_offsets;  // axle offsets the excitations were built for (m)
   std::vector<int> outputs;             // output indices any metric or series needs
+  SolverOptions solver;                 // Prepare's options with the scenario's settings
   bool needed = false;                  // false: no metric or series reads this scenario
 };
 
@@ -51,7 +52,7 @@ struct Plan {
   std::vector<PreparedScenario> scenarios;
   std::vector<PreparedMetric> metrics;
   std::vector<PreparedSeries> series;
-  SolverOptions solver;
+  SolverOptions solver;  // what Prepare was given; each scenario's own are in its `solver`
 };
 
 class PreparedRequestImpl final : public PreparedRequest {

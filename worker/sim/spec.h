@@ -58,6 +58,15 @@ struct ExcitationSpec {
   std::vector<double> values;
 };
 
+// The scenario's solver settings as the request gives them; empty and zero keep the defaults
+// (worker/sim/solver/solver_settings.h resolves and checks them).
+struct SolverSpec {
+  std::string method;
+  double rtol = 0.0;
+  double atol = 0.0;
+  double max_step = 0.0;
+};
+
 struct ScenarioSpec {
   std::string name;
   double duration = 0.0;     // s
@@ -65,6 +74,7 @@ struct ScenarioSpec {
   double speed = 0.0;        // m/s
   ExcitationSpec excitation;
   std::map<std::string, ExcitationSpec> channels;
+  SolverSpec solver;
 };
 
 struct MetricSpec {

@@ -75,18 +75,7 @@ TEST(ExactSteps, FollowACubicInputWithoutErrorWhateverTheStep) {
 }
 
 TEST(ExactSteps, MatchTheClosedFormSteadyStateOfTheQuarterCarOnASineRoad) {
-  // Seed 004 defaults; the body's transfer from the 2x2 complex system of
-  //   ms xb'' = -ks (xb - xw) - cs (xb' - xw')
-  //   mu xw'' =  ks (xb - xw) + cs (xb' - xw') - kt (xw - zr) - ct (xw' - zr').
-  constexpr double kMs = 395.0, kMu = 38.0, kKs = 29300.0, kCs = 3000.0, kKt = 290000.0,
-                   kCt = 3100.0;
   constexpr double kAmplitude = 0.01, kOmega = 2.0 * 3.141592653589793 * 9.0;
-  const std::complex<double> j(0.0, 1.0);
-  const std::complex<double> susp = kKs + j * kOmega * kCs, tyre = kKt + j * kOmega * kCt;
-  const std::complex<double> a11 = -kMs * kOmega * kOmega + susp, a12 = -susp;
-  const std::complex<double> a22 = -kMu * kOmega * kOmega + susp + tyre;
-  const std::complex<double> body = -a12 * tyre / (a11 * a22 - a12 * a12);
-
   std::unique_ptr<DynamicModel> model = BuildModel(testing::Spec("quarter_car"));
   testing::TestSine road(kAmplitude, kOmega);
   SimulationSummary summary;
@@ -96,11 +85,12 @@ TEST(ExactSteps, MatchTheClosedFormSteadyStateOfTheQuarterCarOnASineRoad) {
   double worst = 0.0;
   for (size_t i = 8000; i < r[0].size(); ++i) {
     const double t = static_cast<double>(i) / 1000.0;
-    const double expected = kAmplitude * std::imag(body * std::exp(j * kOmega * t));
+    const double expected = testing::QuarterCarSteadyBody(kAmplitude, kOmega, t);
     worst = std::max(worst, std::abs(r[0][i] - expected));
   }
   // The cubic hold of a 9 Hz sine at 0.5 ms: (w h)^4 / 384 = 2e-9 relative.
-  EXPECT_LT(worst, 1e-8 * kAmplitude * std::abs(body)) << "worst " << worst;
+  EXPECT_LT(worst, 1e-8 * testing::QuarterCarSteadyBodyAmplitude(kAmplitude, kOmega))
+      << "worst " << worst;
 }
 
 TEST(ExactSteps, AreUsedOnlyForLinearMemorylessModels) {

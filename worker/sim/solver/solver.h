@@ -1,13 +1,15 @@
-// The time-domain solver: integrates a DynamicModel driven by its input channels at a fixed
-// internal step and samples chosen outputs at a fixed rate. Two methods:
+// The time-domain solver: integrates a DynamicModel driven by its input channels and samples
+// chosen outputs at a fixed rate. Three methods:
 //  - exact steps (linear_step.h) when every element is linear and memoryless: no truncation
 //    error, the input held as a cubic between steps of h <= hold_step;
-//  - classic fourth-order Runge-Kutta otherwise, at h <= max_step and
+//  - classic fourth-order Runge-Kutta at a fixed step for every other model: h <= max_step and
 //    h <= 2 pi / (steps_per_period * |lambda|max), lambda the eigenvalues of the linearised
-//    state matrix [0 I; -M^-1 K, -M^-1 C] and the elements' internal rates.
-// Either way h = (1 / sample_rate) / m for the smallest integer m that meets the bound, so
-// samples land exactly on step boundaries. Deterministic: the same model, inputs and options
-// give bit-identical samples.
+//    state matrix [0 I; -M^-1 K, -M^-1 C] and the elements' internal rates;
+//  - on request, error-controlled Dormand-Prince 5(4) steps with dense output
+//    (adaptive_step.h) under the tolerances rtol and atol.
+// The fixed-step methods use h = (1 / sample_rate) / m for the smallest integer m that meets
+// the bound, so samples land exactly on step boundaries. Deterministic: the same model, inputs
+// and options give bit-identical samples.
 //
 // Start: static equilibrium at zero input (q = q' = 0, element states at their initial value).
 // Any non-finite state or |q_i| > max_displacement ends the run as diverged.
@@ -20,6 +22,7 @@
 #include <cstdint>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "worker/sim/excitation/excitation.h"
@@ -29,17 +32,32 @@ namespace sprung::sim {
 
 struct SolverOptions {
   enum class Method {
-    kAuto,         // exact steps for a linear model when they cost less than RK4, else RK4
-    kRungeKutta4,  // RK4 whatever the model
+    // Today the same as kFixedStep. Adaptive steps are not the default yet: without event
+    // location a Berg friction reset lands on a step end (4e-5 metric error on the top-mount
+    // car), and step-control decisions flip between CPUs (docs/models.md, "Solver").
+    kAuto,
+    kRungeKutta4,  // fixed-step RK4 whatever the model
     kExact,        // exact steps; a model that is not linear ends as kUnsupported
+    kAdaptive,     // error-controlled Dormand-Prince 5(4) whatever the model
+    // Exact steps for a linear model when they cost less than RK4, else RK4: results smooth in
+    // the model's numbers, as finite-difference fits need (an adaptive step sequence changes
+    // with them). Stays so whatever kAuto becomes.
+    kFixedStep,
   };
   Method method = Method::kAuto;
+  // Tolerances of the adaptive method: a step is accepted when its estimated local error is at
+  // most atol + rtol |y| per state (RMS over the state). docs/performance.md ("Error-controlled
+  // steps") has each model's metric error against a 1e-12 reference at these and others.
+  double rtol = 1e-8;
+  double atol = 1e-12;
+  // Upper bound on the adaptive step (s); 0: the output interval.
+  double adaptive_max_step = 0.0;
   // Upper bound on the exact method's step (s). Its only error is the cubic hold of the input
   // between steps: nil for piecewise-cubic roads whose pieces the steps resolve, O(h^4) for
   // smooth inputs. 2.5e-4 s keeps every metric of the quarter car on class C road at 20 m/s
   // within 1e-7 relative of a 1e-6 s RK4 reference (docs/performance.md, "Accuracy").
   double hold_step = 5e-4;
-  // Upper bound on the internal step (s). 1e-4 s keeps RK4's error on a 30 Hz input below
+  // Upper bound on the RK4 step (s). 1e-4 s keeps RK4's error on a 30 Hz input below
   // 1e-8 relative; smaller costs time linearly.
   double max_step = 1e-4;
   // Internal steps per period of the fastest linearised mode. 20 keeps RK4 (stable to
@@ -67,11 +85,19 @@ struct SimulationSummary {
   SolverOptions::Method method = SolverOptions::Method::kRungeKutta4;  // the one used
   std::string message;        // empty when completed
   double failure_time = 0.0;  // s, when diverged
-  double step = 0.0;          // internal step used (s)
-  int substeps = 0;           // internal steps per output interval
-  std::int64_t steps = 0;     // internal steps taken
+  double step = 0.0;          // internal step used (s); adaptive: the mean accepted step
+  int substeps = 0;           // internal steps per output interval (fixed-step methods)
+  std::int64_t steps = 0;     // internal steps taken (adaptive: accepted)
+  std::int64_t rejected_steps = 0;  // adaptive: steps tried and refused by error control
+  double smallest_step = 0.0;       // adaptive: the shortest accepted step (s)
+  // Adaptive: the model turned stiff (h |lambda| beyond the stability boundary for 15
+  // accepted steps in a row), so stability rather than accuracy limited the step.
+  bool stiff = false;
   bool ok() const { return termination == Termination::kCompleted; }
 };
+
+// The method's name as specs write it: "auto", "rk4", "exact", "adaptive", "fixed".
+std::string_view MethodName(SolverOptions::Method method);
 
 // Number of samples of a record of `duration` s at `sample_rate` Hz: samples at k / sample_rate
 // for k = 0 .. n-1 with n = floor(duration * sample_rate) (at least 1).
@@ -82,7 +108,7 @@ std::int64_t NumSamples(double duration, double sample_rate);
 double MaxStableStep(const DynamicModel& model, const SolverOptions& options);
 
 // The method Simulate uses for `model` over `duration` s at `sample_rate` (never kAuto), and
-// its internal steps per output interval.
+// for the fixed-step methods their internal steps per output interval.
 struct StepPlan {
   SolverOptions::Method method = SolverOptions::Method::kRungeKutta4;
   double substeps = 1.0;

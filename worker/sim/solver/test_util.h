@@ -44,6 +44,14 @@ inline ModelSpec Spec(std::string topology) {
 std::unique_ptr<DynamicModel> BuildModel(const ModelSpec& spec,
                                          const std::map<std::string, double>& overrides = {});
 
+// The closed-form steady-state body displacement of the quarter car at its seed 004 defaults
+// on the road u = amplitude sin(omega t): the 2x2 complex system of
+//   ms xb'' = -ks (xb - xw) - cs (xb' - xw')
+//   mu xw'' =  ks (xb - xw) + cs (xb' - xw') - kt (xw - zr) - ct (xw' - zr').
+double QuarterCarSteadyBody(double amplitude, double omega, double t);
+// Its amplitude.
+double QuarterCarSteadyBodyAmplitude(double amplitude, double omega);
+
 // The index of output `name` of built-in `topology` (a test failure, and 0, when unknown).
 int OutputIndex(const std::string& topology, const std::string& name);
 

@@ -1,6 +1,8 @@
 // Holds the definitions of test_util.h; a *_test.cc so that it only links into the test binary.
 #include "worker/sim/solver/test_util.h"
 
+#include <complex>
+
 #include "common/status_macros.h"
 #include "gtest/gtest.h"
 #include "worker/sim/models/topology.h"
@@ -14,6 +16,27 @@ std::unique_ptr<DynamicModel> BuildModel(const ModelSpec& spec,
   absl::StatusOr<std::vector<double>> values = (*compiled)->Resolve(overrides);
   SPRUNG_CHECK(values.ok());
   return (*compiled)->Instantiate(*values);
+}
+
+namespace {
+std::complex<double> QuarterCarBodyTransfer(double omega) {
+  constexpr double kMs = 395.0, kMu = 38.0, kKs = 29300.0, kCs = 3000.0, kKt = 290000.0,
+                   kCt = 3100.0;
+  const std::complex<double> j(0.0, 1.0);
+  const std::complex<double> susp = kKs + j * omega * kCs, tyre = kKt + j * omega * kCt;
+  const std::complex<double> a11 = -kMs * omega * omega + susp, a12 = -susp;
+  const std::complex<double> a22 = -kMu * omega * omega + susp + tyre;
+  return -a12 * tyre / (a11 * a22 - a12 * a12);
+}
+}  // namespace
+
+double QuarterCarSteadyBody(double amplitude, double omega, double t) {
+  const std::complex<double> j(0.0, 1.0);
+  return amplitude * std::imag(QuarterCarBodyTransfer(omega) * std::exp(j * omega * t));
+}
+
+double QuarterCarSteadyBodyAmplitude(double amplitude, double omega) {
+  return amplitude * std::abs(QuarterCarBodyTransfer(omega));
 }
 
 int OutputIndex(const std::string& topology, const std::string& name) {
