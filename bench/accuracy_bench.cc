@@ -140,6 +140,10 @@ std::string Sci(double v) { return std::isfinite(v) ? absl::StrFormat("%.1e", v)
 
 }  // namespace
 
+v1::EvaluateRequest AccuracyTargetRequest(const std::string& topology, double seconds) {
+  return AccuracyRequest(topology, seconds, OutputNames(topology));
+}
+
 void RunAccuracySection(const SuiteOptions& options) {
   const double seconds = options.quick ? 2.0 : 10.0;
   std::cout << "### Accuracy\n\n"

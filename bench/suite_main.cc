@@ -3,6 +3,7 @@
 //
 //   sprung_bench_suite [--quick] [--sections sim,accuracy,service,coordinator,storage]
 //   sprung_bench_suite --profile-batches cached|uncached
+//   sprung_bench_suite --profile-model|--profile-target NAME COUNT
 // The second form is for callgrind (scripts/bench): four batches of four quarter-car
 // candidates through the worker's path, with or without the prepared-request cache.
 #include <cstdlib>
@@ -90,10 +91,8 @@ int PrintMetrics() {
   return 0;
 }
 
-// For callgrind: prepares a one-second road case of `topology` and evaluates it `count` times;
-// the difference between two counts gives instructions per evaluation (scripts/bench).
-int ProfileModel(const std::string& topology, int count) {
-  const v1::EvaluateRequest request = RoadRequest(topology, 1.0, 500.0, 1);
+// `count` evaluations of the request's first candidate against one prepared plan.
+int ProfileRequest(const v1::EvaluateRequest& request, int count) {
   auto plan = worker::PrepareRequest(request, {});
   if (!plan.ok()) return 1;
   for (int i = 0; i < count; ++i) {
@@ -102,6 +101,17 @@ int ProfileModel(const std::string& topology, int count) {
     }
   }
   return 0;
+}
+
+// For callgrind: prepares a one-second road case of `topology` and evaluates it `count` times;
+// the difference between two counts gives instructions per evaluation (scripts/bench).
+int ProfileModel(const std::string& topology, int count) {
+  return ProfileRequest(RoadRequest(topology, 1.0, 500.0, 1), count);
+}
+
+// Issue 17's target case for perf: the accuracy section's 10 s request.
+int ProfileTarget(const std::string& topology, int count) {
+  return ProfileRequest(AccuracyTargetRequest(topology, 10.0), count);
 }
 
 // What a worker does for four batches: prepare (or find in the cache), then evaluate.
@@ -132,6 +142,8 @@ int main(int argc, char** argv) {
       options.quick = true;
     } else if (arg == "--profile-model" && i + 2 < argc) {
       return sprung::bench::ProfileModel(argv[i + 1], std::atoi(argv[i + 2]));
+    } else if (arg == "--profile-target" && i + 2 < argc) {
+      return sprung::bench::ProfileTarget(argv[i + 1], std::atoi(argv[i + 2]));
     } else if (arg == "--print-metrics") {
       return sprung::bench::PrintMetrics();
     } else if (arg == "--profile-batches" && i + 1 < argc) {

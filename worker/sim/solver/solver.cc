@@ -9,6 +9,7 @@
 #include "absl/strings/str_format.h"
 #include "common/status_macros.h"
 #include "worker/sim/solver/adaptive_step.h"
+#include "worker/sim/solver/linear_outputs.h"
 #include "worker/sim/solver/linear_step.h"
 #include "worker/sim/solver/model_rhs.h"
 
@@ -246,7 +247,16 @@ SimulationSummary Simulate(const DynamicModel& model, std::span<const ChannelDri
   const StepPlan plan = PlanSteps(model, duration, sample_rate, options);
   for (std::vector<double>& r : *records) r.reserve(samples);
   ModelRhs rhs(model, drives);
+  // Under exact steps the outputs are one matrix product (linear_outputs.h).
+  std::optional<LinearOutputs> linear;
+  if (plan.method == Method::kExact) linear = LinearOutputs::Probe(rhs, outputs);
+  std::vector<double> values(outputs.size());
   const SampleSink sink = [&](double t, const double* y, const double* u, const double* ud) {
+    if (linear) {
+      linear->Evaluate(y, u, ud, values.data());
+      for (size_t k = 0; k < outputs.size(); ++k) (*records)[k].push_back(values[k]);
+      return;
+    }
     const std::vector<double>& all = rhs.Outputs(t, y, u, ud);
     for (size_t k = 0; k < outputs.size(); ++k) (*records)[k].push_back(all[outputs[k]]);
   };
