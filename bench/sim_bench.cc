@@ -14,7 +14,6 @@
 #include "worker/service/in_process.h"
 #include "worker/service/prepared_cache.h"
 #include "worker/sim/evaluate.h"
-#include "worker/sim/excitation/excitation.h"
 #include "worker/sim/models/compiled_model.h"
 #include "worker/sim/solver/solver.h"
 
@@ -39,26 +38,9 @@ Steps StepsPerEvaluation(const v1::EvaluateRequest& request) {
   const auto model = (*compiled)->Instantiate(*values);
   const sim::ScenarioSpec& s = input.scenarios[0];
   const sim::StepPlan plan = sim::PlanSteps(*model, s.duration, s.sample_rate, {});
-  const std::string method(sim::MethodName(plan.method));
-  if (plan.method != sim::SolverOptions::Method::kAdaptive) {
-    return {method,
-            plan.substeps * static_cast<double>(sim::NumSamples(s.duration, s.sample_rate) - 1)};
-  }
-  // Adaptive steps are known only once run: the same road on every channel, as the plan has.
-  std::vector<std::unique_ptr<sim::Excitation>> roads;
-  std::vector<sim::ChannelDrive> drives;
-  for (const sim::InputChannel& channel : model->inputs()) {
-    auto road =
-        sim::MakeExcitation(s.excitation, s.speed, s.duration, channel.axle_offset, "bench");
-    if (!road.ok()) return {};
-    roads.push_back(*std::move(road));
-    drives.push_back({roads.back().get(), 0.0});
-  }
-  std::vector<std::vector<double>> records;
-  const int first_output = 0;
-  const sim::SimulationSummary summary =
-      sim::Simulate(*model, drives, s.duration, s.sample_rate, {&first_output, 1}, &records);
-  return {method, static_cast<double>(summary.steps + summary.rejected_steps)};
+  // The default plan is exact steps or RK4, whose step count is known before the run.
+  return {std::string(sim::MethodName(plan.method)),
+          plan.substeps * static_cast<double>(sim::NumSamples(s.duration, s.sample_rate) - 1)};
 }
 
 // Median seconds per evaluation of the request's candidates against one prepared plan.
@@ -94,8 +76,7 @@ void RunSimulationSection(const SuiteOptions& options) {
             << " Hz, one RMS metric; median of " << runs
             << " runs of this thread's CPU time. Method and steps: the solver's choice "
                "(worker/sim/solver/solver.h: exact steps for linear models, RK4 otherwise) "
-               "and its internal steps (adaptive: accepted and rejected); ns per step = time "
-               "per evaluation / steps.\n\n";
+               "and its internal steps; ns per step = time per evaluation / steps.\n\n";
   std::vector<std::vector<std::string>> rows;
   for (const std::string topology :
        {"quarter_car", "half_car", "quarter_car_top_mount", "cab_3dof", "cab_6dof"}) {

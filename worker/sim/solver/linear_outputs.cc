@@ -7,8 +7,8 @@ namespace sprung::sim {
 namespace {
 
 // The requested outputs at w = [z; u; ud] (packed in one vector).
-void Probe(ModelRhs& rhs, std::span<const int> outputs, int states, const std::vector<double>& w,
-           double* out) {
+void OutputsAt(ModelRhs& rhs, std::span<const int> outputs, int states,
+               const std::vector<double>& w, double* out) {
   const std::vector<double>& all =
       rhs.Outputs(0.0, w.data(), w.data() + states, w.data() + states + rhs.num_inputs());
   for (size_t k = 0; k < outputs.size(); ++k) out[k] = all[outputs[k]];
@@ -25,16 +25,16 @@ std::optional<LinearOutputs> LinearOutputs::Probe(ModelRhs& rhs, std::span<const
   lo.offset_.resize(rows);
   lo.matrix_.assign(static_cast<size_t>(rows) * cols, 0.0);
   std::vector<double> w(cols, 0.0), column(rows);
-  sim::Probe(rhs, outputs, states, w, lo.offset_.data());
+  OutputsAt(rhs, outputs, states, w, lo.offset_.data());
   for (int j = 0; j < cols; ++j) {
     w[j] = 1.0;
-    sim::Probe(rhs, outputs, states, w, column.data());
+    OutputsAt(rhs, outputs, states, w, column.data());
     w[j] = 0.0;
     for (int k = 0; k < rows; ++k) lo.matrix_[j * rows + k] = column[k] - lo.offset_[k];
   }
   // A generic point: distinct, irrational-looking values of both signs.
   for (int j = 0; j < cols; ++j) w[j] = (j % 2 == 0 ? 1.0 : -1.0) * (0.3 + 0.173 * j);
-  sim::Probe(rhs, outputs, states, w, column.data());
+  OutputsAt(rhs, outputs, states, w, column.data());
   for (int k = 0; k < rows; ++k) {
     double predicted = lo.offset_[k], size = std::abs(lo.offset_[k]);
     for (int j = 0; j < cols; ++j) {

@@ -251,15 +251,19 @@ SimulationSummary Simulate(const DynamicModel& model, std::span<const ChannelDri
   std::optional<LinearOutputs> linear;
   if (plan.method == Method::kExact) linear = LinearOutputs::Probe(rhs, outputs);
   std::vector<double> values(outputs.size());
-  const SampleSink sink = [&](double t, const double* y, const double* u, const double* ud) {
-    if (linear) {
-      linear->Evaluate(y, u, ud, values.data());
-      for (size_t k = 0; k < outputs.size(); ++k) (*records)[k].push_back(values[k]);
-      return;
+  auto append = [&](const double* sample, const int* index) {
+    for (size_t k = 0; k < outputs.size(); ++k) {
+      (*records)[k].push_back(sample[index ? index[k] : k]);
     }
-    const std::vector<double>& all = rhs.Outputs(t, y, u, ud);
-    for (size_t k = 0; k < outputs.size(); ++k) (*records)[k].push_back(all[outputs[k]]);
   };
+  const SampleSink sink =
+      linear ? SampleSink([&](double, const double* y, const double* u, const double* ud) {
+        linear->Evaluate(y, u, ud, values.data());
+        append(values.data(), nullptr);
+      })
+             : SampleSink([&](double t, const double* y, const double* u, const double* ud) {
+                 append(rhs.Outputs(t, y, u, ud).data(), outputs.data());
+               });
   if (plan.method == Method::kAdaptive) {
     return IntegrateAdaptive(rhs, samples, sample_rate, options, sink);
   }
