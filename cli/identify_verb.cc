@@ -43,12 +43,18 @@ struct IdentifyFlags {
   bool detach = false;
 };
 
+// "(nominal)", the effect added, or "-effect" for one backward elimination removed.
+std::string StepLabel(const id::Step& s) {
+  if (s.effect.empty()) return "(nominal)";
+  return s.removed ? "-" + s.effect : s.effect;
+}
+
 void PrintText(const id::IdentificationResult& r) {
   std::cout << absl::StrFormat("%-4s %-22s %10s %10s %12s %10s %4s\n", "step", "effect",
                                "fit_err", "valid_err", "bic", "delta_bic", "k");
   for (const id::Step& s : r.steps) {
     std::cout << absl::StrFormat("%-4d %-22s %10.5f %10.5f %12.1f %10.1f %4d\n", s.index,
-                                 s.effect.empty() ? "(nominal)" : s.effect, s.fit.fit_error,
+                                 StepLabel(s), s.fit.fit_error,
                                  s.fit.validation_error, s.fit.bic, s.delta_bic, s.fit.k);
   }
   if (!r.steps.empty()) {
@@ -68,6 +74,7 @@ void PrintText(const id::IdentificationResult& r) {
   std::cout << absl::StrFormat("\nvalidation error %.5f -> %.5f; effects: %s\n",
                                r.initial_validation_error, r.final_validation_error,
                                r.effects.empty() ? "none" : absl::StrJoin(r.effects, ", "));
+  if (!r.structure.summary.empty()) std::cout << "remaining: " << r.structure.summary << "\n";
 }
 
 // The result as every path prints it: --report's page, then JSON or the text table.
@@ -120,7 +127,7 @@ int RunOffline(const IdentifyFlags& flags, const v1::IdentificationSpec& spec) {
   if (!flags.quiet) {
     control.on_step = [](const id::Step& s) {
       std::cerr << absl::StrFormat("sprung identify: step %d %s: fit %.5f, validation %.5f\n",
-                                   s.index, s.effect.empty() ? "(nominal)" : s.effect,
+                                   s.index, StepLabel(s),
                                    s.fit.fit_error, s.fit.validation_error);
     };
   }

@@ -254,7 +254,8 @@ std::string CsvSpecFile() {
       {"fit", {{"record", "drive"}, {"t_end", 4}}},
       {"validation", {{"record", "drive"}, {"t_start", 4}}},
       {"sites", {{"connections", {"suspension"}}, {"deflection_output", "susp_travel"},
-                 {"force_output", "susp_force"}, {"damping_parameter", "cs"}}},
+                 {"force_output", "susp_force"}, {"damping_parameter", "cs"},
+                 {"effects", {"bump_stop", "quadratic_stiffness", "cubic_stiffness"}}}},
       {"budget", {{"islands", 2}, {"island_size", 6}, {"generations", 2}, {"lm_iterations", 25},
                   {"max_effects", 1}, {"batch_size", 8}}}};
   const std::string path = ::testing::TempDir() + "identify-csv-spec.json";

@@ -8,16 +8,20 @@
 namespace sprung::coordinator::identification {
 
 std::vector<std::string> EffectNames() {
-  return {"cubic_stiffness",   "quadratic_stiffness", "bump_stop",         "coulomb_friction",
-          "berg_friction",     "asymmetric_damping",  "power_law_damping", "series_compliance",
-          "maxwell",           "bouc_wen",            "input_friction",    "input_damping",
-          "input_bouc_wen",    "time_delay",          "input_lag"};
+  return {"cubic_stiffness",   "quadratic_stiffness", "air_spring",       "bump_stop",
+          "rebound_stop",      "travel_stops",        "free_play",        "coulomb_friction",
+          "berg_friction",     "asymmetric_damping",  "power_law_damping", "digressive_damping",
+          "series_compliance", "maxwell",             "bouc_wen",         "input_friction",
+          "input_damping",     "input_bouc_wen",      "time_delay",       "input_lag"};
 }
 
 std::vector<Effect> BuildLibrary(const EffectSites& sites, const MotionScales& s,
                                  const std::string& damping_parameter) {
   const double x = std::max(s.deflection_rms, 1e-9);
   const double xmax = std::max(s.deflection_max, x);
+  // Each stop's gap spans the travel on its own side: a gap beyond it would never be touched
+  // and give the fit no gradient.
+  const double xc = std::max(s.compression_max, 0.1 * x), xe = std::max(s.extension_max, 0.1 * x);
   const double v = std::max(s.velocity_rms, 1e-9);
   const double f = std::max(s.force_rms, 1e-9);
   const double u = std::max(s.command_rms, 1e-9);
@@ -30,12 +34,29 @@ std::vector<Effect> BuildLibrary(const EffectSites& sites, const MotionScales& s
        false, {{"k1", 0.0}, {"k2", 0.0}}, {{"k3", -10 * f / (x * x * x), 10 * f / (x * x * x), 0.0, true}}});
   add({"quadratic_stiffness", "asymmetric spring k2 x^2", "polynomial_spring", false, false, false,
        {{"k1", 0.0}, {"k3", 0.0}}, {{"k2", -10 * f / (x * x), 10 * f / (x * x), 0.0, true}}});
-  // The stop is fitted as the force at a reference overlap of 0.4 x_max (reference_stop), not
+  // A gas spring's excess over its tangent (the fitted ks keeps the rate at the static
+  // position); kappa 1.4, air compressed adiabatically at ride frequencies.
+  add({"air_spring", "gas spring progression: a column of height h compressed polytropically",
+       "polytropic_spring", false, false, false, {{"kappa", 1.4}, {"tangent", 0.0}},
+       {{"k", 0.0, 10 * f / x, 0.3 * f / x, true}, {"h", 1.2 * xmax, 100 * xmax, 5 * xmax}}});
+  // Stops are fitted as the force at a reference overlap of 0.4 x_max (reference_stop), not
   // as bump_stop's k in N/m^p, which trades off against the exponent.
   add({"bump_stop", "progressive compression stop f_ref ((-x - gap) / delta_ref)^p beyond the gap",
-       "reference_stop", false, false, false, {{"delta_ref", 0.4 * xmax}},
-       {{"gap", 0.0, xmax, 0.6 * xmax}, {"f_ref", 0.0, 100 * f, 0.5 * f, true},
+       "reference_stop", false, false, false, {{"delta_ref", 0.4 * xc}},
+       {{"gap", 0.0, xc, 0.6 * xc}, {"f_ref", 0.0, 100 * f, 0.5 * f, true},
         {"exponent", 1.0, 4.0, 2.0}}});
+  add({"rebound_stop", "progressive extension stop f_ref ((x - gap) / delta_ref)^p beyond the gap",
+       "rebound_stop", false, false, false, {{"delta_ref", 0.4 * xe}},
+       {{"gap", 0.0, xe, 0.6 * xe}, {"f_ref", 0.0, 100 * f, 0.5 * f, true},
+        {"exponent", 1.0, 4.0, 2.0}}});
+  add({"travel_stops", "stops at both ends of travel, each with its own gap, level and progression",
+       "travel_stops", false, false, false, {{"delta_ref", 0.4 * xmax}},
+       {{"gap_compression", 0.0, xc, 0.6 * xc}, {"f_compression", 0.0, 100 * f, 0.5 * f, true},
+        {"exponent_compression", 1.0, 4.0, 2.0}, {"gap_extension", 0.0, xe, 0.6 * xe},
+        {"f_extension", 0.0, 100 * f, 0.5 * f, true}, {"exponent_extension", 1.0, 4.0, 2.0}}});
+  add({"free_play", "free play: the spring carries nothing within +-b (k removed in the band)",
+       "free_play", false, false, false, {},
+       {{"k", 0.0, 10 * f / x, 0.1 * f / x, true}, {"b", 1e-3 * x, xmax, 0.3 * x}}});
   add({"coulomb_friction", "dry friction F tanh(v / v_eps)", "smooth_coulomb", false, false, false,
        {{"v_eps", v_eps}}, {{"force", 0.0, 2 * f, 0.1 * f, true}}});
   add({"berg_friction", "rate-independent Berg friction (seed 000)", "berg_friction", false, false,
@@ -44,6 +65,9 @@ std::vector<Effect> BuildLibrary(const EffectSites& sites, const MotionScales& s
        false, false, {{"v_eps", v_eps}}, {{"d", -10 * f / v, 10 * f / v, 0.0, true}}});
   add({"power_law_damping", "power-law damping cp |v|^n sgn v", "power_damper", false, false, false,
        {{"v_eps", v_eps}}, {{"cp", -10 * f / v, 10 * f / v, 0.05 * f / v, true}, {"n", 0.2, 3.0, 0.5}}});
+  add({"digressive_damping", "a damper knee: damping d added below v_knee (blow-off valves)",
+       "velocity_knee", false, false, false, {},
+       {{"d", -10 * f / v, 10 * f / v, 0.1 * f / v, true}, {"v_knee", 0.05 * v, 5 * v, v}}});
   if (!damping_parameter.empty()) {
     add({"series_compliance", "the damper in series with a compliant mount kd", "maxwell", false,
          false, true, {{"cp", 0.0}, {"eta", 0.0}, {"n", 1.0}, {"fd", 1.0}},
@@ -52,17 +76,19 @@ std::vector<Effect> BuildLibrary(const EffectSites& sites, const MotionScales& s
   add({"maxwell", "viscoelastic branch: spring kd in series with damper c", "maxwell", false,
        false, false, {{"cp", 0.0}, {"eta", 0.0}, {"n", 1.0}, {"fd", 1.0}},
        {{"kd", 1e-2 * f / x, 1e3 * f / x, 0.3 * f / x, true}, {"c", 1e-2 * f / v, 10 * f / v, 0.3 * f / v}}});
-  add({"bouc_wen", "Bouc-Wen hysteresis k z, z' = v - beta |v| z - gamma v |z| (n = 1)",
-       "bouc_wen", false, false, false, {{"alpha", 0.0}, {"a", 1.0}, {"n", 1.0}},
-       {{"k", 0.0, 1e3 * f / x, 2 * f / x, true}, {"beta", 0.0, 100 / x, 5 / x}, {"gamma", -100 / x, 100 / x, 5 / x}}});
+  // The exponent n is free: it sets how sharp the yield is (n = 1 the classic smooth loop).
+  add({"bouc_wen", "Bouc-Wen hysteresis k z, z' = v - beta |v| |z|^(n-1) z - gamma v |z|^n",
+       "bouc_wen", false, false, false, {{"alpha", 0.0}, {"a", 1.0}},
+       {{"k", 0.0, 1e3 * f / x, 2 * f / x, true}, {"beta", 0.0, 100 / x, 5 / x},
+        {"gamma", -100 / x, 100 / x, 5 / x}, {"n", 1.0, 4.0, 1.0}}});
   add({"input_friction", "yield force growing with the command: u F tanh(v / v_eps)",
        "smooth_coulomb", true, false, false, {{"v_eps", v_eps}}, {{"force", 0.0, 4 * f / u, 0.1 * f / u, true}}});
   add({"input_damping", "viscous damping growing with the command: u c v", "linear_damper", true,
        false, false, {}, {{"c", 0.0, 20 * f / (u * v), 0.1 * f / (u * v), true}}});
-  add({"input_bouc_wen", "hysteretic force growing with the command: u k z (Bouc-Wen, n = 1)",
-       "bouc_wen", true, false, false, {{"alpha", 0.0}, {"a", 1.0}, {"n", 1.0}},
+  add({"input_bouc_wen", "hysteretic force growing with the command: u k z (Bouc-Wen)",
+       "bouc_wen", true, false, false, {{"alpha", 0.0}, {"a", 1.0}},
        {{"k", 0.0, 1e3 * f / (u * x), 2 * f / (u * x), true}, {"beta", 0.0, 100 / x, 5 / x},
-        {"gamma", -100 / x, 100 / x, 5 / x}}});
+        {"gamma", -100 / x, 100 / x, 5 / x}, {"n", 1.0, 4.0, 1.0}}});
   add({"time_delay", "a delay of the measured response (actuator or field lag)",
        kOutputDelayTarget, false, true, false, {},
        {{"delay", -20 * s.sample_interval, 20 * s.sample_interval, 0.0, true}}});

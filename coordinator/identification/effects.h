@@ -42,7 +42,9 @@ struct Effect {
 // Motion scales the library sizes bounds from (from the current fit's simulation).
 struct MotionScales {
   double deflection_rms = 1e-2;  // m
-  double deflection_max = 3e-2;  // m
+  double deflection_max = 3e-2;  // m, largest |deflection|
+  double compression_max = 3e-2; // m, largest -deflection (how far the site compresses)
+  double extension_max = 3e-2;   // m, largest +deflection
   double velocity_rms = 0.1;     // m/s
   double force_rms = 1000.0;     // N (the site connection's simulated force)
   double command_rms = 1.0;      // the scaling channel

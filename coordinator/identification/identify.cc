@@ -4,246 +4,21 @@
 #include <cmath>
 #include <cstdint>
 #include <memory>
+#include <optional>
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "common/status_macros.h"
-#include "coordinator/algorithms/miga.h"
 #include "coordinator/identification/effects.h"
+#include "coordinator/identification/elimination.h"
+#include "coordinator/identification/fit.h"
 #include "coordinator/identification/levenberg_marquardt.h"
+#include "coordinator/identification/residual_structure.h"
 #include "coordinator/identification/simulation.h"
 #include "worker/sim/metrics/welch.h"
 
 namespace sprung::coordinator::identification {
 namespace {
-
-// Evaluates points of a subspace: `free` indices vary, the rest stay at `base`. Every batch
-// is reported to the run's observer with the step and phase it belongs to.
-class Objective {
- public:
-  Objective(const Simulation& sim, Evaluator& evaluator, const IdentificationProblem& problem,
-            const RunControl& control, std::vector<int> free, Eigen::VectorXd base, int step,
-            std::string phase)
-      : sim_(sim),
-        evaluator_(evaluator),
-        on_evaluated_(control.on_evaluated),
-        free_(std::move(free)),
-        base_(std::move(base)),
-        step_(step),
-        phase_(std::move(phase)) {
-    control_.batch_size = problem.budget.batch_size;
-    control_.cancelled = control.cancelled;
-    control_.on_waiting = control.on_waiting;
-  }
-
-  void set_phase(std::string phase) { phase_ = std::move(phase); }
-
-  Eigen::VectorXd Full(const Eigen::VectorXd& sub) const {
-    Eigen::VectorXd x = base_;
-    for (std::size_t i = 0; i < free_.size(); ++i) x[free_[i]] = sub[static_cast<int>(i)];
-    return x;
-  }
-  Eigen::VectorXd Sub(const Eigen::VectorXd& full) const {
-    Eigen::VectorXd s(free_.size());
-    for (std::size_t i = 0; i < free_.size(); ++i) s[static_cast<int>(i)] = full[free_[i]];
-    return s;
-  }
-  Eigen::VectorXd Bound(bool upper) const {
-    Eigen::VectorXd b(free_.size());
-    for (std::size_t i = 0; i < free_.size(); ++i) {
-      const FitParameter& p = sim_.model().parameters[free_[i]];
-      b[static_cast<int>(i)] = upper ? p.upper : p.lower;
-    }
-    return b;
-  }
-  std::vector<std::string> Names() const {
-    std::vector<std::string> n;
-    for (int i : free_) n.push_back(sim_.model().parameters[i].name);
-    return n;
-  }
-
-  BatchResiduals Residuals() {
-    return [this](const std::vector<Eigen::VectorXd>& subs)
-               -> absl::StatusOr<std::vector<std::optional<Eigen::VectorXd>>> {
-      std::vector<Eigen::VectorXd> full;
-      for (const Eigen::VectorXd& s : subs) full.push_back(Full(s));
-      SPRUNG_ASSIGN_OR_RETURN(std::vector<PointResponse> rs, Run(full, false));
-      std::vector<std::optional<Eigen::VectorXd>> out;
-      for (PointResponse& r : rs) {
-        if (r.ok) {
-          out.emplace_back(std::move(r.residual));
-        } else {
-          out.emplace_back(std::nullopt);
-        }
-      }
-      return out;
-    };
-  }
-
-  // Full response (with series) of one full point.
-  absl::StatusOr<PointResponse> Response(const Eigen::VectorXd& full) {
-    SPRUNG_ASSIGN_OR_RETURN(std::vector<PointResponse> rs, Run({full}, true));
-    return std::move(rs[0]);
-  }
-
-  int evaluations() const { return evaluations_; }
-
- private:
-  absl::StatusOr<std::vector<PointResponse>> Run(const std::vector<Eigen::VectorXd>& full,
-                                                 bool keep_series) {
-    SPRUNG_ASSIGN_OR_RETURN(std::vector<PointResponse> rs,
-                            sim_.Run(full, evaluator_, control_, keep_series));
-    evaluations_ += static_cast<int>(full.size());
-    if (on_evaluated_) {
-      EvaluatedBatch batch;
-      batch.step = step_;
-      batch.phase = phase_;
-      batch.parameters = &sim_.model().parameters;
-      batch.points = &full;
-      batch.responses = &rs;
-      SPRUNG_RETURN_IF_ERROR(on_evaluated_(batch));
-    }
-    return rs;
-  }
-
-  const Simulation& sim_;
-  Evaluator& evaluator_;
-  const std::function<absl::Status(const EvaluatedBatch&)>& on_evaluated_;
-  EvaluateControl control_;
-  std::vector<int> free_;
-  Eigen::VectorXd base_;
-  int step_ = 0;
-  std::string phase_;
-  int evaluations_ = 0;
-};
-
-std::vector<int> Range(int begin, int end) {
-  std::vector<int> v;
-  for (int i = begin; i < end; ++i) v.push_back(i);
-  return v;
-}
-
-// MIGA over the free box; returns the better of its best point and `start`.
-absl::StatusOr<Eigen::VectorXd> GlobalSearch(Objective& objective, const Eigen::VectorXd& start,
-                                             const FitBudget& budget) {
-  const Eigen::VectorXd lo = objective.Bound(false), hi = objective.Bound(true);
-  Problem problem;
-  const std::vector<std::string> names = objective.Names();
-  for (int i = 0; i < lo.size(); ++i) problem.variables.push_back({names[i], lo[i], hi[i], false, {}});
-  MigaOptions options;
-  options.num_islands = budget.islands;
-  options.subpopulation_size = budget.island_size;
-  options.generations = budget.generations;
-  options.seed = budget.seed;
-  SPRUNG_ASSIGN_OR_RETURN(std::unique_ptr<Miga> miga, Miga::Create(problem, options));
-  BatchResiduals residuals = objective.Residuals();
-  while (!miga->Done()) {
-    const std::vector<CandidatePoint> batch = miga->Ask();
-    std::vector<Eigen::VectorXd> points;
-    for (const CandidatePoint& c : batch) points.push_back(Eigen::Map<const Eigen::VectorXd>(c.x.data(), c.x.size()));
-    SPRUNG_ASSIGN_OR_RETURN(std::vector<std::optional<Eigen::VectorXd>> rs, residuals(points));
-    std::vector<PointResult> results;
-    for (std::size_t i = 0; i < batch.size(); ++i) {
-      PointResult r;
-      r.id = batch[i].id;
-      r.ok = rs[i].has_value();
-      if (r.ok) r.objectives = {rs[i]->squaredNorm()};
-      results.push_back(std::move(r));
-    }
-    SPRUNG_RETURN_IF_ERROR(miga->Tell(results));
-  }
-  const std::vector<FrontMember> front = miga->Front();
-  SPRUNG_ASSIGN_OR_RETURN(std::vector<std::optional<Eigen::VectorXd>> r0, residuals({start}));
-  if (front.empty()) return start;
-  const double start_cost = r0[0].has_value() ? r0[0]->squaredNorm() : INFINITY;
-  if (start_cost <= front[0].objectives[0]) return start;
-  return Eigen::Map<const Eigen::VectorXd>(front[0].x.data(), front[0].x.size()).eval();
-}
-
-double Bic(double cost, int n, int k) {
-  return n * std::log(std::max(cost, 1e-300) / n) + k * std::log(static_cast<double>(n));
-}
-
-FitSummary Summarise(const ModelUnderTest& model, const LmResult& lm, double validation_error,
-                     int n) {
-  FitSummary s;
-  const int k = static_cast<int>(lm.x.size());
-  for (int i = 0; i < k; ++i) {
-    const FitParameter& p = model.parameters[i];
-    s.parameters.push_back({p.name, lm.x[i], lm.std_error[i], p.lower, p.upper});
-  }
-  for (int i = 0; i < k; ++i) {
-    std::vector<double> row;
-    for (int j = 0; j < k; ++j) row.push_back(lm.correlation(i, j));
-    s.correlation.push_back(std::move(row));
-  }
-  s.warnings = lm.warnings;
-  s.fit_error = std::sqrt(lm.cost);
-  s.validation_error = validation_error;
-  s.n = n;
-  s.k = k;
-  s.bic = Bic(lm.cost, n, k);
-  s.lm_iterations = lm.iterations;
-  s.condition = lm.condition;
-  return s;
-}
-
-// Refines all parameters of `model` from `start` (after an optional global search).
-struct FitOutcome {
-  std::unique_ptr<Simulation> sim;
-  Eigen::VectorXd x;
-  FitSummary summary;
-  PointResponse response;  // with series
-  double cost = 0.0;       // least-squares cost at x (data and constraint penalties)
-  int evaluations = 0;
-};
-
-// `step` and `what` ("nominal", "refit bump_stop") label the evaluations.
-absl::StatusOr<FitOutcome> FitAll(const IdentificationProblem& problem, ModelUnderTest model,
-                                  const Eigen::VectorXd& start, bool global, int iterations,
-                                  Evaluator& evaluator, const RunControl& control, int step,
-                                  const std::string& what) {
-  FitOutcome out;
-  SPRUNG_ASSIGN_OR_RETURN(out.sim, Simulation::Create(problem, std::move(model)));
-  const int k = static_cast<int>(start.size());
-  Objective objective(*out.sim, evaluator, problem, control, Range(0, k), start, step,
-                      absl::StrCat(what, ": global search"));
-  Eigen::VectorXd x = start;
-  if (global && problem.budget.generations > 0) {
-    SPRUNG_ASSIGN_OR_RETURN(x, GlobalSearch(objective, start, problem.budget));
-  }
-  objective.set_phase(absl::StrCat(what, ": least squares"));
-  LmOptions options;
-  options.max_iterations = iterations;
-  options.cost_tolerance = 1e-10;
-  SPRUNG_ASSIGN_OR_RETURN(LmResult lm, LevenbergMarquardt(objective.Residuals(), x,
-                                                          objective.Bound(false),
-                                                          objective.Bound(true),
-                                                          objective.Names(), options));
-  SPRUNG_ASSIGN_OR_RETURN(out.response, objective.Response(lm.x));
-  if (!out.response.ok) return absl::InternalError("the fitted point failed: " + out.response.message);
-  out.x = lm.x;
-  out.summary = Summarise(out.sim->model(), lm, out.response.validation_error,
-                          static_cast<int>(lm.residual.size()));
-  out.cost = lm.cost;
-  // The fit error reported is the fitted point's own evaluation, the one stored with the
-  // study, not sqrt(lm.cost): that sum runs in another order (the last bits differ with the
-  // data), and with constraints it carries their penalties as well.
-  out.summary.fit_error = out.response.fit_error;
-  for (std::size_t c = 0; c < problem.constraints.size(); ++c) {
-    const OutputLimit& limit = problem.constraints[c];
-    LimitCheck check{LimitName(limit), out.response.limit_values[c], limit.bound, limit.at_least,
-                     out.response.limit_violations[c]};
-    if (check.violation > 0.0) {
-      out.summary.warnings.push_back(absl::StrFormat(
-          "constraint %s violated: %.6g %s %.6g", check.name, check.value,
-          limit.at_least ? "<" : ">", check.bound));
-    }
-    out.summary.constraints.push_back(std::move(check));
-  }
-  out.evaluations = objective.evaluations();
-  return out;
-}
 
 std::vector<double> Derivative(const std::vector<double>& x, double fs) {
   std::vector<double> v(x.size(), 0.0);
@@ -293,9 +68,14 @@ MotionScales Scales(const IdentificationProblem& problem, const Diagnosis& d,
   s.friction_velocity = problem.sites.friction_velocity;
   if (!d.deflection.empty()) {
     s.deflection_rms = std::max(Rms(d.deflection), 1e-9);
-    double mx = 0.0;
-    for (double x : d.deflection) mx = std::max(mx, std::abs(x));
-    s.deflection_max = mx;
+    double lowest = 0.0, highest = 0.0;
+    for (double x : d.deflection) {
+      lowest = std::min(lowest, x);
+      highest = std::max(highest, x);
+    }
+    s.compression_max = -lowest;
+    s.extension_max = highest;
+    s.deflection_max = std::max(-lowest, highest);
     s.velocity_rms = std::max(Rms(d.velocity), 1e-9);
   }
   if (!r.force.empty()) s.force_rms = std::max(Rms(r.force), 1e-9);
@@ -319,18 +99,6 @@ MotionScales Scales(const IdentificationProblem& problem, const Diagnosis& d,
   return s;
 }
 
-// Empty when `refit` keeps every constraint at least as well as `current`; else which not.
-std::string WorseLimit(const FitSummary& current, const FitSummary& refit) {
-  for (std::size_t c = 0; c < refit.constraints.size(); ++c) {
-    const LimitCheck& now = refit.constraints[c];
-    if (now.violation > current.constraints[c].violation * (1.0 + 1e-9)) {
-      return absl::StrFormat("violates constraint %s: %.6g %s %.6g", now.name, now.value,
-                             now.at_least ? "<" : ">", now.bound);
-    }
-  }
-  return "";
-}
-
 // Empty when the effect's strength parameters are significant; else why not.
 std::string Insignificant(const std::vector<Effect>& library, const std::string& effect,
                           const FitSummary& fit, double min_z) {
@@ -350,6 +118,230 @@ std::string Insignificant(const std::vector<Effect>& library, const std::string&
     }
   }
   return "";
+}
+
+// The step a fit makes after `prev`: its figures, how the parameters both share moved, and a
+// warning for each parameter of the problem's own that moved more than max_base_move.
+Step NextStep(int index, const std::string& effect, bool removed, const std::string& description,
+              const FitOutcome& fit, const Step& prev, const IdentificationProblem& problem) {
+  Step next;
+  next.index = index;
+  next.effect = effect;
+  next.removed = removed;
+  next.description = description;
+  next.fit = fit.summary;
+  next.model = fit.sim->model().model;
+  next.delta_bic = fit.summary.bic - prev.fit.bic;
+  for (const ParameterEstimate& before : prev.fit.parameters) {
+    for (const ParameterEstimate& now : next.fit.parameters) {
+      if (now.name != before.name) continue;
+      const double change = before.value != 0.0 ? now.value / before.value - 1.0 : 0.0;
+      next.moved.push_back({now.name, change});
+      const bool declared = std::any_of(problem.parameters.begin(), problem.parameters.end(),
+                                        [&](const FitParameter& p) { return p.name == now.name; });
+      if (declared && std::abs(change) > problem.acceptance.max_base_move) {
+        next.fit.warnings.push_back(absl::StrFormat(
+            "%s moved %+.1f %% (more than %.0f %%) with %s %s: the effect takes over what %s "
+            "carried, or imitates another missing effect",
+            now.name, 100 * change, 100 * problem.acceptance.max_base_move, effect,
+            removed ? "removed" : "added", now.name));
+      }
+    }
+  }
+  next.diagnosis = Diagnose(*fit.sim, fit.response);
+  return next;
+}
+
+// The screening of every candidate of `library` on the current fit, the refits of the best
+// ranked and the verdicts; best is the accepted candidate with the lowest BIC (-1: none).
+struct Trial {
+  std::vector<CandidateScore> scores;  // in library order
+  int best = -1;
+  std::optional<FitOutcome> best_fit;
+  int evaluations = 0;
+};
+
+// The screening fit: a short Levenberg-Marquardt from `start` with every parameter free.
+absl::StatusOr<LmResult> Screen(const IdentificationProblem& problem, const Simulation& sim,
+                                const Eigen::VectorXd& start, Evaluator& evaluator,
+                                const RunControl& control, int index, const std::string& phase,
+                                int* evaluations) {
+  Objective objective(sim, evaluator, problem, control,
+                      Range(0, static_cast<int>(start.size())), start, index, phase);
+  LmOptions options;
+  options.max_iterations = problem.budget.screen_lm_iterations;
+  options.cost_tolerance = 1e-4;
+  options.uncertainty = false;
+  absl::StatusOr<LmResult> lm =
+      LevenbergMarquardt(objective.Residuals(), start, objective.Bound(false),
+                         objective.Bound(true), objective.Names(), options);
+  *evaluations += objective.evaluations();
+  return lm;
+}
+
+// Starts of a candidate's refit other than its screened point (issue 16, item 2): a short
+// global search over the effect's own parameters with the rest held at the screened point,
+// and again with the earlier effects' strengths released to zero (an earlier imitation may
+// sit where the new effect belongs). Returns the one of these and the screened point with the
+// lowest cost.
+absl::StatusOr<Eigen::VectorXd> BestStart(const IdentificationProblem& problem,
+                                          const Simulation& sim, const Effect& effect,
+                                          const std::vector<Effect>& applied,
+                                          const Eigen::VectorXd& screened, double screened_cost,
+                                          Evaluator& evaluator, const RunControl& control,
+                                          int index, int* evaluations) {
+  const int k = static_cast<int>(screened.size());
+  const int own = static_cast<int>(effect.free.size());
+  if (problem.budget.start_generations <= 0 || own == 0) return screened;
+  Eigen::VectorXd released = screened;
+  const std::vector<FitParameter>& parameters = sim.model().parameters;
+  for (const Effect& e : applied) {
+    for (const EffectRole& role : e.free) {
+      if (!role.strength) continue;
+      const std::string name = absl::StrCat(e.name, ".", role.role);
+      for (int i = 0; i < k; ++i) {
+        if (parameters[i].name == name) {
+          released[i] = std::clamp(0.0, parameters[i].lower, parameters[i].upper);
+        }
+      }
+    }
+  }
+  FitBudget search = problem.budget;
+  search.islands = 2;
+  search.island_size = 8;
+  search.generations = problem.budget.start_generations;
+  Eigen::VectorXd best = screened;
+  double best_cost = screened_cost;
+  for (const Eigen::VectorXd* base : {&screened, static_cast<const Eigen::VectorXd*>(&released)}) {
+    if (base == &released && applied.empty()) break;
+    const std::string phase =
+        absl::StrCat("start ", effect.name, base == &released ? " (earlier released)" : "");
+    Objective own_box(sim, evaluator, problem, control, Range(k - own, k), *base, index, phase);
+    SPRUNG_ASSIGN_OR_RETURN(Eigen::VectorXd found,
+                            GlobalSearch(own_box, own_box.Sub(*base), search));
+    const Eigen::VectorXd point = own_box.Full(found);
+    SPRUNG_ASSIGN_OR_RETURN(std::vector<std::optional<Eigen::VectorXd>> r,
+                            own_box.Residuals()({found}));
+    *evaluations += own_box.evaluations();
+    if (r[0].has_value() && r[0]->squaredNorm() < best_cost) {
+      best_cost = r[0]->squaredNorm();
+      best = point;
+    }
+  }
+  return best;
+}
+
+absl::StatusOr<Trial> TryEffects(const IdentificationProblem& problem,
+                                 const std::vector<Effect>& library,
+                                 const std::vector<Effect>& applied, const FitOutcome& fit,
+                                 Evaluator& evaluator, const RunControl& control,
+                                 const absl::Status& observer, int index) {
+  Trial trial;
+  std::vector<std::unique_ptr<Simulation>> sims;
+  std::vector<double> screened_costs;
+  std::vector<ModelUnderTest> models;
+  std::vector<Eigen::VectorXd> starts;
+  for (const Effect& effect : library) {
+    ModelUnderTest m = fit.sim->model();
+    std::vector<double> values(fit.x.data(), fit.x.data() + fit.x.size());
+    ApplyEffect(effect, problem.sites, problem.sites.damping_parameter, &m.model, &m.parameters, &values);
+    Eigen::VectorXd full = Eigen::Map<Eigen::VectorXd>(values.data(), values.size());
+    CandidateScore score;
+    score.effect = effect.name;
+    score.description = effect.description;
+    absl::StatusOr<std::unique_ptr<Simulation>> sim = Simulation::Create(problem, m);
+    double screened_cost = INFINITY;
+    if (!sim.ok()) {
+      score.verdict = absl::StrCat("not applicable: ", sim.status().message());
+    } else {
+      // Every parameter is free, not only the effect's: the fit without the effect has partly
+      // absorbed it (a hidden cubic term stiffened the fitted ks by 26 %), and with the base
+      // held there the right effect explains little and ranks below imitations.
+      absl::StatusOr<LmResult> lm = Screen(problem, **sim, full, evaluator, control, index,
+                                           absl::StrCat("screen ", effect.name),
+                                           &trial.evaluations);
+      if (!lm.ok()) {
+        if (absl::IsCancelled(lm.status())) return lm.status();
+        SPRUNG_RETURN_IF_ERROR(observer);
+        score.verdict = absl::StrCat("screening failed: ", lm.status().message());
+      } else {
+        score.screened_error = std::sqrt(lm->cost);
+        score.explained = fit.cost > 0 ? 1.0 - lm->cost / fit.cost : 0.0;
+        screened_cost = lm->cost;
+        full = lm->x;
+      }
+    }
+    trial.scores.push_back(score);
+    models.push_back(std::move(m));
+    starts.push_back(full);
+    sims.push_back(sim.ok() ? std::move(*sim) : nullptr);
+    screened_costs.push_back(screened_cost);
+  }
+  // Rank by how much of the residual each explains; refit the best few with everything free.
+  std::vector<int> order = Range(0, static_cast<int>(trial.scores.size()));
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    return trial.scores[a].explained > trial.scores[b].explained;
+  });
+  int refits = 0;
+  for (int i : order) {
+    CandidateScore& c = trial.scores[i];
+    if (refits >= problem.budget.max_refits || c.explained < problem.budget.min_explained) {
+      if (c.verdict.empty()) {
+        c.verdict = c.explained < problem.budget.min_explained
+                        ? absl::StrFormat("explains %.2f %% of the residual in screening, below "
+                                          "%.2f %%",
+                                          100 * c.explained, 100 * problem.budget.min_explained)
+                        : "not refitted (ranked below the refit budget)";
+      }
+      continue;
+    }
+    ++refits;
+    absl::StatusOr<Eigen::VectorXd> start =
+        BestStart(problem, *sims[i], library[i], applied, starts[i], screened_costs[i],
+                  evaluator, control, index, &trial.evaluations);
+    if (!start.ok()) {
+      if (absl::IsCancelled(start.status())) return start.status();
+      SPRUNG_RETURN_IF_ERROR(observer);
+      start = starts[i];  // a failed search leaves the screened start
+    }
+    absl::StatusOr<FitOutcome> refit =
+        FitAll(problem, models[i], *start, false, problem.budget.lm_iterations, evaluator,
+               control, index, absl::StrCat("refit ", c.effect));
+    if (!refit.ok()) {
+      if (absl::IsCancelled(refit.status())) return refit.status();
+      SPRUNG_RETURN_IF_ERROR(observer);
+      c.verdict = absl::StrCat("refit failed: ", refit.status().message());
+      continue;
+    }
+    trial.evaluations += refit->evaluations;
+    c.refitted = true;
+    c.fit_error = refit->summary.fit_error;
+    c.validation_error = refit->summary.validation_error;
+    c.delta_bic = refit->summary.bic - fit.summary.bic;
+    const double gain = 1.0 - c.validation_error / fit.summary.validation_error;
+    if (const std::string worse = WorseLimit(fit.summary, refit->summary); !worse.empty()) {
+      c.verdict = worse;
+    } else if (gain < problem.acceptance.min_validation_gain) {
+      c.verdict = absl::StrFormat("validation error gain %.2f %% below %.2f %%", 100 * gain,
+                                  100 * problem.acceptance.min_validation_gain);
+    } else if (const std::string weak = Insignificant(library, c.effect, refit->summary,
+                                                      problem.acceptance.min_z);
+               !weak.empty()) {
+      c.verdict = weak;
+    } else if (c.delta_bic > -problem.acceptance.min_bic_drop) {
+      c.verdict = absl::StrFormat("BIC change %.1f not below -%.1f", c.delta_bic,
+                                  problem.acceptance.min_bic_drop);
+    } else {
+      c.accepted = true;
+      c.verdict = absl::StrFormat("validation error -%.1f %%, BIC %.1f", 100 * gain, c.delta_bic);
+      // Of the accepted ones, the lowest information criterion wins.
+      if (trial.best < 0 || refit->summary.bic < trial.best_fit->summary.bic) {
+        trial.best = i;
+        trial.best_fit = std::move(*refit);
+      }
+    }
+  }
+  return trial;
 }
 
 }  // namespace
@@ -373,7 +365,16 @@ int64_t EstimatedEvaluations(const IdentificationProblem& problem) {
     // Screening: the start and, per iteration, a Jacobian of every parameter and 3 dampings.
     total += (library - (s - 1)) * (1 + b.screen_lm_iterations * (with + 3));
     total += std::min<double>(b.max_refits, library) * fit(with);
+    // Multi-start: two searches over the candidate's own box per refit, each with its start
+    // and the found point evaluated once more.
+    if (b.start_generations > 0) {
+      total += std::min<double>(b.max_refits, library) * 2 * (16.0 * b.start_generations + 2);
+    }
+    // Elimination: at most s (s - 1) / 2 refits without an earlier effect.
+    total += 0.5 * s * (s - 1) * fit(with);
   }
+  // The force map: Levenberg-Marquardt over at most 63 nodes, 5 iterations, and its response.
+  total += 2 + 63 + 5 * (63 + 3) + 1;
   return total >= 9.2e18 ? INT64_MAX : static_cast<int64_t>(total);
 }
 
@@ -394,12 +395,7 @@ absl::StatusOr<IdentificationResult> Identify(const IdentificationProblem& probl
   IdentificationResult result;
   result.name = problem.name;
   ModelUnderTest current{problem.model, problem.parameters};
-  Eigen::VectorXd x(static_cast<int>(current.parameters.size()));
-  for (std::size_t i = 0; i < current.parameters.size(); ++i) {
-    const FitParameter& p = current.parameters[i];
-    x[static_cast<int>(i)] = std::isfinite(p.initial) ? p.initial : 0.5 * (p.lower + p.upper);
-  }
-  SPRUNG_ASSIGN_OR_RETURN(FitOutcome fit, FitAll(problem, current, x, true,
+  SPRUNG_ASSIGN_OR_RETURN(FitOutcome fit, FitAll(problem, current, StartValues(current), true,
                                                  problem.budget.lm_iterations, evaluator, control,
                                                  0, "nominal"));
   Step step;
@@ -409,156 +405,67 @@ absl::StatusOr<IdentificationResult> Identify(const IdentificationProblem& probl
   step.diagnosis = Diagnose(*fit.sim, fit.response);
   step.evaluations = fit.evaluations;
   result.initial_validation_error = fit.summary.validation_error;
-
-  for (int s = 1; s <= problem.budget.max_effects + 1; ++s) {
+  std::vector<Effect> applied;            // result.effects' definitions, in order
+  std::vector<std::string> removed;       // taken out by elimination: never tried again
+  int adds = 0;
+  for (;;) {
     if (control.cancelled != nullptr && control.cancelled->load()) {
       return absl::CancelledError("identification cancelled");
     }
-    // Screen every candidate: a short fit of the model with it, from the current fit.
-    std::vector<CandidateScore> scores;
-    std::vector<ModelUnderTest> models;
-    std::vector<Eigen::VectorXd> starts;
-    const bool may_add = s <= problem.budget.max_effects;
-    const std::vector<Effect> library =
-        may_add ? BuildLibrary(problem.sites, Scales(problem, step.diagnosis, fit.response),
-                               problem.sites.damping_parameter)
-                : std::vector<Effect>{};
-    const double cost = fit.cost;
-    for (const Effect& effect : library) {
-      if (std::find(result.effects.begin(), result.effects.end(), effect.name) != result.effects.end()) {
-        continue;
-      }
-      if (effect.takes_over_damping &&
-          std::find(result.effects.begin(), result.effects.end(), "series_compliance") != result.effects.end()) {
-        continue;
-      }
-      ModelUnderTest m = fit.sim->model();
-      std::vector<double> values(fit.x.data(), fit.x.data() + fit.x.size());
-      ApplyEffect(effect, problem.sites, problem.sites.damping_parameter, &m.model, &m.parameters, &values);
-      Eigen::VectorXd full = Eigen::Map<Eigen::VectorXd>(values.data(), values.size());
-      CandidateScore score;
-      score.effect = effect.name;
-      score.description = effect.description;
-      absl::StatusOr<std::unique_ptr<Simulation>> sim = Simulation::Create(problem, m);
-      if (!sim.ok()) {
-        score.verdict = absl::StrCat("not applicable: ", sim.status().message());
-        scores.push_back(score);
-        models.push_back(m);
-        starts.push_back(full);
-        continue;
-      }
-      // Every parameter is free, not only the effect's: the fit without the effect has partly
-      // absorbed it (a hidden cubic term stiffened the fitted ks by 26 %), and with the base
-      // held there the right effect explains little and ranks below imitations.
-      Objective objective(**sim, evaluator, problem, control,
-                          Range(0, static_cast<int>(m.parameters.size())), full, s,
-                          absl::StrCat("screen ", effect.name));
-      LmOptions options;
-      options.max_iterations = problem.budget.screen_lm_iterations;
-      options.cost_tolerance = 1e-4;
-      options.uncertainty = false;
-      absl::StatusOr<LmResult> lm =
-          LevenbergMarquardt(objective.Residuals(), objective.Sub(full), objective.Bound(false),
-                             objective.Bound(true), objective.Names(), options);
-      step.evaluations += objective.evaluations();
-      if (!lm.ok()) {
-        if (absl::IsCancelled(lm.status())) return lm.status();
-        SPRUNG_RETURN_IF_ERROR(observer);
-        score.verdict = absl::StrCat("screening failed: ", lm.status().message());
-      } else {
-        score.screened_error = std::sqrt(lm->cost);
-        score.explained = cost > 0 ? 1.0 - lm->cost / cost : 0.0;
-        full = objective.Full(lm->x);
-      }
-      scores.push_back(score);
-      models.push_back(std::move(m));
-      starts.push_back(full);
-    }
-    // Rank by how much of the residual each explains; refit the best few with everything free.
-    std::vector<int> order = Range(0, static_cast<int>(scores.size()));
-    std::stable_sort(order.begin(), order.end(),
-                     [&](int a, int b) { return scores[a].explained > scores[b].explained; });
-    int best = -1;
-    std::optional<FitOutcome> best_fit;
-    int refits = 0;
-    for (int i : order) {
-      CandidateScore& c = scores[i];
-      if (refits >= problem.budget.max_refits ||
-          c.explained < problem.budget.min_explained) {
-        if (c.verdict.empty()) {
-          c.verdict = c.explained < problem.budget.min_explained
-                          ? absl::StrFormat("explains %.2f %% of the residual in screening, below "
-                                            "%.2f %%",
-                                            100 * c.explained, 100 * problem.budget.min_explained)
-                          : "not refitted (ranked below the refit budget)";
-        }
-        continue;
-      }
-      ++refits;
-      absl::StatusOr<FitOutcome> refit =
-          FitAll(problem, models[i], starts[i], false, problem.budget.lm_iterations, evaluator,
-                 control, s, absl::StrCat("refit ", c.effect));
-      if (!refit.ok()) {
-        if (absl::IsCancelled(refit.status())) return refit.status();
-        SPRUNG_RETURN_IF_ERROR(observer);
-        c.verdict = absl::StrCat("refit failed: ", refit.status().message());
-        continue;
-      }
-      step.evaluations += refit->evaluations;
-      c.refitted = true;
-      c.fit_error = refit->summary.fit_error;
-      c.validation_error = refit->summary.validation_error;
-      c.delta_bic = refit->summary.bic - fit.summary.bic;
-      const double gain = 1.0 - c.validation_error / fit.summary.validation_error;
-      if (const std::string worse = WorseLimit(fit.summary, refit->summary); !worse.empty()) {
-        c.verdict = worse;
-      } else if (gain < problem.acceptance.min_validation_gain) {
-        c.verdict = absl::StrFormat("validation error gain %.2f %% below %.2f %%", 100 * gain,
-                                    100 * problem.acceptance.min_validation_gain);
-      } else if (const std::string weak = Insignificant(library, c.effect, refit->summary,
-                                                        problem.acceptance.min_z);
-                 !weak.empty()) {
-        c.verdict = weak;
-      } else if (c.delta_bic > -problem.acceptance.min_bic_drop) {
-        c.verdict = absl::StrFormat("BIC change %.1f not below -%.1f", c.delta_bic,
-                                    problem.acceptance.min_bic_drop);
-      } else {
-        c.accepted = true;
-        c.verdict = absl::StrFormat("validation error -%.1f %%, BIC %.1f", 100 * gain, c.delta_bic);
-        // Of the accepted ones, the lowest information criterion wins.
-        if (best < 0 || refit->summary.bic < best_fit->summary.bic) {
-          best = i;
-          best_fit = std::move(*refit);
-        }
+    const int next_index = step.index + 1;
+    std::vector<Effect> library;
+    if (adds < problem.budget.max_effects) {
+      for (Effect& e : BuildLibrary(problem.sites, Scales(problem, step.diagnosis, fit.response),
+                                    problem.sites.damping_parameter)) {
+        const auto has = [&](const std::vector<std::string>& names, const std::string& name) {
+          return std::find(names.begin(), names.end(), name) != names.end();
+        };
+        if (has(result.effects, e.name) || has(removed, e.name)) continue;
+        if (e.takes_over_damping && has(result.effects, "series_compliance")) continue;
+        library.push_back(std::move(e));
       }
     }
-    step.candidates = scores;
+    SPRUNG_ASSIGN_OR_RETURN(Trial trial, TryEffects(problem, library, applied, fit, evaluator,
+                                                    control, observer, next_index));
+    step.candidates = std::move(trial.scores);
+    step.evaluations += trial.evaluations;
     result.evaluations += step.evaluations;
     if (control.on_step) control.on_step(step);
     result.steps.push_back(std::move(step));
-    if (best < 0) break;
+    if (trial.best < 0) break;
     // The accepted effect becomes the next step.
-    const Step& prev = result.steps.back();
-    Step next;
-    next.index = s;
-    next.effect = scores[best].effect;
-    next.description = scores[best].description;
-    next.fit = best_fit->summary;
-    next.model = best_fit->sim->model().model;
-    next.delta_bic = best_fit->summary.bic - prev.fit.bic;
-    for (const ParameterEstimate& before : prev.fit.parameters) {
-      for (const ParameterEstimate& now : next.fit.parameters) {
-        if (now.name == before.name) {
-          next.moved.push_back({now.name, before.value != 0.0 ? now.value / before.value - 1.0 : 0.0});
-        }
-      }
+    const Effect& added = library[trial.best];
+    step = NextStep(next_index, added.name, false, added.description, *trial.best_fit,
+                    result.steps.back(), problem);
+    result.effects.push_back(added.name);
+    applied.push_back(added);
+    fit = std::move(*trial.best_fit);
+    ++adds;
+    // Backward elimination: an earlier effect the new one made redundant goes.
+    for (;;) {
+      SPRUNG_ASSIGN_OR_RETURN(Removal removal, TryRemovals(problem, applied, fit, evaluator,
+                                                           control, observer, step.index + 1));
+      step.evaluations += removal.evaluations;
+      if (removal.which < 0) break;
+      const Effect gone = applied[removal.which];
+      result.evaluations += step.evaluations;
+      if (control.on_step) control.on_step(step);
+      result.steps.push_back(std::move(step));
+      step = NextStep(result.steps.back().index + 1, gone.name, true,
+                      absl::StrCat("removed: ", gone.description), *removal.fit,
+                      result.steps.back(), problem);
+      applied.erase(applied.begin() + removal.which);
+      result.effects.erase(result.effects.begin() + removal.which);
+      removed.push_back(gone.name);
+      fit = std::move(*removal.fit);
     }
-    next.diagnosis = Diagnose(*best_fit->sim, best_fit->response);
-    result.effects.push_back(next.effect);
-    fit = std::move(*best_fit);
-    step = std::move(next);
   }
   result.final_validation_error = result.steps.back().fit.validation_error;
+  SPRUNG_ASSIGN_OR_RETURN(result.structure,
+                          AssessRemainingStructure(problem, fit, result.steps.back().diagnosis,
+                                                   evaluator, control,
+                                                   result.steps.back().index + 1));
+  result.evaluations += result.structure.evaluations;
   return result;
 }
 

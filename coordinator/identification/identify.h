@@ -16,6 +16,7 @@
 #include "Eigen/Core"
 #include "absl/status/statusor.h"
 #include "coordinator/dispatch/evaluator.h"
+#include "coordinator/identification/noise_floor.h"
 #include "coordinator/identification/problem.h"
 #include "coordinator/identification/simulation.h"
 
@@ -76,7 +77,8 @@ struct CandidateScore {
 
 struct Step {
   int index = 0;                 // 0: the nominal model
-  std::string effect;            // added in this step (empty for step 0)
+  std::string effect;            // added (or removed) in this step (empty for step 0)
+  bool removed = false;          // backward elimination took `effect` out
   std::string description;
   FitSummary fit;
   sim::ModelSpec model;          // the model of this step (fitted values in `fit`)
@@ -88,12 +90,40 @@ struct Step {
   int evaluations = 0;           // in this step (fit + screening)
 };
 
+// The fitted force map and its profiles.
+struct ResidualForceMap {
+  std::vector<double> deflection;          // node positions, m
+  std::vector<double> rate;                // m/s
+  std::vector<std::vector<double>> force;  // [deflection node][rate node], N
+  // The force averaged over the other variable, weighted by where the fit window's samples
+  // lie: what the map adds along the travel and along the rate.
+  std::vector<double> by_deflection, by_rate;
+  std::vector<std::vector<double>> samples;  // [i][j] fit-window samples around each node
+};
+
+// What the final model still misses (residual_structure.h).
+struct RemainingStructure {
+  NoiseFloor noise;
+  double validation_error = 0.0;  // of the final model
+  double ratio = 0.0;             // validation_error / noise floor (0: no floor estimated)
+  bool remains = false;           // ratio above Acceptance::structure_ratio, or the map wins
+  double excess = 0.0;            // sqrt(validation_error^2 - floor^2): what noise leaves
+  bool mapped = false;            // the force map was fitted
+  double map_fit_error = 0.0;
+  double map_validation_error = 0.0;  // the bound any added site force could reach
+  ResidualForceMap map;
+  std::string where;              // where the map's force acts; empty when not mapped
+  std::string summary;            // one sentence for the CLI and the report
+  int evaluations = 0;
+};
+
 struct IdentificationResult {
   std::string name;
   std::vector<Step> steps;
   std::vector<std::string> effects;  // accepted, in order
   double initial_validation_error = 0.0;
   double final_validation_error = 0.0;
+  RemainingStructure structure;
   int evaluations = 0;
 };
 

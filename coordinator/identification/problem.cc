@@ -5,6 +5,7 @@
 #include <set>
 
 #include "absl/strings/str_cat.h"
+#include "absl/strings/str_format.h"
 #include "common/status_macros.h"
 #include "common/text/suggest.h"
 #include "coordinator/identification/effects.h"
@@ -277,12 +278,30 @@ absl::Status ValidateProblem(const IdentificationProblem& p) {
   const FitBudget& b = p.budget;
   if (b.islands < 1 || b.island_size < 2 || b.generations < 0 || b.lm_iterations < 1 ||
       b.screen_lm_iterations < 1 || b.max_effects < 0 || b.batch_size < 1 || b.max_refits < 1 ||
-      !(b.min_explained >= 0.0 && b.min_explained < 1.0)) {
+      !(b.min_explained >= 0.0 && b.min_explained < 1.0) || b.start_generations < 0) {
     return FieldError("budget", "islands >= 1, island_size >= 2, generations >= 0, "
                                 "lm_iterations >= 1, screen_lm_iterations >= 1, "
                                 "max_effects >= 0, batch_size >= 1, max_refits >= 1, "
-                                "0 <= min_explained < 1");
+                                "0 <= min_explained < 1, start_generations >= 0");
   }
+  const Acceptance& a = p.acceptance;
+  const auto check = [](const char* field, double value, bool ok, const char* rule) {
+    return ok ? absl::OkStatus()
+              : FieldError(absl::StrCat("acceptance.", field),
+                           absl::StrFormat("must be %s (got %g)", rule, value));
+  };
+  SPRUNG_RETURN_IF_ERROR(check("min_validation_gain", a.min_validation_gain,
+                               a.min_validation_gain >= 0.0 && a.min_validation_gain < 1.0,
+                               "in [0, 1)"));
+  SPRUNG_RETURN_IF_ERROR(check("min_bic_drop", a.min_bic_drop,
+                               a.min_bic_drop >= 0.0 && std::isfinite(a.min_bic_drop), ">= 0"));
+  SPRUNG_RETURN_IF_ERROR(
+      check("min_z", a.min_z, a.min_z >= 0.0 && std::isfinite(a.min_z), ">= 0"));
+  SPRUNG_RETURN_IF_ERROR(check("max_base_move", a.max_base_move,
+                               a.max_base_move > 0.0 && std::isfinite(a.max_base_move), "> 0"));
+  SPRUNG_RETURN_IF_ERROR(check("structure_ratio", a.structure_ratio,
+                               a.structure_ratio >= 1.0 && std::isfinite(a.structure_ratio),
+                               ">= 1"));
   return absl::OkStatus();
 }
 

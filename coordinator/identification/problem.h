@@ -101,6 +101,9 @@ struct FitBudget {
   int generations = 6;
   int lm_iterations = 30;
   int screen_lm_iterations = 4;  // per candidate effect (every parameter free)
+  // Each refitted candidate also starts from short global searches over its own parameters
+  // (2 islands x 8 x this many generations; 0: the screened start only).
+  int start_generations = 4;
   // Candidates refitted with everything free: the best-ranked ones that explain at least
   // min_explained of the residual's sum of squares in screening, at most max_refits.
   int max_refits = 3;
@@ -118,6 +121,12 @@ struct Acceptance {
   // ... and its strength parameter (EffectRole::strength) must differ from zero by more than
   // min_z standard errors.
   double min_z = 3.0;
+  // A step that moves a parameter the problem declared by more than this fraction is flagged:
+  // the new effect takes over what it carried, or imitates another missing effect.
+  double max_base_move = 0.3;
+  // The final validation error above this multiple of the noise floor means structure
+  // remains (residual_structure.h).
+  double structure_ratio = 1.5;
 };
 
 // A limit the identified model must keep on the records it is fitted to (a mount's travel

@@ -77,6 +77,25 @@ TEST(ProblemTest, RefusesBadParametersAndWindows) {
   ExpectRefused(p, "sites.effects[0]: unknown effect 'magic'");
 }
 
+TEST(ProblemTest, RefusesBadAcceptanceRulesAndStartBudgetNamingTheField) {
+  IdentificationProblem p = Valid();
+  p.acceptance.structure_ratio = 0.5;
+  ExpectRefused(p, "acceptance.structure_ratio: must be >= 1 (got 0.5)");
+  p = Valid();
+  p.acceptance.max_base_move = 0.0;
+  ExpectRefused(p, "acceptance.max_base_move: must be > 0 (got 0)");
+  p = Valid();
+  p.acceptance.min_validation_gain = 1.5;
+  ExpectRefused(p, "acceptance.min_validation_gain: must be in [0, 1) (got 1.5)");
+  p = Valid();
+  p.acceptance.min_z = -1.0;
+  ExpectRefused(p, "acceptance.min_z: must be >= 0 (got -1)");
+  p = Valid();
+  p.budget.start_generations = -1;
+  const absl::Status s = ValidateProblem(p);
+  EXPECT_NE(std::string(s.message()).find("start_generations >= 0"), std::string::npos) << s;
+}
+
 std::string Refusal(const IdentificationProblem& p) {
   const absl::Status s = ValidateProblem(p);
   EXPECT_TRUE(absl::IsInvalidArgument(s)) << s;

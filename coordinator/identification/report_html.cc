@@ -145,6 +145,40 @@ std::vector<std::pair<std::string, std::string>> ReportFigures(const Identificat
   return figures;
 }
 
+namespace {
+
+// "(nominal)", the effect added, or "removed effect" for a backward-elimination step.
+std::string StepLabel(const Step& s) {
+  if (s.effect.empty()) return "(nominal)";
+  return s.removed ? absl::StrCat("removed ", s.effect) : s.effect;
+}
+
+// The remaining-structure verdict and, when fitted, the force map's node values (N) with its
+// profiles along the deflection and the rate.
+std::string RemainingHtml(const RemainingStructure& st) {
+  if (st.summary.empty()) return "";
+  std::string html = absl::StrCat("<h2>What remains</h2>\n<p>", Escape(st.summary), "</p>\n");
+  const ResidualForceMap& m = st.map;
+  if (!st.mapped || m.force.empty()) return html;
+  html += "<p>Non-parametric force at the sites (N), deflection down, rate across; the last "
+          "column and row are the profiles weighted by the samples.</p>\n<table><tr><th>x (mm) "
+          "\\ v (m/s)</th>";
+  for (double v : m.rate) absl::StrAppendFormat(&html, "<th>%.3g</th>", v);
+  html += "<th>profile</th></tr>\n";
+  for (std::size_t i = 0; i < m.force.size(); ++i) {
+    absl::StrAppendFormat(&html, "<tr><th>%.3g</th>", 1e3 * m.deflection[i]);
+    for (double f : m.force[i]) absl::StrAppendFormat(&html, "<td>%.0f</td>", f);
+    absl::StrAppendFormat(&html, "<td>%.0f</td></tr>\n",
+                          i < m.by_deflection.size() ? m.by_deflection[i] : 0.0);
+  }
+  html += "<tr><th>profile</th>";
+  for (double f : m.by_rate) absl::StrAppendFormat(&html, "<td>%.0f</td>", f);
+  html += "<td></td></tr>\n</table>\n";
+  return html;
+}
+
+}  // namespace
+
 std::string ReportHtml(const IdentificationResult& r, const std::string& label,
                        const std::string& note) {
   std::string html = absl::StrCat(
@@ -161,21 +195,21 @@ std::string ReportHtml(const IdentificationResult& r, const std::string& label,
                         r.initial_validation_error, r.final_validation_error,
                         r.effects.empty() ? "none" : Escape(absl::StrJoin(r.effects, ", ")),
                         r.evaluations);
+  html += RemainingHtml(r.structure);
   html += "<h2>Steps</h2>\n<table><tr><th>step</th><th>effect</th><th>fit error</th><th>"
           "validation error</th><th>BIC</th><th>&Delta;BIC</th><th>k</th></tr>\n";
   for (const Step& s : r.steps) {
     absl::StrAppendFormat(&html,
                           "<tr><td>%d</td><td class=l>%s</td><td>%.4f</td><td>%.4f</td><td>%.1f"
                           "</td><td>%.1f</td><td>%d</td></tr>\n",
-                          s.index, s.effect.empty() ? "(nominal)" : Escape(s.effect),
-                          s.fit.fit_error, s.fit.validation_error, s.fit.bic, s.delta_bic, s.fit.k);
+                          s.index, Escape(StepLabel(s)), s.fit.fit_error, s.fit.validation_error, s.fit.bic, s.delta_bic, s.fit.k);
   }
   html += "</table>\n<h2>Plots</h2>\n";
   for (const auto& [key, svg] : ReportFigures(r, label)) html += absl::StrCat("<div>", svg, "</div>\n");
   for (const Step& s : r.steps) {
     absl::StrAppendFormat(&html, "<h2>Step %d: %s</h2>\n<p>%s</p>\n<table><tr><th>parameter</th>"
                           "<th>value</th><th>std error</th><th>bounds</th><th>moved</th></tr>\n",
-                          s.index, s.effect.empty() ? "nominal model" : Escape(s.effect),
+                          s.index, s.effect.empty() ? "nominal model" : Escape(StepLabel(s)),
                           Escape(s.description));
     for (const ParameterEstimate& p : s.fit.parameters) {
       std::string moved;

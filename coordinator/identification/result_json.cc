@@ -82,6 +82,7 @@ nlohmann::json StepToJson(const Step& s, bool with_series) {
   }
   nlohmann::json j = {{"index", s.index},
                       {"effect", s.effect},
+                      {"removed", s.removed},
                       {"description", s.description},
                       {"fit_error", Number(s.fit.fit_error)},
                       {"validation_error", Number(s.fit.validation_error)},
@@ -116,6 +117,35 @@ nlohmann::json StepToJson(const Step& s, bool with_series) {
   return j;
 }
 
+nlohmann::json StructureToJson(const RemainingStructure& s) {
+  nlohmann::json numbers = nlohmann::json::array();
+  for (double v : s.noise.rms) numbers.push_back(Number(v));
+  const ResidualForceMap& m = s.map;
+  return {{"summary", s.summary},
+          {"noise_estimated", s.noise.estimated},
+          {"noise_floor", Number(s.noise.error)},
+          {"noise_rms", numbers},
+          {"noise_band", {Number(s.noise.f_low), Number(s.noise.f_high)}},
+          {"noise_slope", Number(s.noise.slope)},
+          {"noise_upper_bound", s.noise.upper_bound},
+          {"validation_error", Number(s.validation_error)},
+          {"ratio", Number(s.ratio)},
+          {"remains", s.remains},
+          {"excess", Number(s.excess)},
+          {"mapped", s.mapped},
+          {"map_fit_error", Number(s.map_fit_error)},
+          {"map_validation_error", Number(s.map_validation_error)},
+          {"where", s.where},
+          {"evaluations", s.evaluations},
+          {"map",
+           {{"deflection", m.deflection},
+            {"rate", m.rate},
+            {"force", m.force},
+            {"by_deflection", m.by_deflection},
+            {"by_rate", m.by_rate},
+            {"samples", m.samples}}}};
+}
+
 nlohmann::json ResultToJson(const IdentificationResult& result, bool with_series) {
   nlohmann::json steps = nlohmann::json::array();
   for (const Step& s : result.steps) steps.push_back(StepToJson(s, with_series));
@@ -124,6 +154,7 @@ nlohmann::json ResultToJson(const IdentificationResult& result, bool with_series
           {"initial_validation_error", Number(result.initial_validation_error)},
           {"final_validation_error", Number(result.final_validation_error)},
           {"evaluations", result.evaluations},
+          {"structure", StructureToJson(result.structure)},
           {"steps", steps}};
 }
 
@@ -292,6 +323,8 @@ Step StepFromJson(JsonReader& in, const nlohmann::json& j, const std::string& pa
   Step s;
   s.index = in.Int(j, path, "index");
   s.effect = in.String(j, path, "effect");
+  // Results stored before backward elimination have no removals.
+  if (j.is_object() && j.contains("removed")) s.removed = in.Bool(j, path, "removed");
   s.description = in.String(j, path, "description");
   s.fit.fit_error = in.Double(j, path, "fit_error");
   s.fit.validation_error = in.Double(j, path, "validation_error");
@@ -361,6 +394,46 @@ Step StepFromJson(JsonReader& in, const nlohmann::json& j, const std::string& pa
   return s;
 }
 
+RemainingStructure StructureFromJson(JsonReader& in, const nlohmann::json& j) {
+  const std::string path = "structure";
+  RemainingStructure s;
+  s.summary = in.String(j, path, "summary");
+  s.noise.estimated = in.Bool(j, path, "noise_estimated");
+  s.noise.error = in.Double(j, path, "noise_floor");
+  s.noise.rms = in.Doubles(j, path, "noise_rms");
+  const std::vector<double> band = in.Doubles(j, path, "noise_band");
+  if (band.size() == 2) {
+    s.noise.f_low = band[0];
+    s.noise.f_high = band[1];
+  }
+  s.noise.slope = in.Double(j, path, "noise_slope");
+  s.noise.upper_bound = in.Bool(j, path, "noise_upper_bound");
+  s.validation_error = in.Double(j, path, "validation_error");
+  s.ratio = in.Double(j, path, "ratio");
+  s.remains = in.Bool(j, path, "remains");
+  s.excess = in.Double(j, path, "excess");
+  s.mapped = in.Bool(j, path, "mapped");
+  s.map_fit_error = in.Double(j, path, "map_fit_error");
+  s.map_validation_error = in.Double(j, path, "map_validation_error");
+  s.where = in.String(j, path, "where");
+  s.evaluations = in.Int(j, path, "evaluations");
+  if (const nlohmann::json* m = in.Member(j, path, "map")) {
+    const std::string at = "structure.map";
+    ResidualForceMap& map = s.map;
+    map.deflection = in.Doubles(*m, at, "deflection");
+    map.rate = in.Doubles(*m, at, "rate");
+    in.Array(*m, at, "force", [&](const nlohmann::json& row, const std::string& where) {
+      map.force.push_back(in.Doubles(row, where));
+    });
+    map.by_deflection = in.Doubles(*m, at, "by_deflection");
+    map.by_rate = in.Doubles(*m, at, "by_rate");
+    in.Array(*m, at, "samples", [&](const nlohmann::json& row, const std::string& where) {
+      map.samples.push_back(in.Doubles(row, where));
+    });
+  }
+  return s;
+}
+
 }  // namespace
 
 absl::StatusOr<IdentificationResult> ResultFromJson(const nlohmann::json& j) {
@@ -372,6 +445,8 @@ absl::StatusOr<IdentificationResult> ResultFromJson(const nlohmann::json& j) {
   r.initial_validation_error = in.Double(j, "", "initial_validation_error");
   r.final_validation_error = in.Double(j, "", "final_validation_error");
   r.evaluations = in.Int(j, "", "evaluations");
+  // Results stored before the remaining-structure check have none.
+  if (j.contains("structure")) r.structure = StructureFromJson(in, j["structure"]);
   in.Array(j, "", "steps", [&](const nlohmann::json& s, const std::string& at) {
     r.steps.push_back(StepFromJson(in, s, at));
   });

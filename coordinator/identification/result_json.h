@@ -1,6 +1,10 @@
 // The identification result as JSON with stable keys (docs/identification.md lists them):
 // {"name", "effects", "initial_validation_error", "final_validation_error", "evaluations",
-//  "steps": [{"index", "effect", "description", "fit_error", "validation_error", "bic",
+//  "structure": {"summary", "noise_estimated", "noise_floor", "noise_rms", "noise_band",
+//                "noise_slope", "noise_upper_bound", "validation_error", "ratio", "remains", "excess", "mapped", "map_fit_error",
+//                "map_validation_error", "where", "evaluations", "map": {"deflection", "rate",
+//                "force", "by_deflection", "by_rate", "samples"}},
+//  "steps": [{"index", "effect", "removed", "description", "fit_error", "validation_error", "bic",
 //             "delta_bic", "n", "k", "condition", "parameters": [{"name", "value",
 //             "std_error", "lower", "upper"}], "correlation", "warnings",
 //             "constraints": [{"name", "value", "bound", "at_least", "violation"}],
@@ -24,6 +28,9 @@
 namespace sprung::coordinator::identification {
 
 nlohmann::json ResultToJson(const IdentificationResult& result, bool with_series = false);
+
+// The "structure" object: what the final model still misses.
+nlohmann::json StructureToJson(const RemainingStructure& structure);
 
 // One step's object of "steps" (the coordinator stores it after every completed step).
 nlohmann::json StepToJson(const Step& step, bool with_series);

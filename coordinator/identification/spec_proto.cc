@@ -145,11 +145,18 @@ absl::StatusOr<IdentificationProblem> ProblemFromSpec(const v1::IdentificationSp
   if (b.batch_size() != 0) p.budget.batch_size = b.batch_size();
   if (b.max_refits() != 0) p.budget.max_refits = b.max_refits();
   if (b.has_min_explained()) p.budget.min_explained = b.min_explained();
+  if (b.has_start_generations()) p.budget.start_generations = b.start_generations();
   if (spec.acceptance().has_min_validation_gain()) {
     p.acceptance.min_validation_gain = spec.acceptance().min_validation_gain();
   }
   if (spec.acceptance().has_min_bic_drop()) p.acceptance.min_bic_drop = spec.acceptance().min_bic_drop();
   if (spec.acceptance().has_min_z()) p.acceptance.min_z = spec.acceptance().min_z();
+  if (spec.acceptance().has_max_base_move()) {
+    p.acceptance.max_base_move = spec.acceptance().max_base_move();
+  }
+  if (spec.acceptance().has_structure_ratio()) {
+    p.acceptance.structure_ratio = spec.acceptance().structure_ratio();
+  }
   return p;
 }
 

@@ -44,7 +44,9 @@ absl::StatusOr<Record> SimulateRecord(
   sim::ScenarioSpec s;
   s.name = name;
   s.sample_rate = options.sample_rate;
-  s.duration = (n - 0.5) / options.sample_rate;
+  // Half a sample past the last one, so that the run records all n samples (a duration of
+  // (n - 0.5) / fs stopped one short, and the last sample was a copy of the one before).
+  s.duration = (n + 0.5) / options.sample_rate;
   s.excitation = {"step", {{"height", 0.0}}, "", {}, {}};
   for (const auto& [channel, values] : inputs) {
     s.channels[channel] = {"series", {}, "", record.time, values};

@@ -85,7 +85,7 @@ TEST(Prepare, UnknownConnectionElementTypeRoleAndFixedParameterAreRefused) {
             "(known: suspension, tyre)");
   in.model.connections = {{"tyre", false, {{"bump_stopp", "bs", {}}}}};
   EXPECT_EQ(PrepareError(in).rfind("model.connections[0].elements[0].type: unknown element type "
-                                   "'bump_stopp' (did you mean 'bump_stop'? known: ",
+                                   "'bump_stopp' (did you mean 'bump_stop'? nearest of ",
                                    0),
             0u)
       << PrepareError(in);

@@ -60,6 +60,11 @@ v1::IdentificationSpec BumpStopIdentificationSpec() {
   sites->set_deflection_output("susp_travel");
   sites->set_force_output("susp_force");
   sites->set_damping_parameter("cs");
+  // These tests are about storing, resuming and showing a study: a library of the stop and
+  // the effects that imitate it keeps the loop's decisions while the run stays short.
+  for (const char* effect : {"bump_stop", "quadratic_stiffness", "cubic_stiffness"}) {
+    sites->add_effects(effect);
+  }
   v1::IdentificationBudget* budget = spec.mutable_budget();
   budget->set_islands(2);
   budget->set_island_size(6);

@@ -190,7 +190,7 @@ TEST(DynamicStiffness, RefusesBadInputsNamingTheField) {
   EXPECT_EQ(DynamicStiffness({"linear_spring", "s", {}}, 1e-3, {1.0, -2.0}).status().message(),
             "frequencies_hz[1]: -2 Hz must be finite and > 0");
   EXPECT_EQ(std::string(DynamicStiffness({"spring", "s", {}}, 1e-3, {1.0}).status().message())
-                .rfind("element.type: unknown element type 'spring' (known: linear_spring, ", 0),
+                .rfind("element.type: unknown element type 'spring' (nearest of ", 0),
             0u);
   HarmonicDriveOptions bad;
   bad.cycles = 0;

@@ -7,10 +7,12 @@
 #include "absl/strings/str_format.h"
 #include "common/text/suggest.h"
 #include "worker/sim/elements/air_spring_damper_types.h"
+#include "worker/sim/elements/force_map.h"
 #include "worker/sim/elements/identification_elements.h"
 #include "worker/sim/elements/linear_damper.h"
 #include "worker/sim/elements/linear_spring.h"
 #include "worker/sim/elements/nonlinear_element_types.h"
+#include "worker/sim/elements/travel_elements.h"
 
 namespace sprung::sim {
 namespace {
@@ -31,6 +33,8 @@ std::vector<ElementType> BuildTypes() {
   AppendAirSpringDamperTypes(&types);  // seed 002 air spring-damper laws
   AddNonlinearElementTypes(&types);    // seed 000 top mount, friction, hysteresis
   AddIdentificationElementTypes(&types);  // terms of the identification effect library
+  AddTravelElementTypes(&types);          // its stops, play, knee and gas spring
+  AddForceMapType(&types);                // the residual's non-parametric force
   return types;
 }
 

@@ -3,6 +3,7 @@
 #include <memory>
 #include <string>
 
+#include "absl/strings/str_cat.h"
 #include "gtest/gtest.h"
 #include "worker/sim/elements/connection.h"
 #include "worker/sim/elements/element_registry.h"
@@ -106,8 +107,9 @@ TEST(ElementRegistry, MakeElementRefusesUnknownTypeRoleAndBadValuesNamingTheFiel
   auto bad_type = MakeElement({"lin_spring", "x", {}}, "model.connections[0].elements[1]");
   EXPECT_EQ(bad_type.status().code(), absl::StatusCode::kInvalidArgument);
   EXPECT_EQ(std::string(bad_type.status().message())
-                .rfind("model.connections[0].elements[1].type: unknown element type 'lin_spring' "
-                       "(did you mean 'linear_spring'? known: linear_spring, linear_damper, ",
+                .rfind(absl::StrCat("model.connections[0].elements[1].type: unknown element "
+                                    "type 'lin_spring' (did you mean 'linear_spring'? nearest of ",
+                                    ElementTypes().size(), " known: linear_spring, "),
                        0),
             0u)
       << bad_type.status();
@@ -124,13 +126,16 @@ TEST(ElementRegistry, MakeElementRefusesUnknownTypeRoleAndBadValuesNamingTheFiel
 }
 
 TEST(ElementRegistry, UnknownTypeAndRoleMessagesSuggestTheNearestAndListTheKnown) {
+  // More types than a message lists in full: the nearest eight, the nearest first, and the
+  // count of all.
   const std::string type = UnknownElementTypeMessage("bump_stopp");
-  EXPECT_EQ(type.rfind("unknown element type 'bump_stopp' (did you mean 'bump_stop'? known: ", 0),
+  EXPECT_EQ(type.rfind(absl::StrCat("unknown element type 'bump_stopp' (did you mean "
+                                    "'bump_stop'? nearest of ",
+                                    ElementTypes().size(), " known: bump_stop, "),
+                       0),
             0u)
       << type;
-  for (const ElementType& t : ElementTypes()) {
-    EXPECT_NE(type.find(t.info.name), std::string::npos) << t.info.name << " not in " << type;
-  }
+  EXPECT_NE(type.find("rebound_stop"), std::string::npos) << type;
   // A case-only difference is always suggested; a name sharing nothing is not.
   EXPECT_NE(UnknownElementTypeMessage("Linear_Damper").find("did you mean 'linear_damper'?"),
             std::string::npos);

@@ -18,6 +18,7 @@
 
 #include "worker/sim/elements/element.h"
 #include "worker/sim/elements/element_registry.h"
+#include "worker/sim/elements/travel_elements.h"
 
 namespace sprung::sim {
 
@@ -56,8 +57,7 @@ class ReferenceStop final : public ForceElement {
   ReferenceStop(double gap, double f_ref, double delta_ref, double exponent)
       : gap_(gap), f_ref_(f_ref), delta_ref_(delta_ref), p_(exponent) {}
   double Force(double x, double v, const double* state) const override {
-    if (x >= -gap_) return 0.0;
-    return -f_ref_ * std::pow((-x - gap_) / delta_ref_, p_);
+    return x < -gap_ ? -StopForce(-x - gap_, f_ref_, delta_ref_, p_) : 0.0;
   }
   Linearisation Linearise() const override { return {0.0, 0.0}; }
 

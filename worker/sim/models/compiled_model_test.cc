@@ -136,7 +136,7 @@ TEST(CompiledModel, UnknownConnectionElementAndRoleSuggestTheNearest) {
             "(did you mean 'suspension'? known: suspension, tyre)");
   spec.connections = {{"suspension", false, {{"bump_stopp", "stop", {}}}}};
   EXPECT_NE(CompileError(spec).find("model.connections[0].elements[0].type: unknown element "
-                                    "type 'bump_stopp' (did you mean 'bump_stop'? known: "),
+                                    "type 'bump_stopp' (did you mean 'bump_stop'? nearest of "),
             std::string::npos);
   spec.connections = {{"suspension", false, {{"linear_damper", "d", {{"C", 1.0}}}}}};
   EXPECT_EQ(CompileError(spec),
