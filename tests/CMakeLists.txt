@@ -111,6 +111,11 @@ sprung_test(sprung_cli_identify_test SOURCES cli_identify_test.cc
   LIBS sprung_test_support nlohmann_json::nlohmann_json)
 add_dependencies(sprung_cli_identify_test sprung)
 
+# Issue 16's table in CI: `sprung identify` on the twelve independent scipy records.
+sprung_test(sprung_identification_cases_test SOURCES identification_cases_test.cc
+  LIBS sprung_test_support nlohmann_json::nlohmann_json)
+add_dependencies(sprung_identification_cases_test sprung)
+
 # `sprung iterate` offline on the example spec and its independent record.
 sprung_test(sprung_cli_iterate_test SOURCES cli_iterate_test.cc
   LIBS sprung_test_support nlohmann_json::nlohmann_json)

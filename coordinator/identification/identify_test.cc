@@ -16,13 +16,7 @@ namespace {
 
 constexpr double kRate = 100.0;
 
-double Value(const Step& step, const std::string& name) {
-  for (const ParameterEstimate& p : step.fit.parameters) {
-    if (p.name == name) return p.value;
-  }
-  ADD_FAILURE() << "no parameter " << name;
-  return NAN;
-}
+using testing::Value;
 
 // The step table on stdout: the figures docs/identification.md quotes.
 void PrintSteps(const IdentificationResult& r) {

@@ -25,13 +25,7 @@
 namespace sprung::coordinator::identification {
 namespace {
 
-double Value(const Step& step, const std::string& name) {
-  for (const ParameterEstimate& p : step.fit.parameters) {
-    if (p.name == name) return p.value;
-  }
-  ADD_FAILURE() << "no parameter " << name;
-  return NAN;
-}
+using testing::Value;
 
 void PrintResult(const IdentificationResult& r) {
   for (const Step& s : r.steps) {

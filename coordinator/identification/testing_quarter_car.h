@@ -2,12 +2,16 @@
 // random road (0.5-15 Hz, 15 mm RMS), 5 s at 100 Hz with 1 % measurement noise, its truth
 // carrying `hidden` elements in the suspension connection; and the identification of ks and
 // cs from its body acceleration and suspension travel (fit 0-3 s, validation 3-5 s, effects
-// into the suspension). Header-only; tests change the problem as they need.
+// into the suspension). Header-only; tests change the problem as they need. Value() reads a
+// fitted parameter of a step.
 #ifndef SPRUNG_COORDINATOR_IDENTIFICATION_TESTING_QUARTER_CAR_H_
 #define SPRUNG_COORDINATOR_IDENTIFICATION_TESTING_QUARTER_CAR_H_
 
+#include <cmath>
+#include <string>
 #include <vector>
 
+#include "coordinator/identification/identify.h"
 #include "coordinator/identification/problem.h"
 #include "coordinator/identification/synthetic.h"
 #include "gtest/gtest.h"
@@ -41,6 +45,15 @@ inline IdentificationProblem QuarterCarProblem(const std::vector<sim::ElementSpe
   p.budget.generations = 3;
   p.budget.lm_iterations = 50;
   return p;
+}
+
+// The fitted value of `name` in `step` (a test failure and NaN when it has none).
+inline double Value(const Step& step, const std::string& name) {
+  for (const ParameterEstimate& p : step.fit.parameters) {
+    if (p.name == name) return p.value;
+  }
+  ADD_FAILURE() << "no parameter " << name;
+  return NAN;
 }
 
 }  // namespace sprung::coordinator::identification::testing
