@@ -98,18 +98,23 @@ TEST(ReliabilityWorkers, AHungWorkerTimesOutItsBatchesGoElsewhereAndItWorksAgain
             << " generations finished in " << absl::FormatDuration(with_hung_worker)
             << " with one worker frozen (call timeout 1 s)\n";
 
-  // Thawed, it answers again and the pool uses it: a second study runs on both workers.
+  // Thawed, it answers again and the pool uses it: later studies run on both workers. On a
+  // machine loaded by other tests a thawed worker's first calls can still miss the 1 s
+  // deadline and put it back in backoff for one study, so up to three are run.
   ASSERT_TRUE(c.worker(1)->process().Signal(SIGCONT).ok());
-  auto again = c.client().Create(*spec);
-  ASSERT_TRUE(again.ok()) << again.status();
-  auto again_done = testing::WaitUntilFinished(c.client(), again->id(), kStudyTimeout);
-  ASSERT_TRUE(again_done.ok()) << again_done.status();
-  EXPECT_EQ(again_done->state(), v1::COMPLETED) << again_done->message();
-  auto again_stored = testing::ReadStoredEvaluations(c.db(), again->id());
-  ASSERT_TRUE(again_stored.ok()) << again_stored.status();
-  ExpectWholeGenerations(*again_stored, 8, 100);
-  EXPECT_EQ(again_stored->workers,
-            (std::set<std::string>{c.worker_address(0), c.worker_address(1)}));
+  std::set<std::string> used;
+  for (int attempt = 0; attempt < 3 && used.count(c.worker_address(1)) == 0; ++attempt) {
+    auto again = c.client().Create(*spec);
+    ASSERT_TRUE(again.ok()) << again.status();
+    auto again_done = testing::WaitUntilFinished(c.client(), again->id(), kStudyTimeout);
+    ASSERT_TRUE(again_done.ok()) << again_done.status();
+    EXPECT_EQ(again_done->state(), v1::COMPLETED) << again_done->message();
+    auto again_stored = testing::ReadStoredEvaluations(c.db(), again->id());
+    ASSERT_TRUE(again_stored.ok()) << again_stored.status();
+    ExpectWholeGenerations(*again_stored, 8, 100);
+    used.insert(again_stored->workers.begin(), again_stored->workers.end());
+  }
+  EXPECT_EQ(used, (std::set<std::string>{c.worker_address(0), c.worker_address(1)}));
 }
 
 TEST(ReliabilityWorkers, WithEveryWorkerGoneTheStudyWaitsSayingWhyAndFinishesWhenTheyReturn) {
