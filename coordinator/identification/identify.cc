@@ -295,6 +295,7 @@ absl::StatusOr<Trial> TryEffects(const IdentificationProblem& problem,
       }
       continue;
     }
+    if (sims[i] == nullptr) continue;  // not applicable: its verdict says why
     ++refits;
     absl::StatusOr<Eigen::VectorXd> start =
         BestStart(problem, *sims[i], library[i], applied, starts[i], screened_costs[i],
