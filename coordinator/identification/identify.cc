@@ -140,11 +140,13 @@ Step NextStep(int index, const std::string& effect, bool removed, const std::str
       const bool declared = std::any_of(problem.parameters.begin(), problem.parameters.end(),
                                         [&](const FitParameter& p) { return p.name == now.name; });
       if (declared && std::abs(change) > problem.acceptance.max_base_move) {
+        const std::string why =
+            removed ? absl::StrCat(now.name, " takes back what the effect carried")
+                    : absl::StrCat("the effect takes over what ", now.name,
+                                   " carried, or imitates another missing effect");
         next.fit.warnings.push_back(absl::StrFormat(
-            "%s moved %+.1f %% (more than %.0f %%) with %s %s: the effect takes over what %s "
-            "carried, or imitates another missing effect",
-            now.name, 100 * change, 100 * problem.acceptance.max_base_move, effect,
-            removed ? "removed" : "added", now.name));
+            "%s moved %+.1f %% (more than %.0f %%) with %s %s: %s", now.name, 100 * change,
+            100 * problem.acceptance.max_base_move, effect, removed ? "removed" : "added", why));
       }
     }
   }
