@@ -211,6 +211,8 @@ void PrintIdentification(const json& j, std::ostream& out) {
 
 void PrintResults(const v1::StudyResults& results, std::ostream& out) {
   for (const auto& a : results.analyses()) {
+    // A running identification's state for a restart (docs/identification.md), not a result.
+    if (a.kind() == "identification_resume") continue;
     const json j = json::parse(a.json());
     out << "\n";
     if (a.kind() == "weighting") {

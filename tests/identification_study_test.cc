@@ -4,7 +4,8 @@
 // progressive bump stop the nominal model lacks. The stored result must equal, number for
 // number, the same loop run in this process (the loop is deterministic and the workers run
 // the same simulation), every evaluation the loop made must be stored exactly once (also
-// across a coordinator killed mid-run), and bad specs are refused naming the field with
+// across a coordinator killed during the nominal fit; killed later, the run continues from
+// its last step and does only the rest again), and bad specs are refused naming the field with
 // nothing stored.
 #include <cmath>
 #include <cstdio>
@@ -19,6 +20,7 @@
 #include "coordinator/dispatch/in_process_evaluator.h"
 #include "coordinator/identification/identify.h"
 #include "coordinator/identification/result_json.h"
+#include "coordinator/identification/resume.h"
 #include "coordinator/identification/spec_proto.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
@@ -47,19 +49,34 @@ v1::StudySpec Study(const v1::IdentificationSpec& identification) {
   return spec;
 }
 
-// The same loop in this process: the reference the study must reproduce.
-const id::IdentificationResult& Reference() {
+// The same loop in this process: the reference the study must reproduce, with the number of
+// evaluations made before each of its resume points.
+struct ReferenceRun {
+  id::IdentificationResult result;
+  std::vector<int> before;
+};
+const ReferenceRun& ReferenceWithPoints() {
   static const auto* reference = [] {
     absl::StatusOr<id::IdentificationProblem> problem =
         id::ProblemFromSpec(testing::BumpStopIdentificationSpec(), "");
     EXPECT_TRUE(problem.ok()) << problem.status();
     coordinator::InProcessEvaluator evaluator(2);
-    absl::StatusOr<id::IdentificationResult> r = id::Identify(*problem, evaluator);
+    auto* run = new ReferenceRun;
+    int evaluations = 0;
+    id::RunControl control;
+    control.on_evaluated = [&](const id::EvaluatedBatch& b) {
+      evaluations += static_cast<int>(b.points->size());
+      return absl::OkStatus();
+    };
+    control.on_resume_point = [&](const id::ResumePoint&) { run->before.push_back(evaluations); };
+    absl::StatusOr<id::IdentificationResult> r = id::Identify(*problem, evaluator, control);
     EXPECT_TRUE(r.ok()) << r.status();
-    return new id::IdentificationResult(r.ok() ? *r : id::IdentificationResult{});
+    if (r.ok()) run->result = *std::move(r);
+    return run;
   }();
   return *reference;
 }
+const id::IdentificationResult& Reference() { return ReferenceWithPoints().result; }
 
 const auto* const kCluster = ::testing::AddGlobalTestEnvironment(new testing::SharedCluster);
 
@@ -77,8 +94,9 @@ std::vector<json> Analyses(const std::string& study_id, const std::string& kind)
   return out;
 }
 
-// What the finished study stored, checked against the in-process reference.
-void ExpectStoredLikeTheReference(const std::string& study_id) {
+// What the finished study stored, checked against the in-process reference: its result, its
+// steps and its front; with `every_evaluation_once`, also exactly the reference's evaluations.
+void ExpectStoredLikeTheReference(const std::string& study_id, bool every_evaluation_once = true) {
   const id::IdentificationResult& reference = Reference();
   ASSERT_FALSE(reference.steps.empty());
   ASSERT_EQ(reference.effects, std::vector<std::string>{"bump_stop"});
@@ -103,7 +121,9 @@ void ExpectStoredLikeTheReference(const std::string& study_id) {
   absl::StatusOr<testing::StoredEvaluations> stored =
       testing::ReadStoredEvaluations(Cluster()->db(), study_id);
   ASSERT_TRUE(stored.ok()) << stored.status();
-  EXPECT_EQ(stored->rows, reference.evaluations);
+  if (every_evaluation_once) {
+    EXPECT_EQ(stored->rows, reference.evaluations);
+  }
   EXPECT_EQ(static_cast<int64_t>(stored->ids.size()), stored->rows);
   EXPECT_EQ(stored->workers.size(), 2u);
   absl::StatusOr<std::vector<v1::StoredEvaluation>> evaluations =
@@ -157,23 +177,82 @@ TEST(IdentificationStudy, StoresEveryEvaluationAndTheResultOfTheInProcessLoopExa
               Reference().final_validation_error);
 }
 
-TEST(IdentificationStudy, AKilledCoordinatorResumesAndStoresTheSameResultOnce) {
-  ASSERT_NE(Cluster(), nullptr);
-  absl::StatusOr<v1::Study> study = Cluster()->client().Create(Study(testing::BumpStopIdentificationSpec()));
-  ASSERT_TRUE(study.ok()) << study.status();
-  // Mid-run: past the global search, before the end.
-  absl::StatusOr<v1::Study> midway = testing::WaitForStudy(
-      Cluster()->client(), study->id(),
-      [](const v1::Study& s) { return s.evaluations_done() >= 40; }, kStudyTimeout);
-  ASSERT_TRUE(midway.ok()) << midway.status();
-  ASSERT_NE(midway->state(), v1::COMPLETED) << "the study ended before it could be hurt";
-  ASSERT_TRUE(Cluster()->KillCoordinator().ok());
-  ASSERT_TRUE(Cluster()->StartCoordinator().ok());
+// Kills the coordinator once `when` holds of the study, restarts it and waits for the end.
+// Returns the resume points the database held at the kill (empty: none) and the evaluation
+// rows then and at the end.
+struct Restarted {
+  std::vector<json> points;
+  int64_t rows_at_kill = 0;
+  int64_t rows_at_end = 0;
+};
+Restarted KillMidRunAndFinish(const std::function<bool(const v1::Study&)>& when) {
+  Restarted out;
+  absl::StatusOr<v1::Study> study =
+      Cluster()->client().Create(Study(testing::BumpStopIdentificationSpec()));
+  EXPECT_TRUE(study.ok()) << study.status();
+  if (!study.ok()) return out;
+  absl::StatusOr<v1::Study> midway =
+      testing::WaitForStudy(Cluster()->client(), study->id(), when, kStudyTimeout);
+  EXPECT_TRUE(midway.ok()) << midway.status();
+  EXPECT_NE(midway->state(), v1::COMPLETED) << "the study ended before it could be hurt";
+  EXPECT_TRUE(Cluster()->KillCoordinator().ok());
+  auto analyses = testing::ReadStoredAnalyses(Cluster()->db(), study->id());
+  EXPECT_TRUE(analyses.ok()) << analyses.status();
+  if (analyses.ok()) {
+    for (const auto& [kind, text] : *analyses) {
+      if (kind == "identification_resume") out.points.push_back(json::parse(text));
+    }
+  }
+  absl::StatusOr<testing::StoredEvaluations> at_kill =
+      testing::ReadStoredEvaluations(Cluster()->db(), study->id());
+  EXPECT_TRUE(at_kill.ok()) << at_kill.status();
+  EXPECT_TRUE(Cluster()->StartCoordinator().ok());
   absl::StatusOr<v1::Study> done =
       testing::WaitUntilFinished(Cluster()->client(), study->id(), kStudyTimeout);
-  ASSERT_TRUE(done.ok()) << done.status();
-  ASSERT_EQ(done->state(), v1::COMPLETED) << done->message();
-  ExpectStoredLikeTheReference(study->id());
+  EXPECT_TRUE(done.ok()) << done.status();
+  if (!done.ok() || !at_kill.ok()) return out;
+  EXPECT_EQ(done->state(), v1::COMPLETED) << done->message();
+  ExpectStoredLikeTheReference(study->id(), out.points.empty());
+  absl::StatusOr<testing::StoredEvaluations> at_end =
+      testing::ReadStoredEvaluations(Cluster()->db(), study->id());
+  EXPECT_TRUE(at_end.ok()) << at_end.status();
+  out.rows_at_kill = at_kill->rows;
+  out.rows_at_end = at_end.ok() ? at_end->rows : 0;
+  EXPECT_EQ(done->evaluations_done(), out.rows_at_end);
+  return out;
+}
+
+// Killed during the nominal fit, before any resume point: the deterministic loop runs again
+// from the start and each evaluation is stored once.
+TEST(IdentificationStudy, AKilledCoordinatorBeforeTheFirstStepStartsAgainAndStoresEachEvaluationOnce) {
+  ASSERT_NE(Cluster(), nullptr);
+  ASSERT_GT(ReferenceWithPoints().before.at(0), 20);
+  const Restarted r =
+      KillMidRunAndFinish([](const v1::Study& s) { return s.evaluations_done() >= 20; });
+  ASSERT_TRUE(r.points.empty()) << "killed after the nominal fit, too late for this case";
+  EXPECT_EQ(r.rows_at_end, Reference().evaluations);
+}
+
+// Killed during a step's screening (issue 16, item 6): the loop continues from the last
+// resume point, so after the restart it evaluates only what followed that point, plus one
+// evaluation per stored step to simulate its series again; the result is the reference's.
+TEST(IdentificationStudy, AKilledCoordinatorResumesFromItsLastStepAndDoesOnlyTheRestAgain) {
+  ASSERT_NE(Cluster(), nullptr);
+  const ReferenceRun& reference = ReferenceWithPoints();
+  const int past_nominal = reference.before.at(0) + 20;
+  const Restarted r = KillMidRunAndFinish(
+      [&](const v1::Study& s) { return s.evaluations_done() >= past_nominal; });
+  ASSERT_FALSE(r.points.empty());
+  absl::StatusOr<id::ResumePoint> last = id::ResumeFromJson(r.points.back());
+  ASSERT_TRUE(last.ok()) << last.status();
+  const int k = static_cast<int>(last->steps.size());  // the point the run went on from
+  ASSERT_LT(k, static_cast<int>(reference.before.size()));
+  const int64_t redone = r.rows_at_end - r.rows_at_kill;
+  EXPECT_EQ(redone, reference.result.evaluations - reference.before[k] + k + 1);
+  std::printf("killed at %lld evaluations, resumed from step %d: %lld evaluated after the "
+              "restart, %d for the whole run\n",
+              static_cast<long long>(r.rows_at_kill), k, static_cast<long long>(redone),
+              reference.result.evaluations);
 }
 
 TEST(IdentificationStudy, ACancelledStudyStopsWithoutAResult) {

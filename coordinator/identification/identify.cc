@@ -14,6 +14,7 @@
 #include "coordinator/identification/fit.h"
 #include "coordinator/identification/levenberg_marquardt.h"
 #include "coordinator/identification/residual_structure.h"
+#include "coordinator/identification/resume.h"
 #include "coordinator/identification/simulation.h"
 #include "worker/sim/metrics/welch.h"
 
@@ -347,6 +348,104 @@ absl::StatusOr<Trial> TryEffects(const IdentificationProblem& problem,
   return trial;
 }
 
+// The loop's state between steps: what a resume point holds, with the series.
+struct LoopState {
+  IdentificationResult result;              // completed steps, accepted effects
+  std::vector<ModelUnderTest> step_models;  // of result.steps
+  Step step;                                // fitted; its screening comes next
+  FitOutcome fit;                           // step's fit
+  std::vector<Effect> applied;              // result.effects' definitions, in order
+  std::vector<std::string> removed;         // taken out by elimination: never tried again
+  int adds = 0;
+};
+
+// The fit of the problem's own model: step 0.
+absl::StatusOr<LoopState> FitNominal(const IdentificationProblem& problem, Evaluator& evaluator,
+                                     const RunControl& control) {
+  LoopState s;
+  s.result.name = problem.name;
+  ModelUnderTest nominal{problem.model, problem.parameters};
+  SPRUNG_ASSIGN_OR_RETURN(s.fit, FitAll(problem, nominal, StartValues(nominal), true,
+                                        problem.budget.lm_iterations, evaluator, control, 0,
+                                        "nominal"));
+  s.step.description = "nominal model";
+  s.step.fit = s.fit.summary;
+  s.step.model = s.fit.sim->model().model;
+  s.step.diagnosis = Diagnose(*s.fit.sim, s.fit.response);
+  s.step.evaluations = s.fit.evaluations;
+  s.result.initial_validation_error = s.fit.summary.validation_error;
+  return s;
+}
+
+// The current step is complete: it goes into the result and to the observer.
+void CompleteStep(const RunControl& control, LoopState* s) {
+  s->result.evaluations += s->step.evaluations;
+  if (control.on_step) control.on_step(s->step);
+  s->result.steps.push_back(std::move(s->step));
+  s->step_models.push_back(s->fit.sim->model());
+}
+
+ResumePoint Snapshot(const LoopState& s) {
+  ResumePoint p;
+  p.steps = s.result.steps;
+  p.step_models = s.step_models;
+  p.current = s.step;
+  p.model = s.fit.sim->model();
+  p.cost = s.fit.cost;
+  p.applied = s.applied;
+  p.removed = s.removed;
+  p.adds = s.adds;
+  p.evaluations = s.result.evaluations;
+  p.initial_validation_error = s.result.initial_validation_error;
+  return p;
+}
+
+// The series of a stored step, simulated again at its fitted point.
+absl::StatusOr<PointResponse> SeriesAgain(const IdentificationProblem& problem,
+                                          const Simulation& sim, const Step& step,
+                                          Evaluator& evaluator, const RunControl& control) {
+  const Eigen::VectorXd x = FittedPoint(step);
+  Objective objective(sim, evaluator, problem, control, Range(0, static_cast<int>(x.size())), x,
+                      step.index, absl::StrCat("resume: series of step ", step.index));
+  SPRUNG_ASSIGN_OR_RETURN(PointResponse r, objective.Response(x));
+  if (!r.ok) {
+    return absl::FailedPreconditionError(absl::StrCat(
+        "resuming: step ", step.index, "'s fitted point no longer simulates: ", r.message));
+  }
+  return r;
+}
+
+// The loop's state at `p`, its series simulated again (resume.h).
+absl::StatusOr<LoopState> Restore(const IdentificationProblem& problem, const ResumePoint& p,
+                                  Evaluator& evaluator, const RunControl& control) {
+  LoopState s;
+  s.result.name = problem.name;
+  s.result.initial_validation_error = p.initial_validation_error;
+  s.result.evaluations = p.evaluations;
+  for (std::size_t i = 0; i < p.steps.size(); ++i) {
+    SPRUNG_ASSIGN_OR_RETURN(std::unique_ptr<Simulation> sim,
+                            Simulation::Create(problem, p.step_models[i]));
+    SPRUNG_ASSIGN_OR_RETURN(PointResponse r,
+                            SeriesAgain(problem, *sim, p.steps[i], evaluator, control));
+    s.result.steps.push_back(p.steps[i]);
+    s.result.steps.back().diagnosis = Diagnose(*sim, r);
+  }
+  s.step_models = p.step_models;
+  SPRUNG_ASSIGN_OR_RETURN(s.fit.sim, Simulation::Create(problem, p.model));
+  SPRUNG_ASSIGN_OR_RETURN(s.fit.response,
+                          SeriesAgain(problem, *s.fit.sim, p.current, evaluator, control));
+  s.fit.x = FittedPoint(p.current);
+  s.fit.summary = p.current.fit;
+  s.fit.cost = p.cost;
+  s.step = p.current;
+  s.step.diagnosis = Diagnose(*s.fit.sim, s.fit.response);
+  s.applied = p.applied;
+  s.removed = p.removed;
+  s.adds = p.adds;
+  for (const Effect& e : s.applied) s.result.effects.push_back(e.name);
+  return s;
+}
+
 }  // namespace
 
 int64_t EstimatedEvaluations(const IdentificationProblem& problem) {
@@ -395,71 +494,63 @@ absl::StatusOr<IdentificationResult> Identify(const IdentificationProblem& probl
       return s;
     };
   }
-  IdentificationResult result;
-  result.name = problem.name;
-  ModelUnderTest current{problem.model, problem.parameters};
-  SPRUNG_ASSIGN_OR_RETURN(FitOutcome fit, FitAll(problem, current, StartValues(current), true,
-                                                 problem.budget.lm_iterations, evaluator, control,
-                                                 0, "nominal"));
-  Step step;
-  step.description = "nominal model";
-  step.fit = fit.summary;
-  step.model = fit.sim->model().model;
-  step.diagnosis = Diagnose(*fit.sim, fit.response);
-  step.evaluations = fit.evaluations;
-  result.initial_validation_error = fit.summary.validation_error;
-  std::vector<Effect> applied;            // result.effects' definitions, in order
-  std::vector<std::string> removed;       // taken out by elimination: never tried again
-  int adds = 0;
+  LoopState state;
+  if (control.resume_from != nullptr) {
+    SPRUNG_ASSIGN_OR_RETURN(state, Restore(problem, *control.resume_from, evaluator, control));
+  } else {
+    SPRUNG_ASSIGN_OR_RETURN(state, FitNominal(problem, evaluator, control));
+  }
+  IdentificationResult& result = state.result;
+  Step& step = state.step;
+  FitOutcome& fit = state.fit;
+  bool resumed_here = control.resume_from != nullptr;
   for (;;) {
     if (control.cancelled != nullptr && control.cancelled->load()) {
       return absl::CancelledError("identification cancelled");
     }
+    if (control.on_resume_point && !resumed_here) control.on_resume_point(Snapshot(state));
+    resumed_here = false;
     const int next_index = step.index + 1;
     std::vector<Effect> library;
-    if (adds < problem.budget.max_effects) {
+    if (state.adds < problem.budget.max_effects) {
       for (Effect& e : BuildLibrary(problem.sites, Scales(problem, step.diagnosis, fit.response),
                                     problem.sites.damping_parameter)) {
         const auto has = [&](const std::vector<std::string>& names, const std::string& name) {
           return std::find(names.begin(), names.end(), name) != names.end();
         };
-        if (has(result.effects, e.name) || has(removed, e.name)) continue;
+        if (has(result.effects, e.name) || has(state.removed, e.name)) continue;
         if (e.takes_over_damping && has(result.effects, "series_compliance")) continue;
         library.push_back(std::move(e));
       }
     }
-    SPRUNG_ASSIGN_OR_RETURN(Trial trial, TryEffects(problem, library, applied, fit, evaluator,
-                                                    control, observer, next_index));
+    SPRUNG_ASSIGN_OR_RETURN(Trial trial, TryEffects(problem, library, state.applied, fit,
+                                                    evaluator, control, observer, next_index));
     step.candidates = std::move(trial.scores);
     step.evaluations += trial.evaluations;
-    result.evaluations += step.evaluations;
-    if (control.on_step) control.on_step(step);
-    result.steps.push_back(std::move(step));
+    CompleteStep(control, &state);
     if (trial.best < 0) break;
     // The accepted effect becomes the next step.
     const Effect& added = library[trial.best];
     step = NextStep(next_index, added.name, false, added.description, *trial.best_fit,
                     result.steps.back(), problem);
     result.effects.push_back(added.name);
-    applied.push_back(added);
+    state.applied.push_back(added);
     fit = std::move(*trial.best_fit);
-    ++adds;
+    ++state.adds;
     // Backward elimination: an earlier effect the new one made redundant goes.
     for (;;) {
-      SPRUNG_ASSIGN_OR_RETURN(Removal removal, TryRemovals(problem, applied, fit, evaluator,
+      SPRUNG_ASSIGN_OR_RETURN(Removal removal, TryRemovals(problem, state.applied, fit, evaluator,
                                                            control, observer, step.index + 1));
       step.evaluations += removal.evaluations;
       if (removal.which < 0) break;
-      const Effect gone = applied[removal.which];
-      result.evaluations += step.evaluations;
-      if (control.on_step) control.on_step(step);
-      result.steps.push_back(std::move(step));
+      const Effect gone = state.applied[removal.which];
+      CompleteStep(control, &state);
       step = NextStep(result.steps.back().index + 1, gone.name, true,
                       absl::StrCat("removed: ", gone.description), *removal.fit,
                       result.steps.back(), problem);
-      applied.erase(applied.begin() + removal.which);
+      state.applied.erase(state.applied.begin() + removal.which);
       result.effects.erase(result.effects.begin() + removal.which);
-      removed.push_back(gone.name);
+      state.removed.push_back(gone.name);
       fit = std::move(*removal.fit);
     }
   }
@@ -469,7 +560,7 @@ absl::StatusOr<IdentificationResult> Identify(const IdentificationProblem& probl
                                                    evaluator, control,
                                                    result.steps.back().index + 1));
   result.evaluations += result.structure.evaluations;
-  return result;
+  return std::move(result);
 }
 
 }  // namespace sprung::coordinator::identification

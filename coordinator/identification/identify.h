@@ -137,6 +137,8 @@ struct EvaluatedBatch {
   const std::vector<PointResponse>* responses = nullptr;  // one per point
 };
 
+struct ResumePoint;  // resume.h
+
 struct RunControl {
   const std::atomic<bool>* cancelled = nullptr;   // CANCELLED when set
   std::function<void(const Step&)> on_step;       // after every completed step
@@ -144,6 +146,12 @@ struct RunControl {
   std::function<absl::Status(const EvaluatedBatch&)> on_evaluated;
   // Passed to the evaluator (EvaluateControl::on_waiting): the pool is unreachable or back.
   std::function<void(bool, const std::string&)> on_waiting;
+  // At the start of every step's screening: the state to continue from after a restart. Not
+  // called for the point a run resumed from.
+  std::function<void(const ResumePoint&)> on_resume_point;
+  // Continue from this point instead of fitting the nominal model (nullptr: from the start).
+  // The problem must be the one the point was taken with.
+  const ResumePoint* resume_from = nullptr;
 };
 
 // A rough upper estimate of the evaluations Identify makes (every allowed step tried, every

@@ -5,14 +5,12 @@
 #include <memory>
 
 #include "absl/strings/str_cat.h"
+#include "coordinator/identification/json_reader.h"
 #include "google/protobuf/util/json_util.h"
 #include "worker/service/convert.h"
 
 namespace sprung::coordinator::identification {
 namespace {
-
-// NaN and infinities are not JSON: null.
-nlohmann::json Number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
 
 // The step's model as a ModelSpec-shaped object (fixed element roles included), so the
 // identified model can be reused in a request with the step's parameter values.
@@ -46,51 +44,51 @@ nlohmann::json StepToJson(const Step& s, bool with_series) {
   nlohmann::json parameters = nlohmann::json::array();
   for (const ParameterEstimate& p : s.fit.parameters) {
     parameters.push_back({{"name", p.name},
-                          {"value", Number(p.value)},
-                          {"std_error", Number(p.std_error)},
+                          {"value", JsonNumber(p.value)},
+                          {"std_error", JsonNumber(p.std_error)},
                           {"lower", p.lower},
                           {"upper", p.upper}});
   }
   nlohmann::json correlation = nlohmann::json::array();
   for (const std::vector<double>& row : s.fit.correlation) {
     nlohmann::json r = nlohmann::json::array();
-    for (double v : row) r.push_back(Number(v));
+    for (double v : row) r.push_back(JsonNumber(v));
     correlation.push_back(r);
   }
   nlohmann::json moved = nlohmann::json::object();
-  for (const auto& [name, rel] : s.moved) moved[name] = Number(rel);
+  for (const auto& [name, rel] : s.moved) moved[name] = JsonNumber(rel);
   nlohmann::json candidates = nlohmann::json::array();
   for (const CandidateScore& c : s.candidates) {
     candidates.push_back({{"effect", c.effect},
                           {"description", c.description},
-                          {"screened_error", Number(c.screened_error)},
-                          {"explained", Number(c.explained)},
+                          {"screened_error", JsonNumber(c.screened_error)},
+                          {"explained", JsonNumber(c.explained)},
                           {"refitted", c.refitted},
-                          {"fit_error", Number(c.fit_error)},
-                          {"validation_error", Number(c.validation_error)},
-                          {"delta_bic", Number(c.delta_bic)},
+                          {"fit_error", JsonNumber(c.fit_error)},
+                          {"validation_error", JsonNumber(c.validation_error)},
+                          {"delta_bic", JsonNumber(c.delta_bic)},
                           {"accepted", c.accepted},
                           {"verdict", c.verdict}});
   }
   nlohmann::json constraints = nlohmann::json::array();
   for (const LimitCheck& c : s.fit.constraints) {
     constraints.push_back({{"name", c.name},
-                           {"value", Number(c.value)},
-                           {"bound", Number(c.bound)},
+                           {"value", JsonNumber(c.value)},
+                           {"bound", JsonNumber(c.bound)},
                            {"at_least", c.at_least},
-                           {"violation", Number(c.violation)}});
+                           {"violation", JsonNumber(c.violation)}});
   }
   nlohmann::json j = {{"index", s.index},
                       {"effect", s.effect},
                       {"removed", s.removed},
                       {"description", s.description},
-                      {"fit_error", Number(s.fit.fit_error)},
-                      {"validation_error", Number(s.fit.validation_error)},
-                      {"bic", Number(s.fit.bic)},
-                      {"delta_bic", Number(s.delta_bic)},
+                      {"fit_error", JsonNumber(s.fit.fit_error)},
+                      {"validation_error", JsonNumber(s.fit.validation_error)},
+                      {"bic", JsonNumber(s.fit.bic)},
+                      {"delta_bic", JsonNumber(s.delta_bic)},
                       {"n", s.fit.n},
                       {"k", s.fit.k},
-                      {"condition", Number(s.fit.condition)},
+                      {"condition", JsonNumber(s.fit.condition)},
                       {"lm_iterations", s.fit.lm_iterations},
                       {"evaluations", s.evaluations},
                       {"parameters", parameters},
@@ -119,22 +117,22 @@ nlohmann::json StepToJson(const Step& s, bool with_series) {
 
 nlohmann::json StructureToJson(const RemainingStructure& s) {
   nlohmann::json numbers = nlohmann::json::array();
-  for (double v : s.noise.rms) numbers.push_back(Number(v));
+  for (double v : s.noise.rms) numbers.push_back(JsonNumber(v));
   const ResidualForceMap& m = s.map;
   return {{"summary", s.summary},
           {"noise_estimated", s.noise.estimated},
-          {"noise_floor", Number(s.noise.error)},
+          {"noise_floor", JsonNumber(s.noise.error)},
           {"noise_rms", numbers},
-          {"noise_band", {Number(s.noise.f_low), Number(s.noise.f_high)}},
-          {"noise_slope", Number(s.noise.slope)},
+          {"noise_band", {JsonNumber(s.noise.f_low), JsonNumber(s.noise.f_high)}},
+          {"noise_slope", JsonNumber(s.noise.slope)},
           {"noise_upper_bound", s.noise.upper_bound},
-          {"validation_error", Number(s.validation_error)},
-          {"ratio", Number(s.ratio)},
+          {"validation_error", JsonNumber(s.validation_error)},
+          {"ratio", JsonNumber(s.ratio)},
           {"remains", s.remains},
-          {"excess", Number(s.excess)},
+          {"excess", JsonNumber(s.excess)},
           {"mapped", s.mapped},
-          {"map_fit_error", Number(s.map_fit_error)},
-          {"map_validation_error", Number(s.map_validation_error)},
+          {"map_fit_error", JsonNumber(s.map_fit_error)},
+          {"map_validation_error", JsonNumber(s.map_validation_error)},
           {"where", s.where},
           {"evaluations", s.evaluations},
           {"map",
@@ -151,142 +149,14 @@ nlohmann::json ResultToJson(const IdentificationResult& result, bool with_series
   for (const Step& s : result.steps) steps.push_back(StepToJson(s, with_series));
   return {{"name", result.name},
           {"effects", result.effects},
-          {"initial_validation_error", Number(result.initial_validation_error)},
-          {"final_validation_error", Number(result.final_validation_error)},
+          {"initial_validation_error", JsonNumber(result.initial_validation_error)},
+          {"final_validation_error", JsonNumber(result.final_validation_error)},
           {"evaluations", result.evaluations},
           {"structure", StructureToJson(result.structure)},
           {"steps", steps}};
 }
 
 namespace {
-
-// Reads ResultToJson's keys back, keeping the first error as "<path>: <what>" (paths like
-// "steps[2].parameters[0].value"); later reads return defaults so the parse reads straight.
-class JsonReader {
- public:
-  absl::Status status() const { return status_; }
-
-  // The member `key` of `obj` (which must be an object), or nullptr after recording why not.
-  const nlohmann::json* Member(const nlohmann::json& obj, const std::string& path,
-                               const std::string& key) {
-    if (!obj.is_object()) {
-      Fail(path, "not an object");
-      return nullptr;
-    }
-    const auto it = obj.find(key);
-    if (it == obj.end()) {
-      Fail(Join(path, key), "missing");
-      return nullptr;
-    }
-    return &*it;
-  }
-
-  // null (what Number() writes for NaN and infinities) reads back as NaN.
-  double Double(const nlohmann::json& v, const std::string& path) {
-    if (v.is_null()) return std::nan("");
-    if (v.is_number()) return v.get<double>();
-    Fail(path, "not a number");
-    return 0.0;
-  }
-  int Int(const nlohmann::json& v, const std::string& path) {
-    if (v.is_number_integer()) return v.get<int>();
-    Fail(path, "not an integer");
-    return 0;
-  }
-  bool Bool(const nlohmann::json& v, const std::string& path) {
-    if (v.is_boolean()) return v.get<bool>();
-    Fail(path, "not a boolean");
-    return false;
-  }
-  std::string String(const nlohmann::json& v, const std::string& path) {
-    if (v.is_string()) return v.get<std::string>();
-    Fail(path, "not a string");
-    return "";
-  }
-
-  // The same on a member.
-  double Double(const nlohmann::json& obj, const std::string& path, const char* key) {
-    const nlohmann::json* v = Member(obj, path, key);
-    return v ? Double(*v, Join(path, key)) : 0.0;
-  }
-  int Int(const nlohmann::json& obj, const std::string& path, const char* key) {
-    const nlohmann::json* v = Member(obj, path, key);
-    return v ? Int(*v, Join(path, key)) : 0;
-  }
-  bool Bool(const nlohmann::json& obj, const std::string& path, const char* key) {
-    const nlohmann::json* v = Member(obj, path, key);
-    return v ? Bool(*v, Join(path, key)) : false;
-  }
-  std::string String(const nlohmann::json& obj, const std::string& path, const char* key) {
-    const nlohmann::json* v = Member(obj, path, key);
-    return v ? String(*v, Join(path, key)) : "";
-  }
-
-  // Calls read(element, "<path>[i]") for every element of the array member `key`.
-  template <typename F>
-  void Array(const nlohmann::json& obj, const std::string& path, const char* key, F read) {
-    const nlohmann::json* v = Member(obj, path, key);
-    if (v == nullptr) return;
-    const std::string at = Join(path, key);
-    if (!v->is_array()) return Fail(at, "not an array");
-    for (std::size_t i = 0; i < v->size() && status_.ok(); ++i) {
-      read((*v)[i], absl::StrCat(at, "[", i, "]"));
-    }
-  }
-  std::vector<double> Doubles(const nlohmann::json& v, const std::string& path) {
-    std::vector<double> out;
-    if (!v.is_array()) {
-      Fail(path, "not an array");
-      return out;
-    }
-    for (std::size_t i = 0; i < v.size() && status_.ok(); ++i) {
-      out.push_back(Double(v[i], absl::StrCat(path, "[", i, "]")));
-    }
-    return out;
-  }
-  std::vector<double> Doubles(const nlohmann::json& obj, const std::string& path,
-                              const char* key) {
-    const nlohmann::json* v = Member(obj, path, key);
-    return v ? Doubles(*v, Join(path, key)) : std::vector<double>();
-  }
-  std::vector<std::string> Strings(const nlohmann::json& obj, const std::string& path,
-                                   const char* key) {
-    std::vector<std::string> out;
-    Array(obj, path, key, [&](const nlohmann::json& v, const std::string& at) {
-      out.push_back(String(v, at));
-    });
-    return out;
-  }
-  // An object member of numbers ({name: value}), in key order.
-  std::vector<std::pair<std::string, double>> NumberMap(const nlohmann::json& obj,
-                                                        const std::string& path,
-                                                        const char* key) {
-    std::vector<std::pair<std::string, double>> out;
-    const nlohmann::json* v = Member(obj, path, key);
-    if (v == nullptr) return out;
-    const std::string at = Join(path, key);
-    if (!v->is_object()) {
-      Fail(at, "not an object");
-      return out;
-    }
-    for (const auto& [name, value] : v->items()) {
-      out.emplace_back(name, Double(value, Join(at, name)));
-    }
-    return out;
-  }
-
-  void Invalid(const std::string& path, const std::string& what) { Fail(path, what); }
-
- private:
-  static std::string Join(const std::string& path, const std::string& key) {
-    return path.empty() ? key : absl::StrCat(path, ".", key);
-  }
-  void Fail(const std::string& path, const std::string& what) {
-    if (status_.ok()) status_ = absl::InvalidArgumentError(absl::StrCat(path, ": ", what));
-  }
-
-  absl::Status status_;
-};
 
 std::map<std::string, double> ToMap(const std::vector<std::pair<std::string, double>>& pairs) {
   return {pairs.begin(), pairs.end()};
@@ -318,6 +188,8 @@ sim::ModelSpec ModelFromJson(JsonReader& in, const nlohmann::json& j, const std:
   }
   return m;
 }
+
+}  // namespace
 
 Step StepFromJson(JsonReader& in, const nlohmann::json& j, const std::string& path) {
   Step s;
@@ -393,6 +265,8 @@ Step StepFromJson(JsonReader& in, const nlohmann::json& j, const std::string& pa
   }
   return s;
 }
+
+namespace {
 
 RemainingStructure StructureFromJson(JsonReader& in, const nlohmann::json& j) {
   const std::string path = "structure";

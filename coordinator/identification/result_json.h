@@ -23,6 +23,7 @@
 
 #include "absl/status/statusor.h"
 #include "coordinator/identification/identify.h"
+#include "coordinator/identification/json_reader.h"
 #include "nlohmann/json.hpp"
 
 namespace sprung::coordinator::identification {
@@ -34,6 +35,9 @@ nlohmann::json StructureToJson(const RemainingStructure& structure);
 
 // One step's object of "steps" (the coordinator stores it after every completed step).
 nlohmann::json StepToJson(const Step& step, bool with_series);
+
+// The inverse of StepToJson, reading at `path` ("steps[2]"); errors go to `in`.
+Step StepFromJson(JsonReader& in, const nlohmann::json& j, const std::string& path);
 
 // The inverse of ResultToJson(result, true), for reports and the CLI's output of a result
 // stored by the coordinator: null numbers read back as NaN, "moved" comes back in key order,

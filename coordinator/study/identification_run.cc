@@ -2,13 +2,16 @@
 // runner's thread. The engine's loop runs through the study's evaluator; every batch it
 // evaluates is committed as one generation (its evaluations with fit_error and
 // validation_error, the best-fitting evaluation so far as the front), each completed step is
-// saved as an "identification_step" analysis and the whole result, with its series, as
-// "identification" at the end.
+// saved as an "identification_step" analysis, the loop's state at the start of every step's
+// screening as an "identification_resume" analysis (resume.h), and the whole result, with its
+// series, as "identification" at the end.
 //
-// After a coordinator restart the loop starts again from the beginning: it is deterministic
-// (seeded global search, results in candidate order), so the re-run asks for the same points
-// in the same order, their evaluation ids repeat and the store keeps each once; steps already
-// saved are not saved again, and a study whose result was saved is not run again.
+// After a coordinator restart the loop continues from the last resume point saved: only the
+// screening it was in is done again, its new evaluations numbered after the stored ones, and
+// the steps saved since that point are not saved again. A study stopped before its first
+// resume point (during the nominal fit) starts again from the beginning: the loop is
+// deterministic, so the re-run asks for the same points in the same order, their evaluation
+// ids repeat and the store keeps each once. A study whose result was saved is not run again.
 #include <optional>
 #include <string>
 #include <utility>
@@ -17,6 +20,7 @@
 #include "common/status_macros.h"
 #include "coordinator/identification/identify.h"
 #include "coordinator/identification/result_json.h"
+#include "coordinator/identification/resume.h"
 #include "coordinator/study/study_runner.h"
 
 namespace sprung::coordinator {
@@ -25,6 +29,7 @@ namespace {
 namespace id = identification;
 constexpr char kStepAnalysis[] = "identification_step";
 constexpr char kResultAnalysis[] = "identification";
+constexpr char kResumeAnalysis[] = "identification_resume";
 
 // Sends the engine's jobs under the study's id, so the evaluator shares its workers fairly
 // between this and the other running studies.
@@ -43,6 +48,21 @@ class StudyJobs : public Evaluator {
   std::string study_id_;
 };
 
+// The best fit stored so far (the latest front's point): its fit error and eval id.
+absl::StatusOr<std::optional<std::pair<double, int64_t>>> StoredBest(storage::StudyStore& store,
+                                                                     const std::string& id) {
+  SPRUNG_ASSIGN_OR_RETURN(std::optional<storage::FrontRecord> front,
+                          store.GetFront(id, std::nullopt));
+  if (!front || front->eval_ids.empty()) return std::nullopt;
+  storage::EvaluationFilter filter;
+  filter.after_eval_id = front->eval_ids[0] - 1;
+  filter.limit = 1;
+  SPRUNG_ASSIGN_OR_RETURN(std::vector<storage::EvaluationRecord> rows,
+                          store.ListEvaluations(id, filter));
+  if (rows.empty() || rows[0].objectives.empty()) return std::nullopt;
+  return std::make_pair(rows[0].objectives[0], rows[0].eval_id);
+}
+
 }  // namespace
 
 absl::Status StudyRunner::RunIdentification() {
@@ -53,19 +73,42 @@ absl::Status StudyRunner::RunIdentification() {
   // What a run before a coordinator restart already saved.
   SPRUNG_ASSIGN_OR_RETURN(auto analyses, store_->ListAnalyses(plan_.study_id));
   int steps_saved = 0;
+  const std::string* resume_json = nullptr;  // the latest resume point
   for (const auto& [kind, json] : analyses) {
     if (kind == kResultAnalysis) return absl::OkStatus();
     if (kind == kStepAnalysis) ++steps_saved;
+    if (kind == kResumeAnalysis) resume_json = &json;
   }
-  SPRUNG_RETURN_IF_ERROR(SetState(storage::StudyState::kRunning, "running"));
-  PublishProgress(storage::StudyState::kRunning, "running");
+  std::optional<id::ResumePoint> resume;
+  std::string running = "running";
+  if (resume_json != nullptr) {
+    absl::StatusOr<id::ResumePoint> point =
+        id::ResumeFromJson(nlohmann::json::parse(*resume_json, nullptr, false));
+    if (point.ok()) {
+      resume = std::move(*point);
+    } else {
+      // Nothing is lost by starting again; the state message says why it did.
+      running = absl::StrCat("running (the resume point is unreadable, started again: ",
+                             point.status().message(), ")");
+    }
+  }
+  SPRUNG_RETURN_IF_ERROR(SetState(storage::StudyState::kRunning, running));
+  PublishProgress(storage::StudyState::kRunning, running);
 
   int64_t next_id = 0;
   int batch = 0;
   int steps_done = 0;
   std::optional<std::pair<double, int64_t>> best;  // fit error, eval id
-  absl::Status step_status;  // a step analysis the store refused
+  if (resume) {
+    // New evaluations follow the stored ones, and the front keeps the best stored fit.
+    next_id = done_at_start_;
+    batch = study.generation + 1;
+    steps_done = static_cast<int>(resume->steps.size());
+    SPRUNG_ASSIGN_OR_RETURN(best, StoredBest(*store_, plan_.study_id));
+  }
+  absl::Status step_status;  // a step analysis or resume point the store refused
   id::RunControl control;
+  control.resume_from = resume ? &*resume : nullptr;
   control.cancelled = &stop_;
   control.on_waiting = [this](bool waiting, const std::string& why) {
     OnPoolWaiting(waiting, why);
@@ -116,6 +159,12 @@ absl::Status StudyRunner::RunIdentification() {
     generation_ = batch++;
     PublishProgress(storage::StudyState::kRunning, absl::StrCat("step ", b.step, ": ", b.phase));
     return absl::OkStatus();
+  };
+  control.on_resume_point = [&](const id::ResumePoint& point) {
+    if (!step_status.ok()) return;
+    const std::string json = id::ResumeToJson(point).dump();
+    step_status = StoreWithRetry(
+        [&] { return store_->SaveAnalysis(plan_.study_id, kResumeAnalysis, json); });
   };
   control.on_step = [&](const id::Step& step) {
     if (++steps_done <= steps_saved || !step_status.ok()) return;

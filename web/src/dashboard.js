@@ -384,8 +384,9 @@
         cols.metrics.map((n) => fmt(metric(e, n))), [esc(e.worker), fmt(e.sim_ms)]));
     const decisions = bundle.decisions || [];
     // The analyses the identification section shows are not printed again.
-    const generic = bundle.analyses.filter((a) => !(ident && (ident.shown.includes(a) ||
-      (ident.result && a.kind === 'identification_step'))));
+    // A running identification's resume points are its state for a restart, not results.
+    const generic = bundle.analyses.filter((a) => a.kind !== 'identification_resume' &&
+      !(ident && (ident.shown.includes(a) || (ident.result && a.kind === 'identification_step'))));
     const analyses = (generic.length + decisions.length === 0) ?
       (ident ? '' : '<section id="analyses"><h2>Analyses and decisions</h2><p class="muted">No analyses or decisions stored for this study.</p></section>') :
       '<section id="analyses"><h2>Analyses and decisions</h2>' +

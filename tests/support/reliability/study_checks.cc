@@ -81,12 +81,27 @@ absl::StatusOr<v1::Study> WaitForGeneration(cli::StudiesClient& client, const st
       timeout);
 }
 
-absl::StatusOr<StoredEvaluations> ReadStoredEvaluations(const std::string& db,
-                                                        const std::string& study_id) {
-  // A store of its own: the test reads what is committed, not what the coordinator says.
+namespace {
+
+// A store of its own: the test reads what is committed, not what the coordinator says.
+absl::StatusOr<std::unique_ptr<storage::PostgresStudyStore>> OwnStore(const std::string& db) {
   storage::PostgresStudyStore::Options options;
   options.pool_size = 1;
-  auto store = storage::PostgresStudyStore::Connect(db, options);
+  return storage::PostgresStudyStore::Connect(db, options);
+}
+
+}  // namespace
+
+absl::StatusOr<std::vector<std::pair<std::string, std::string>>> ReadStoredAnalyses(
+    const std::string& db, const std::string& study_id) {
+  auto store = OwnStore(db);
+  if (!store.ok()) return store.status();
+  return (*store)->ListAnalyses(study_id);
+}
+
+absl::StatusOr<StoredEvaluations> ReadStoredEvaluations(const std::string& db,
+                                                        const std::string& study_id) {
+  auto store = OwnStore(db);
   if (!store.ok()) return store.status();
   StoredEvaluations out;
   storage::EvaluationFilter filter;

@@ -55,6 +55,10 @@ struct StoredEvaluations {
 absl::StatusOr<StoredEvaluations> ReadStoredEvaluations(const std::string& db,
                                                         const std::string& study_id);
 
+// The study's analyses as the database holds them: (kind, JSON text) in the order saved.
+absl::StatusOr<std::vector<std::pair<std::string, std::string>>> ReadStoredAnalyses(
+    const std::string& db, const std::string& study_id);
+
 // The latest front as (eval id, objectives), sorted by id.
 using Front = std::vector<std::pair<int64_t, std::vector<double>>>;
 absl::StatusOr<Front> FinalFront(cli::StudiesClient& client, const std::string& id);
