@@ -284,6 +284,10 @@ absl::Status ValidateProblem(const IdentificationProblem& p) {
                                 "max_effects >= 0, batch_size >= 1, max_refits >= 1, "
                                 "0 <= min_explained < 1, start_generations >= 0");
   }
+  if (!(std::isfinite(b.max_step) && b.max_step >= 0.0)) {
+    return FieldError("budget.max_step",
+                      absl::StrFormat("must be >= 0 and finite, s (got %g)", b.max_step));
+  }
   const Acceptance& a = p.acceptance;
   const auto check = [](const char* field, double value, bool ok, const char* rule) {
     return ok ? absl::OkStatus()

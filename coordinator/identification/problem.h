@@ -94,6 +94,11 @@ struct EffectSites {
   std::vector<std::string> effects;
 };
 
+// The largest automatic RK4 step of a fit, s: five times the solver's general default, which
+// moved a 40 s, 500 Hz fit's validation error by 0.8 % and cut its time 3.4-fold
+// (docs/identification.md, "Simulation step").
+inline constexpr double kAutoMaxStep = 5e-4;
+
 struct FitBudget {
   // Global search (MIGA) before the first refinement; generations 0 = none.
   int islands = 4;
@@ -104,6 +109,9 @@ struct FitBudget {
   // Each refitted candidate also starts from short global searches over its own parameters
   // (2 islands x 8 x this many generations; 0: the screened start only).
   int start_generations = 4;
+  // Bound on the RK4 step of nonlinear models (linear ones step exactly), s; 0: a quarter of
+  // the record's sample interval, at most kAutoMaxStep.
+  double max_step = 0.0;
   // Candidates refitted with everything free: the best-ranked ones that explain at least
   // min_explained of the residual's sum of squares in screening, at most max_refits.
   int max_refits = 3;

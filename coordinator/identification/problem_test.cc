@@ -91,6 +91,12 @@ TEST(ProblemTest, RefusesBadAcceptanceRulesAndStartBudgetNamingTheField) {
   p.acceptance.min_z = -1.0;
   ExpectRefused(p, "acceptance.min_z: must be >= 0 (got -1)");
   p = Valid();
+  p.budget.max_step = -1e-4;
+  ExpectRefused(p, "budget.max_step: must be >= 0 and finite, s (got -0.0001)");
+  p = Valid();
+  p.budget.max_step = INFINITY;
+  ExpectRefused(p, "budget.max_step: must be >= 0 and finite, s (got inf)");
+  p = Valid();
   p.budget.start_generations = -1;
   const absl::Status s = ValidateProblem(p);
   EXPECT_NE(std::string(s.message()).find("start_generations >= 0"), std::string::npos) << s;

@@ -114,6 +114,8 @@ absl::StatusOr<std::unique_ptr<Simulation>> Simulation::Create(
     // step sequence that changes with the parameters would put noise of the tolerance's size
     // into those differences.
     scenario.solver.method = "fixed";
+    scenario.solver.max_step =
+        problem.budget.max_step > 0.0 ? problem.budget.max_step : std::min(dt / 4, kAutoMaxStep);
     for (const ChannelMap& m : problem.inputs) {
       sim::ExcitationSpec e;
       e.type = "series";

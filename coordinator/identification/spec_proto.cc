@@ -146,6 +146,7 @@ absl::StatusOr<IdentificationProblem> ProblemFromSpec(const v1::IdentificationSp
   if (b.max_refits() != 0) p.budget.max_refits = b.max_refits();
   if (b.has_min_explained()) p.budget.min_explained = b.min_explained();
   if (b.has_start_generations()) p.budget.start_generations = b.start_generations();
+  p.budget.max_step = b.max_step();
   if (spec.acceptance().has_min_validation_gain()) {
     p.acceptance.min_validation_gain = spec.acceptance().min_validation_gain();
   }

@@ -10,15 +10,17 @@ road = np.sum(np.sin(2 * np.pi * f[:, None] * t[None, :] + rng.uniform(0, 2 * np
 road *= 0.015 / np.sqrt(np.mean(road ** 2))
 ms, mu, ks, cs, kt, ct = 395.0, 38.0, 29300.0, 3000.0, 290000.0, 3100.0
 gap, k, p = 0.012, 4.0e7, 2.0
-def u(tt):
-    i = min(max(int(tt * fs), 0), len(t) - 2)
-    a = tt * fs - i
+def u(i, a):
+    # The road on sample interval i at fraction a in [0, 1]: each step knows the segment it
+    # integrates, so a stage at the interval's end keeps that segment's slope (a time computed
+    # as t[n] + s h may land 1 ulp either side of the next sample).
+    i = min(i, len(t) - 2)
     return road[i] + a * (road[i + 1] - road[i]), (road[i + 1] - road[i]) * fs
 def stop(x):
     return -k * (-x - gap) ** p if x < -gap else 0.0
-def rhs(tt, y):
+def rhs(i, a, y):
     zb, zw, vb, vw = y
-    r, rd = u(tt)
+    r, rd = u(i, a)
     x, v = zb - zw, vb - vw
     fs_ = ks * x + cs * v + stop(x)
     ft = kt * (zw - r) + ct * (vw - rd)
@@ -29,14 +31,14 @@ y = np.zeros(4)
 ys = [y.copy()]
 for n in range(len(t) - 1):
     for s_ in range(sub):
-        tt = t[n] + s_ * h
-        k1 = np.array(rhs(tt, y)); k2 = np.array(rhs(tt + h / 2, y + h / 2 * k1))
-        k3 = np.array(rhs(tt + h / 2, y + h / 2 * k2)); k4 = np.array(rhs(tt + h, y + h * k3))
+        a0, am, a1 = s_ / sub, (s_ + 0.5) / sub, (s_ + 1.0) / sub
+        k1 = np.array(rhs(n, a0, y)); k2 = np.array(rhs(n, am, y + h / 2 * k1))
+        k3 = np.array(rhs(n, am, y + h / 2 * k2)); k4 = np.array(rhs(n, a1, y + h * k3))
         y = y + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
     ys.append(y.copy())
 Y = np.array(ys).T
 zb, zw, vb, vw = Y
-acc = np.array([rhs(tt, yy)[2] for tt, yy in zip(t, Y.T)])
+acc = np.array([rhs(n, 0.0, yy)[2] for n, yy in enumerate(Y.T)])
 travel = zb - zw
 acc_n = acc + 0.01 * np.sqrt(np.mean(acc ** 2)) * rng.standard_normal(len(t))
 tr_n = travel + 0.01 * np.sqrt(np.mean(travel ** 2)) * rng.standard_normal(len(t))

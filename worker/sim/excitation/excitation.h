@@ -30,6 +30,16 @@ class Excitation {
     *displacement = Displacement(t);
     *velocity = Velocity(t);
   }
+  // True when the rate jumps at known times that fixed steps land on (a series' samples):
+  // there a step ending at t must see the rate before t (SampleBefore), the next one the rate
+  // after it (Sample). An RK4 step that took the later rate in its last stage was first
+  // order in the step on a measured record.
+  virtual bool RateJumps() const { return false; }
+  // The left limits at t (the values as t is approached from below); equal to Sample where
+  // the excitation is continuous with a continuous rate.
+  virtual void SampleBefore(double t, double* displacement, double* velocity) const {
+    Sample(t, displacement, velocity);
+  }
 };
 
 // Creates the excitation of one channel. `field` prefixes error messages

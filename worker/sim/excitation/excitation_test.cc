@@ -1,9 +1,11 @@
 #include "worker/sim/excitation/excitation.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
@@ -198,6 +200,69 @@ TEST(Series, InterpolatesLinearlyAndHoldsItsEnds) {
   EXPECT_DOUBLE_EQ(s->Velocity(0.5), 0.1);
   EXPECT_DOUBLE_EQ(s->Velocity(2.0), -0.1);
   EXPECT_DOUBLE_EQ(s->Velocity(9.0), 0.0);
+}
+
+// The segment lookup guesses from the mean spacing; on an even record, an uneven one and at
+// the samples themselves it must give the linear interpolation of the segment containing t
+// (the later one at a sample; a wrong segment is off by far more than the tolerance), Sample
+// must equal Displacement and Velocity bit for bit, and SampleBefore gives the earlier slope.
+TEST(Series, SegmentLookupAgreesWithTheDefinitionOnEvenAndUnevenRecords) {
+  for (const bool even : {true, false}) {
+    ExcitationSpec spec = Spec("series");
+    double t = 0.0;
+    for (int k = 0; k < 2000; ++k) {
+      spec.time.push_back(t);
+      spec.values.push_back(std::sin(0.37 * k) + 0.01 * k);
+      // Uneven: clustered samples and long gaps, so the guess is often far off.
+      t += even ? 2e-3 : (k % 50 < 40 ? 1e-4 : 2e-2);
+    }
+    const auto s = Make(spec, 0.0);
+    std::vector<double> probes = spec.time;  // exactly at every sample
+    for (int k = 0; k < 5000; ++k) probes.push_back(-0.1 + (t + 0.2) * k / 4999.0);
+    for (double p : probes) {
+      SCOPED_TRACE(::testing::Message() << (even ? "even" : "uneven") << " t = " << p);
+      const auto later = std::upper_bound(spec.time.begin(), spec.time.end(), p);
+      double x = 0.0, v = 0.0;
+      if (p <= spec.time.front()) {
+        x = spec.values.front();
+      } else if (p >= spec.time.back()) {
+        x = spec.values.back();
+      }
+      if (p >= spec.time.front() && p < spec.time.back()) {
+        const std::size_t i = static_cast<std::size_t>(later - spec.time.begin()) - 1;
+        const double dt = spec.time[i + 1] - spec.time[i];
+        v = (spec.values[i + 1] - spec.values[i]) / dt;
+        if (p > spec.time.front()) {
+          x = spec.values[i] + (p - spec.time[i]) / dt * (spec.values[i + 1] - spec.values[i]);
+        }
+      }
+      // Against the formula written here: the last bit may differ (contraction into FMA).
+      ASSERT_NEAR(s->Displacement(p), x, 1e-13);
+      ASSERT_NEAR(s->Velocity(p), v, 1e-13 * std::max(1.0, std::abs(v)));
+      double sx = 0.0, sv = 0.0;
+      s->Sample(p, &sx, &sv);
+      ASSERT_EQ(sx, s->Displacement(p));
+      ASSERT_EQ(sv, s->Velocity(p));
+    }
+    // At a sample, and a rounding error either side of it: the later segment's slope after
+    // it, the earlier one's before it (SampleBefore), the same displacement.
+    for (std::size_t k = 1; k + 1 < spec.time.size(); k += 7) {
+      const double at = spec.time[k];
+      const double after = (spec.values[k + 1] - spec.values[k]) / (spec.time[k + 1] - at);
+      const double before = (spec.values[k] - spec.values[k - 1]) / (at - spec.time[k - 1]);
+      for (const double p : {at, std::nextafter(at, 0.0), std::nextafter(at, 1e9)}) {
+        SCOPED_TRACE(::testing::Message() << "sample " << k << " t = " << p);
+        double x = 0.0, v = 0.0, xb = 0.0, vb = 0.0;
+        s->Sample(p, &x, &v);
+        s->SampleBefore(p, &xb, &vb);
+        ASSERT_NEAR(v, after, 1e-12 * std::max(1.0, std::abs(after)));
+        ASSERT_NEAR(vb, before, 1e-12 * std::max(1.0, std::abs(before)));
+        ASSERT_EQ(xb, x);
+        ASSERT_NEAR(x, spec.values[k], 1e-14 * (1.0 + std::abs(before) + std::abs(after)));
+      }
+    }
+    EXPECT_TRUE(s->RateJumps());
+  }
 }
 
 TEST(Series, IsDelayedByOffsetOverSpeed) {

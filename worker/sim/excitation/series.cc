@@ -1,6 +1,8 @@
 // series: a measured displacement record, linearly interpolated, held at its first and last
 // values outside its time range. Velocity is the slope of the segment containing t (at a
-// sample the later segment's), 0 outside the range.
+// sample the later segment's; SampleBefore the earlier's), 0 outside the range. A time within
+// 1e-9 of the mean sample interval of a sample is at that sample, so fixed steps that land
+// on the samples see each segment's own slope whatever the rounding of their times.
 #include <algorithm>
 #include <cmath>
 #include <utility>
@@ -17,26 +19,74 @@ namespace {
 class Series final : public Excitation {
  public:
   Series(std::vector<double> time, std::vector<double> values, double delay)
-      : time_(std::move(time)), values_(std::move(values)), delay_(delay) {}
+      : time_(std::move(time)),
+        values_(std::move(values)),
+        delay_(delay),
+        per_second_(static_cast<double>(time_.size() - 1) / (time_.back() - time_.front())) {}
 
   double Displacement(double t) const override {
     const double s = t - delay_;
     if (s <= time_.front()) return values_.front();
     if (s >= time_.back()) return values_.back();
-    const std::size_t i = Segment(s);
-    const double a = (s - time_[i]) / (time_[i + 1] - time_[i]);
-    return values_[i] + a * (values_[i + 1] - values_[i]);
+    return Interpolate(s, Segment(s));
   }
-  double Velocity(double t) const override {
-    const double s = t - delay_;
-    if (s < time_.front() || s >= time_.back()) return 0.0;
-    const std::size_t i = Segment(s);
-    return (values_[i + 1] - values_[i]) / (time_[i + 1] - time_[i]);
+  double Velocity(double t) const override { return RateAfter(t - delay_); }
+  void Sample(double t, double* displacement, double* velocity) const override {
+    *displacement = Displacement(t);
+    *velocity = RateAfter(t - delay_);
+  }
+  bool RateJumps() const override { return true; }
+  void SampleBefore(double t, double* displacement, double* velocity) const override {
+    *displacement = Displacement(t);
+    *velocity = RateBefore(t - delay_);
   }
 
  private:
+  double Interpolate(double s, std::size_t i) const {
+    const double a = (s - time_[i]) / (time_[i + 1] - time_[i]);
+    return values_[i] + a * (values_[i + 1] - values_[i]);
+  }
+  double Slope(std::size_t i) const {
+    return (values_[i + 1] - values_[i]) / (time_[i + 1] - time_[i]);
+  }
+  // How close to a sample a time counts as on it: far below a sample interval, far above the
+  // rounding of step times counted in integers (about 1e-16 of the time). Without it a step
+  // ending 1 ulp before a sample took the wrong segment's slope into its next step, which
+  // made RK4 first order on measured records.
+  double Snap() const { return 1e-9 / per_second_; }
+
+  // The slope after s: the segment starting at s (at a sample), 0 outside the record.
+  double RateAfter(double s) const {
+    if (s < time_.front() || s >= time_.back() - Snap()) return 0.0;
+    std::size_t i = Segment(s);
+    if (time_[i + 1] - s <= Snap()) ++i;
+    return Slope(i);
+  }
+  // The slope before s: the segment ending at s (at a sample), 0 up to the record's start.
+  double RateBefore(double s) const {
+    if (s <= time_.front() + Snap() || s > time_.back() + Snap()) return 0.0;
+    if (s >= time_.back() - Snap()) return Slope(time_.size() - 2);
+    const std::size_t i = Segment(s);
+    return Slope(s - time_[i] <= Snap() ? i - 1 : i);
+  }
+
   // i with time_[i] <= s < time_[i + 1]. REQUIRES: time_.front() <= s < time_.back().
+  // Guessed from the mean spacing and corrected against the times, so the answer is the
+  // search's; a record sampled evenly (every measured one) needs no search at all.
   std::size_t Segment(double s) const {
+    const std::size_t last = time_.size() - 2;
+    const double guess = std::floor((s - time_.front()) * per_second_);
+    std::size_t i =
+        guess > 0.0 ? static_cast<std::size_t>(std::min(guess, static_cast<double>(last))) : 0;
+    for (int walk = 0; walk < 4; ++walk) {
+      if (time_[i] > s) {
+        --i;
+      } else if (time_[i + 1] <= s) {
+        ++i;
+      } else {
+        return i;
+      }
+    }
     const auto it = std::upper_bound(time_.begin(), time_.end(), s);
     return static_cast<std::size_t>(it - time_.begin()) - 1;
   }
@@ -44,6 +94,7 @@ class Series final : public Excitation {
   const std::vector<double> time_;    // s, strictly increasing
   const std::vector<double> values_;  // m
   const double delay_;
+  const double per_second_;           // segments per second of the record, on average
 };
 
 }  // namespace

@@ -23,6 +23,9 @@ ModelRhs::ModelRhs(const DynamicModel& model, std::span<const ChannelDrive> driv
       outputs_(model.num_outputs()),
       saved_states_(model.num_element_states()) {
   Compact();
+  for (const ChannelDrive& d : drives_) {
+    rates_jump_ = rates_jump_ || (d.excitation != nullptr && d.excitation->RateJumps());
+  }
 }
 
 std::vector<double> ModelRhs::InitialState() const {
@@ -38,6 +41,17 @@ void ModelRhs::Inputs(double t, double* u, double* ud) const {
     const Excitation* e = drives_[j].excitation;
     if (e != nullptr) {
       e->Sample(t - drives_[j].delay, &u[j], &ud[j]);
+    } else {
+      u[j] = ud[j] = 0.0;
+    }
+  }
+}
+
+void ModelRhs::InputsBefore(double t, double* u, double* ud) const {
+  for (int j = 0; j < ni_; ++j) {
+    const Excitation* e = drives_[j].excitation;
+    if (e != nullptr) {
+      e->SampleBefore(t - drives_[j].delay, &u[j], &ud[j]);
     } else {
       u[j] = ud[j] = 0.0;
     }

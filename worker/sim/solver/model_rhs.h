@@ -34,6 +34,11 @@ class ModelRhs {
 
   // The inputs u and their rates ud at time t (num_inputs() values each).
   void Inputs(double t, double* u, double* ud) const;
+  // Their left limits at t (Excitation::SampleBefore), for the last stage of a step ending at
+  // t; equal to Inputs unless rates_jump().
+  void InputsBefore(double t, double* u, double* ud) const;
+  // Some input's rate jumps at times the fixed steps land on (Excitation::RateJumps).
+  bool rates_jump() const { return rates_jump_; }
 
   // dy = f(t, y) for inputs (u, ud) at t. Leaves that evaluation's connection kinematics and
   // forces for AfterStep and Outputs.
@@ -71,6 +76,7 @@ class ModelRhs {
   const DynamicModel& model_;
   std::span<const ChannelDrive> drives_;
   const int n_, ni_, nc_, size_;
+  bool rates_jump_ = false;
   std::vector<double> q_force_, deflection_, rate_, force_, dy_, outputs_, saved_states_;
   std::vector<Term> terms_;
   std::vector<CompactConnection> compact_;

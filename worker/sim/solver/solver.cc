@@ -40,11 +40,13 @@ class FixedStepper {
   }
 
   // One RK4 step from t to t + h. The inputs at t + h become those at t of the next step, so
-  // each step evaluates the excitations twice (mid and end) instead of four times.
+  // each step evaluates the excitations twice (mid and end) instead of four times; where an
+  // input's rate jumps at step ends, the last stage takes the left limits and the next step
+  // starts from the values after the jump (one more evaluation).
   void Step(double t, double h) {
     const int size = static_cast<int>(y_.size());
     rhs_.Inputs(t + 0.5 * h, um_.data(), udm_.data());
-    rhs_.Inputs(t + h, u1_.data(), ud1_.data());
+    EndInputs(t + h);
     rhs_.Derivative(y_.data(), u0_.data(), ud0_.data(), k1_.data());
     for (int i = 0; i < size; ++i) tmp_[i] = y_[i] + 0.5 * h * k1_[i];
     rhs_.Derivative(tmp_.data(), um_.data(), udm_.data(), k2_.data());
@@ -55,25 +57,43 @@ class FixedStepper {
     for (int i = 0; i < size; ++i) {
       y_[i] += h / 6.0 * (k1_[i] + 2.0 * k2_[i] + 2.0 * k3_[i] + k4_[i]);
     }
-    std::swap(u0_, u1_);
-    std::swap(ud0_, ud1_);
+    NextStart(t + h);
     rhs_.AfterStep(u0_.data(), ud0_.data(), y_.data());
   }
 
   // One exact step of a linear model from t to t + h (linear_step.h); the inputs at t + h
-  // become those at t of the next step, as in Step.
+  // become those at t of the next step, as in Step (so the input's cubic hold between the
+  // ends reproduces a series' straight segment exactly).
   void StepExact(double t, double h, LinearStepper& stepper) {
-    rhs_.Inputs(t + h, u1_.data(), ud1_.data());
+    EndInputs(t + h);
     stepper.Step(u0_.data(), ud0_.data(), u1_.data(), ud1_.data(), y_.data());
-    std::swap(u0_, u1_);
-    std::swap(ud0_, ud1_);
+    NextStart(t + h);
   }
 
   const double* y() const { return y_.data(); }
+  // The inputs at the current time (after any jump there).
   const double* u() const { return u0_.data(); }
   const double* ud() const { return ud0_.data(); }
 
  private:
+  // The inputs a step ending at t uses there, into u1_ (left limits where rates jump).
+  void EndInputs(double t) {
+    if (rhs_.rates_jump()) {
+      rhs_.InputsBefore(t, u1_.data(), ud1_.data());
+    } else {
+      rhs_.Inputs(t, u1_.data(), ud1_.data());
+    }
+  }
+  // The next step's start at t: the end inputs, or the values after the jump.
+  void NextStart(double t) {
+    if (rhs_.rates_jump()) {
+      rhs_.Inputs(t, u0_.data(), ud0_.data());
+    } else {
+      std::swap(u0_, u1_);
+      std::swap(ud0_, ud1_);
+    }
+  }
+
   ModelRhs& rhs_;
   std::vector<double> y_, tmp_, k1_, k2_, k3_, k4_;
   std::vector<double> u0_, ud0_, um_, udm_, u1_, ud1_;
