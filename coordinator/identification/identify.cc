@@ -418,6 +418,11 @@ absl::StatusOr<PointResponse> SeriesAgain(const IdentificationProblem& problem,
 // The loop's state at `p`, its series simulated again (resume.h).
 absl::StatusOr<LoopState> Restore(const IdentificationProblem& problem, const ResumePoint& p,
                                   Evaluator& evaluator, const RunControl& control) {
+  if (p.step_models.size() != p.steps.size()) {
+    return absl::InvalidArgumentError(absl::StrCat("resume point: ", p.steps.size(),
+                                                   " steps but ", p.step_models.size(),
+                                                   " step models"));
+  }
   LoopState s;
   s.result.name = problem.name;
   s.result.initial_validation_error = p.initial_validation_error;

@@ -36,24 +36,19 @@ std::vector<double> ModelRhs::InitialState() const {
   return y;
 }
 
-void ModelRhs::Inputs(double t, double* u, double* ud) const {
-  for (int j = 0; j < ni_; ++j) {
-    const Excitation* e = drives_[j].excitation;
-    if (e != nullptr) {
-      e->Sample(t - drives_[j].delay, &u[j], &ud[j]);
-    } else {
-      u[j] = ud[j] = 0.0;
-    }
-  }
-}
+void ModelRhs::Inputs(double t, double* u, double* ud) const { Sample(t, false, u, ud); }
 
-void ModelRhs::InputsBefore(double t, double* u, double* ud) const {
+void ModelRhs::InputsBefore(double t, double* u, double* ud) const { Sample(t, true, u, ud); }
+
+void ModelRhs::Sample(double t, bool before, double* u, double* ud) const {
   for (int j = 0; j < ni_; ++j) {
     const Excitation* e = drives_[j].excitation;
-    if (e != nullptr) {
+    if (e == nullptr) {
+      u[j] = ud[j] = 0.0;
+    } else if (before) {
       e->SampleBefore(t - drives_[j].delay, &u[j], &ud[j]);
     } else {
-      u[j] = ud[j] = 0.0;
+      e->Sample(t - drives_[j].delay, &u[j], &ud[j]);
     }
   }
 }

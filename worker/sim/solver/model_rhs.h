@@ -71,6 +71,8 @@ class ModelRhs {
   // Flattens the model's coefficients into terms_ (non-zero entries only, in index order) so
   // that Derivative reads one contiguous array instead of a vector per connection.
   void Compact();
+  // Inputs (before = false) or InputsBefore (true).
+  void Sample(double t, bool before, double* u, double* ud) const;
   std::string StateName(int i) const;
 
   const DynamicModel& model_;
