@@ -30,15 +30,17 @@ class Series final : public Excitation {
     if (s >= time_.back()) return values_.back();
     return Interpolate(s, Segment(s));
   }
-  double Velocity(double t) const override { return RateAfter(t - delay_); }
+  double Velocity(double t) const override {
+    const double s = t - delay_;
+    return Inside(s) ? RateAfter(s, Segment(s)) : RateOutside(s, false);
+  }
+  // One segment lookup for both, as the solver asks up to four times per step.
   void Sample(double t, double* displacement, double* velocity) const override {
-    *displacement = Displacement(t);
-    *velocity = RateAfter(t - delay_);
+    SampleSide(t - delay_, false, displacement, velocity);
   }
   bool RateJumps() const override { return true; }
   void SampleBefore(double t, double* displacement, double* velocity) const override {
-    *displacement = Displacement(t);
-    *velocity = RateBefore(t - delay_);
+    SampleSide(t - delay_, true, displacement, velocity);
   }
 
  private:
@@ -55,19 +57,36 @@ class Series final : public Excitation {
   // made RK4 first order on measured records.
   double Snap() const { return 1e-9 / per_second_; }
 
-  // The slope after s: the segment starting at s (at a sample), 0 outside the record.
-  double RateAfter(double s) const {
-    if (s < time_.front() || s >= time_.back() - Snap()) return 0.0;
-    std::size_t i = Segment(s);
-    if (time_[i + 1] - s <= Snap()) ++i;
-    return Slope(i);
+  // Strictly between the first and last samples, by more than Snap(): where Segment answers
+  // and both sides' slopes come from the segments around s.
+  bool Inside(double s) const {
+    return s > time_.front() + Snap() && s < time_.back() - Snap();
   }
-  // The slope before s: the segment ending at s (at a sample), 0 up to the record's start.
-  double RateBefore(double s) const {
-    if (s <= time_.front() + Snap() || s > time_.back() + Snap()) return 0.0;
-    if (s >= time_.back() - Snap()) return Slope(time_.size() - 2);
-    const std::size_t i = Segment(s);
+  // The slope after s (before = false) or before it, at most Snap() from an end or beyond.
+  double RateOutside(double s, bool before) const {
+    const std::size_t last = time_.size() - 2;
+    if (!before) return s >= time_.front() && s < time_.back() - Snap() ? Slope(0) : 0.0;
+    return s >= time_.back() - Snap() && s <= time_.back() + Snap() ? Slope(last) : 0.0;
+  }
+  // The slope after s in segment i: the segment starting at s at a sample.
+  double RateAfter(double s, std::size_t i) const {
+    return Slope(time_[i + 1] - s <= Snap() ? i + 1 : i);
+  }
+  // The slope before s in segment i: the segment ending at s at a sample.
+  double RateBefore(double s, std::size_t i) const {
     return Slope(s - time_[i] <= Snap() ? i - 1 : i);
+  }
+  void SampleSide(double s, bool before, double* displacement, double* velocity) const {
+    if (!Inside(s)) {
+      *displacement = s <= time_.front()  ? values_.front()
+                      : s >= time_.back() ? values_.back()
+                                          : Interpolate(s, Segment(s));
+      *velocity = RateOutside(s, before);
+      return;
+    }
+    const std::size_t i = Segment(s);
+    *displacement = Interpolate(s, i);
+    *velocity = before ? RateBefore(s, i) : RateAfter(s, i);
   }
 
   // i with time_[i] <= s < time_[i + 1]. REQUIRES: time_.front() <= s < time_.back().
