@@ -390,6 +390,9 @@ ResumePoint Snapshot(const LoopState& s) {
   p.steps = s.result.steps;
   p.step_models = s.step_models;
   p.current = s.step;
+  // A resume point holds no series (resume.h): they are simulated again on restore.
+  for (Step& step : p.steps) step.diagnosis = {};
+  p.current.diagnosis = {};
   p.model = s.fit.sim->model();
   p.cost = s.fit.cost;
   p.applied = s.applied;
