@@ -128,8 +128,9 @@ int RunDesign(const DesignFlags& flags) {
 
 // Columns that describe a run rather than set a factor; skipped when --factors is not given.
 bool IsBookkeeping(const std::string& name) {
-  static const std::set<std::string> kNames = {"run",       "runorder", "stdorder", "std",
-                                               "replicate", "ptType",   "pttype",   "order"};
+  // Compared in lower case (Minitab's worksheet writes RunOrder, StdOrder, PtType).
+  static const std::set<std::string> kNames = {"run", "runorder", "stdorder", "std",
+                                               "replicate", "pttype", "order"};
   return kNames.count(absl::AsciiStrToLower(name)) > 0;
 }
 
@@ -325,7 +326,7 @@ Verb AddDoeVerb(CLI::App& app) {
   analyze_cmd
       ->add_option("--factors", analyze->factors,
                    "factor columns (default: every column but the response, the block and "
-                   "Run/RunOrder/StdOrder/Replicate)")
+                   "Run, RunOrder, StdOrder, Std, Order, Replicate, PtType in any case)")
       ->delimiter(',');
   analyze_cmd->add_option("--block", analyze->block, "the block column");
   analyze_cmd->add_option("--interactions", analyze->interactions,

@@ -8,7 +8,9 @@
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
+#include "cli/progress.h"
 #include "worker/service/convert.h"
+#include "worker/service/in_process.h"
 
 namespace sprung::cli {
 namespace {
@@ -18,6 +20,16 @@ std::string StatusName(v1::Evaluation::Status status) {
 }
 
 }  // namespace
+
+absl::StatusOr<v1::EvaluateResponse> EvaluateHere(std::string_view verb,
+                                                  const RequestFlags& flags,
+                                                  const v1::EvaluateRequest& request) {
+  Progress progress(std::string(verb), Progress::ModeFor(flags.quiet, flags.json), &std::cerr);
+  const int total = request.candidates_size();
+  return worker::EvaluateInProcess(request, {}, [&](int done) {
+    progress.Update(absl::StrCat("candidate ", request.candidates(done - 1).id()), done, total);
+  });
+}
 
 nlohmann::json EvaluationsToJson(const v1::EvaluateRequest& request,
                                  const v1::EvaluateResponse& response) {

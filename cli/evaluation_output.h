@@ -13,6 +13,7 @@
 #include <string_view>
 
 #include "absl/status/status.h"
+#include "absl/status/statusor.h"
 #include "cli/request_flags.h"
 #include "nlohmann/json.hpp"
 #include "sprung/v1/simulator.pb.h"
@@ -28,6 +29,12 @@ void PrintEvaluationTable(const v1::EvaluateResponse& response, std::ostream& ou
 // series span several scenarios). INVALID_ARGUMENT when the series have different rates or there
 // are none; the file is written to a temporary name and renamed so a failure leaves nothing behind.
 absl::Status WriteSeriesCsv(const v1::Evaluation& evaluation, const std::string& path);
+
+// Evaluates `request` in this process (worker::EvaluateInProcess), with progress per candidate
+// on stderr as `flags.quiet` and `flags.json` say (cli/progress.h).
+absl::StatusOr<v1::EvaluateResponse> EvaluateHere(std::string_view verb,
+                                                  const RequestFlags& flags,
+                                                  const v1::EvaluateRequest& request);
 
 // Prints the response as --json or a table, writes --output-csv, reports candidates that are
 // not OK on stderr. Returns kExitOk when every candidate is OK, kExitFailure otherwise.

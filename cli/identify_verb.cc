@@ -13,6 +13,7 @@
 #include "absl/strings/str_join.h"
 #include "cli/client/proto_file.h"
 #include "cli/client/studies_client.h"
+#include "cli/progress.h"
 #include "cli/study_follow.h"
 #include "cli/study_output.h"
 #include "cli/verbs.h"
@@ -123,15 +124,23 @@ int RunOffline(const IdentifyFlags& flags, const v1::IdentificationSpec& spec) {
                           ? flags.threads
                           : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   coordinator::InProcessEvaluator evaluator(threads);
+  // The loop stops when no effect is accepted, so its total is an upper bound.
+  Progress progress(kVerb, Progress::ModeFor(flags.quiet, flags.json), &std::cerr,
+                    /*upper_bound_total=*/true);
+  const int64_t most = id::EstimatedEvaluations(*problem);
+  int64_t done = 0;
   id::RunControl control;
-  if (!flags.quiet) {
-    control.on_step = [](const id::Step& s) {
-      std::cerr << absl::StrFormat("sprung identify: step %d %s: fit %.5f, validation %.5f\n",
-                                   s.index, StepLabel(s),
-                                   s.fit.fit_error, s.fit.validation_error);
-    };
-  }
+  control.on_step = [&progress](const id::Step& s) {
+    progress.Note(absl::StrFormat("step %d %s: fit %.5f, validation %.5f", s.index,
+                                  StepLabel(s), s.fit.fit_error, s.fit.validation_error));
+  };
+  control.on_evaluated = [&](const id::EvaluatedBatch& batch) {
+    done += static_cast<int64_t>(batch.responses->size());
+    progress.Update(absl::StrCat("step ", batch.step, ": ", batch.phase), done, most);
+    return absl::OkStatus();
+  };
   absl::StatusOr<id::IdentificationResult> result = id::Identify(*problem, evaluator, control);
+  progress.Finish();
   if (!result.ok()) {
     return Fail(kVerb, result.status(),
                 absl::IsInvalidArgument(result.status()) ? kExitUsage : kExitFailure);
@@ -219,8 +228,12 @@ int RunOnCoordinator(const IdentifyFlags& flags, const v1::IdentificationSpec& s
     std::cout << study->id() << std::endl;
     return kExitOk;
   }
+  // The study's progress as offline progress prints: JSON lines with --json, a live line on
+  // a terminal.
   FollowOutput progress;
   progress.out = flags.quiet ? nullptr : &std::cerr;
+  progress.json = flags.json;
+  progress.live = Progress::ModeFor(flags.quiet, flags.json) == Progress::Mode::kLive;
   absl::StatusOr<v1::ProgressEvent> last = FollowStudy(client, study->id(), progress);
   if (!last.ok()) return Fail(kVerb, last.status(), kExitFailure);
   return PrintStudyResult(flags, client, study->id(), flags.spec);
@@ -263,7 +276,7 @@ Verb AddIdentifyVerb(CLI::App& app) {
   command->add_option("--report", flags->report, "write a self-contained HTML report here");
   command->add_option("--threads", flags->threads,
                       "simulation threads, offline (default: all cores)");
-  command->add_flag("--quiet", flags->quiet, "no progress lines on stderr");
+  command->add_flag("--quiet", flags->quiet, "no progress on stderr");
   command->add_option("--coordinator", flags->coordinator,
                       "run as a study on this coordinator HOST:PORT instead of offline (with "
                       "--study: env SPRUNG_COORDINATOR, default 127.0.0.1:7070)");

@@ -9,7 +9,9 @@
 #include <thread>
 
 #include "absl/strings/str_format.h"
+#include "absl/strings/str_cat.h"
 #include "cli/client/proto_file.h"
+#include "cli/progress.h"
 #include "cli/verbs.h"
 #include "coordinator/dispatch/in_process_evaluator.h"
 #include "coordinator/identification/virtual_iteration.h"
@@ -94,15 +96,16 @@ int RunIterate(const IterateFlags& flags) {
                           ? flags.threads
                           : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   coordinator::InProcessEvaluator evaluator(threads);
-  id::VirtualIterationObserver on_step;
-  if (!flags.quiet) {
-    on_step = [](const id::VirtualIterationStep& s) {
-      std::cerr << absl::StrFormat("sprung iterate: iteration %d: error %.5f\n", s.iteration,
-                                   s.error);
-    };
-  }
+  // One run per iteration after the zero-input run (iteration 0).
+  Progress progress(kVerb, Progress::ModeFor(flags.quiet, flags.json), &std::cerr);
+  const int runs = setup->problem.iterations + 1;
+  id::VirtualIterationObserver on_step = [&](const id::VirtualIterationStep& s) {
+    progress.Note(absl::StrFormat("iteration %d: error %.5f", s.iteration, s.error));
+    progress.Update(absl::StrCat("iteration ", s.iteration), s.iteration + 1, runs);
+  };
   absl::StatusOr<id::VirtualIterationResult> result =
       id::VirtualIteration(setup->problem, evaluator, {}, on_step);
+  progress.Finish();
   if (!result.ok()) {
     return Fail(kVerb, result.status(),
                 absl::IsInvalidArgument(result.status()) ? kExitUsage : kExitFailure);
@@ -130,7 +133,7 @@ Verb AddIterateVerb(CLI::App& app) {
   command->add_flag("--json", flags->json, "print the iteration errors as JSON");
   command->add_option("--csv", flags->csv, "write time and the reconstructed inputs here");
   command->add_option("--threads", flags->threads, "simulation threads (default: all cores)");
-  command->add_flag("--quiet", flags->quiet, "no progress lines on stderr");
+  command->add_flag("--quiet", flags->quiet, "no progress on stderr");
   return {command, [flags] { return RunIterate(*flags); }};
 }
 

@@ -7,7 +7,8 @@
 
 int main(int argc, char** argv) {
   using namespace sprung::cli;
-  CLI::App app{"sprung: suspension and ride-comfort optimisation"};
+  // Named, so that --help prints "Usage: sprung ..." however the binary was invoked.
+  CLI::App app{"sprung: suspension and ride-comfort optimisation", "sprung"};
   app.set_version_flag("--version", sprung::VersionLine("sprung"), "print the version and exit");
   app.require_subcommand(1);
   const std::vector<Verb> verbs = {
@@ -31,6 +32,7 @@ int main(int argc, char** argv) {
       AddSweepVerb(app),
       AddIdentifyVerb(app),
       AddIterateVerb(app),
+      AddCompletionVerb(app),
   };
   try {
     app.parse(argc, argv);

@@ -154,11 +154,17 @@ int RunModels(const ModelsFlags& flags) {
                                       flags.name + "'"),
                   kExitUsage);
     }
+    if (catalogue.has_build()) *filtered.mutable_build() = catalogue.build();
     catalogue = std::move(filtered);
   }
   if (flags.json) {
     std::cout << MessageToJson(catalogue) << "\n";
     return kExitOk;
+  }
+  if (catalogue.has_build()) {
+    const v1::BuildInfo& b = catalogue.build();
+    std::cout << "worker " << flags.worker << ": " << b.program() << " " << b.version()
+              << " (commit " << b.commit() << ", " << b.build_type() << ")\n";
   }
   if (flags.brief) {
     PrintBrief(catalogue, std::cout);

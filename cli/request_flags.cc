@@ -136,7 +136,7 @@ void AddRequestFlags(CLI::App* command, RequestFlags* flags) {
   command
       ->add_option("--metric", flags->metrics,
                    "OUTPUT:KIND[:WEIGHTING] or OUTPUT:KIND:F_LOW:F_HIGH (repeatable; default "
-                   "rms of every output)")
+                   "rms of every output, value of a static model's)")
       ->allow_extra_args(false);
   command
       ->add_option("--series", flags->series,

@@ -36,6 +36,7 @@ struct RequestFlags {
   std::vector<std::string> series;   // "[scenario/]output" to record
   std::string output_csv;
   bool json = false;
+  bool quiet = false;  // no progress on stderr (in-process verbs)
 };
 
 // Adds the flags above to `command`; `flags` must outlive the parse.

@@ -5,7 +5,6 @@
 #include "cli/evaluation_output.h"
 #include "cli/request_flags.h"
 #include "cli/verbs.h"
-#include "worker/service/in_process.h"
 #include "worker/sim/catalogue.h"
 
 namespace sprung::cli {
@@ -16,7 +15,7 @@ int RunSimulate(const RequestFlags& flags) {
   if (!request.ok()) {
     return Fail("simulate", request.status(), ExitCodeForBuildError(request.status()));
   }
-  absl::StatusOr<v1::EvaluateResponse> response = worker::EvaluateInProcess(*request);
+  absl::StatusOr<v1::EvaluateResponse> response = EvaluateHere("simulate", flags, *request);
   if (!response.ok()) return Fail("simulate", response.status(), kExitFailure);
   return ReportEvaluations("simulate", flags, *request, *response);
 }
@@ -27,6 +26,7 @@ Verb AddSimulateVerb(CLI::App& app) {
   auto flags = std::make_shared<RequestFlags>();
   CLI::App* command = app.add_subcommand("simulate", "evaluate a model in this process");
   AddRequestFlags(command, flags.get());
+  command->add_flag("--quiet", flags->quiet, "no progress on stderr");
   return {command, [flags] { return RunSimulate(*flags); }};
 }
 

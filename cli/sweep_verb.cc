@@ -14,11 +14,11 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_split.h"
+#include "cli/evaluation_output.h"
 #include "cli/request_flags.h"
 #include "cli/verbs.h"
 #include "coordinator/analysis/sweep.h"
 #include "nlohmann/json.hpp"
-#include "worker/service/in_process.h"
 #include "worker/sim/catalogue.h"
 #include "worker/service/convert.h"
 
@@ -96,7 +96,7 @@ int RunSweep(const SweepFlags& flags) {
     candidate->set_id(c.id);
     for (const auto& [name, value] : c.parameters) (*candidate->mutable_parameters())[name] = value;
   }
-  absl::StatusOr<v1::EvaluateResponse> response = worker::EvaluateInProcess(*request);
+  absl::StatusOr<v1::EvaluateResponse> response = EvaluateHere(kVerb, flags.request, *request);
   if (!response.ok()) return Fail(kVerb, response.status(), kExitFailure);
 
   std::set<std::string> metric_set;
@@ -167,6 +167,7 @@ Verb AddSweepVerb(CLI::App& app) {
                    "name:start:stop:step (or :nCOUNT)[,other=value...] per swept parameter")
       ->required();
   command->add_flag("--csv", flags->csv, "print CSV (a decision matrix for `sprung topsis`)");
+  command->add_flag("--quiet", flags->request.quiet, "no progress on stderr");
   return {command, [flags] { return RunSweep(*flags); }};
 }
 

@@ -29,6 +29,8 @@ Verb AddDoeVerb(CLI::App& app);     // cli/doe_verb.cc: design and analyze exper
 Verb AddSweepVerb(CLI::App& app);   // cli/sweep_verb.cc: one-at-a-time sweeps, in-process
 Verb AddIdentifyVerb(CLI::App& app);  // cli/identify_verb.cc: identification from measurements
 Verb AddIterateVerb(CLI::App& app);   // cli/iterate_verb.cc: virtual iteration of inputs
+// cli/completion_verb.cc: a bash completion script from the definitions above.
+Verb AddCompletionVerb(CLI::App& app);
 
 }  // namespace sprung::cli
 

@@ -196,6 +196,12 @@ int main(int argc, char** argv) {
   // Every database write is timed and every stored evaluation counted (sprung_db_*,
   // sprung_evaluations_total), whether or not the HTTP port is on.
   sprung::metrics::Registry registry;
+  const sprung::BuildVersion& build = sprung::ThisBuild();
+  registry
+      .AddGauge("sprung_build_info", "the build that answers (always 1; its labels say which)",
+                {{"version", build.version}, {"commit", build.commit},
+                 {"build_type", build.build_type}})
+      ->Set(1);
   sprung::http::MeteredStudyStore metered_store(postgres->get(), &registry);
   sprung::storage::StudyStore* store = &metered_store;
   sprung::coordinator::GrpcEvaluatorOptions eval_options;

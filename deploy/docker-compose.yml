@@ -3,7 +3,6 @@
 #   docker compose -f deploy/docker-compose.yml run --rm cli submit /examples/zdt1-nsga2.yaml --watch
 # The coordinator finds the workers through Docker's DNS (dns:///worker:7071 resolves to every
 # replica) and balances over them with gRPC's round_robin policy.
-name: sprung
 
 services:
   postgres:

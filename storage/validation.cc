@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "absl/strings/str_cat.h"
+#include "common/text/suggest.h"
 
 namespace sprung::storage {
 
@@ -39,6 +40,17 @@ absl::Status ValidateGenerationCommit(const GenerationCommit& commit) {
         absl::StrCat("GenerationCommit.evaluations has eval_id ", *dup, " more than once"));
   }
   return absl::OkStatus();
+}
+
+absl::Status ValidateEvaluationFilter(const EvaluationFilter& filter) {
+  if (!filter.status.has_value()) return absl::OkStatus();
+  const std::vector<std::string> known = {"ok", "invalid", "failed"};
+  if (std::find(known.begin(), known.end(), *filter.status) != known.end()) {
+    return absl::OkStatus();
+  }
+  return absl::InvalidArgumentError(absl::StrCat("status: unknown evaluation status '",
+                                                 *filter.status, "' ",
+                                                 text::KnownNamesHint(*filter.status, known)));
 }
 
 }  // namespace sprung::storage

@@ -15,6 +15,11 @@ absl::Status ValidateNewStudy(const StudyRecord& study);
 // checkpoint's generation differs from the commit's, or two evaluations share an eval_id.
 absl::Status ValidateGenerationCommit(const GenerationCommit& commit);
 
+// INVALID_ARGUMENT naming `status` when filter.status is set and not "ok", "invalid" or
+// "failed" (with the nearest of them), so a misspelt filter is refused rather than matching
+// nothing.
+absl::Status ValidateEvaluationFilter(const EvaluationFilter& filter);
+
 }  // namespace sprung::storage
 
 #endif  // SPRUNG_STORAGE_VALIDATION_H_

@@ -140,3 +140,7 @@ add_dependencies(sprung_examples_test sprung sprung-worker sprung-coordinator)
 # The built-in models written as definitions (models/*.yaml) against their compiled topologies.
 sprung_test(sprung_defined_models_test SOURCES defined_models_test.cc
   LIBS sprung_test_support sprung_cli_client sprung_worker_service sprung_sim)
+
+# docs/cli.md's help blocks against every verb's --help, and the bash completion script.
+sprung_test(sprung_cli_reference_test SOURCES cli_reference_test.cc LIBS sprung_test_support)
+add_dependencies(sprung_cli_reference_test sprung)

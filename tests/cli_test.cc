@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "absl/strings/str_cat.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "nlohmann/json.hpp"
@@ -192,20 +193,34 @@ TEST(Versions, EveryBinaryPrintsItsVersionCommitAndBuildTypeAndTheyAgree) {
   std::set<std::string> builds;
   for (const char* binary : {"cli/sprung", "worker/sprung-worker",
                              "coordinator/sprung-coordinator"}) {
-    absl::StatusOr<std::string> path = testing::BuiltBinary(binary);
-    ASSERT_TRUE(path.ok()) << path.status();
-    testing::ChildProcessOptions options;
-    options.binary = *path;
-    options.args = {"--version"};
-    absl::StatusOr<testing::CommandResult> r = testing::RunCommand(options, absl::Seconds(30));
-    ASSERT_TRUE(r.ok()) << r.status();
-    EXPECT_EQ(r->exit.code, 0) << binary << ": " << r->exit.ToString() << r->stderr_text;
+    absl::StatusOr<std::string> printed = testing::VersionOutput(binary);
+    ASSERT_TRUE(printed.ok()) << printed.status();
     std::smatch m;
-    ASSERT_TRUE(std::regex_match(r->stdout_text, m, line)) << binary << ": " << r->stdout_text;
+    ASSERT_TRUE(std::regex_match(*printed, m, line)) << binary << ": " << *printed;
     EXPECT_EQ(std::string(binary).substr(std::string(binary).find('/') + 1), m[1].str());
     builds.insert(m[2].str() + " " + m[3].str() + " " + m[5].str());
   }
   EXPECT_EQ(builds.size(), 1u) << "the binaries disagree about their build";
+}
+
+// A running worker says which build it is in its ListModels answer, as its --version does.
+TEST(Versions, AWorkerReportsItsBuildInListModels) {
+  absl::StatusOr<std::unique_ptr<testing::WorkerProcess>> worker =
+      testing::WorkerProcess::Start({});
+  ASSERT_TRUE(worker.ok()) << "cannot start sprung-worker: " << worker.status();
+  absl::StatusOr<std::string> version = testing::VersionOutput("worker/sprung-worker");
+  ASSERT_TRUE(version.ok()) << version.status();
+
+  const testing::CommandResult brief =
+      Sprung({"models", "--worker", (*worker)->address(), "--brief"});
+  ASSERT_EQ(brief.exit.code, 0) << brief.stderr_text;
+  EXPECT_EQ(brief.stdout_text.substr(0, brief.stdout_text.find('\n') + 1),
+            absl::StrCat("worker ", (*worker)->address(), ": ", *version));
+  const testing::CommandResult json = Sprung({"models", "--worker", (*worker)->address(), "--json"});
+  ASSERT_EQ(json.exit.code, 0) << json.stderr_text;
+  EXPECT_EQ(ParseJson(json)["build"]["program"], "sprung-worker");
+  // The CLI's own catalogue has no worker build to report.
+  EXPECT_FALSE(ParseJson(Sprung({"models", "--json"})).contains("build"));
 }
 
 }  // namespace

@@ -396,6 +396,35 @@ TEST_F(DashboardTest, MetricsMoveByTheEvaluationsTheStudyRanAndHistogramsAreWell
   EXPECT_GT(counts["sprung_worker_call_seconds{outcome=\"ok\"}"], 0.0);
 }
 
+// The build that answers, on /api/version, /readyz and /metrics, is the one that
+// `sprung-coordinator --version` names.
+TEST_F(DashboardTest, TheCoordinatorSaysWhichBuildAnswers) {
+  absl::StatusOr<std::string> line = testing::VersionOutput("coordinator/sprung-coordinator");
+  ASSERT_TRUE(line.ok()) << line.status();
+
+  auto version = HttpGet(*http_, "/api/version");
+  ASSERT_TRUE(version.ok()) << version.status();
+  ASSERT_EQ(version->status, 200) << version->body;
+  const nlohmann::json v = nlohmann::json::parse(version->body);
+  EXPECT_EQ(*line,
+            absl::StrCat(v["program"].get<std::string>(), " ", v["version"].get<std::string>(),
+                         " (commit ", v["commit"].get<std::string>(), ", ",
+                         v["build_type"].get<std::string>(), ")\n"));
+  EXPECT_EQ(v["program"], "sprung-coordinator");
+
+  auto ready = HttpGet(*http_, "/readyz");
+  ASSERT_TRUE(ready.ok()) << ready.status();
+  EXPECT_EQ(nlohmann::json::parse(ready->body)["build"], v);
+
+  auto metrics = HttpGet(*http_, "/metrics");
+  ASSERT_TRUE(metrics.ok()) << metrics.status();
+  EXPECT_THAT(metrics->body,
+              HasSubstr(absl::StrCat("sprung_build_info{build_type=\"",  // labels sorted
+                                     v["build_type"].get<std::string>(), "\",commit=\"",
+                                     v["commit"].get<std::string>(), "\",version=\"",
+                                     v["version"].get<std::string>(), "\"} 1\n")));
+}
+
 TEST_F(DashboardTest, HealthzIsUpAndReadyzNeedsTheDatabaseAndAWorker) {
   auto health = HttpGet(*http_, "/healthz");
   ASSERT_TRUE(health.ok()) << health.status();

@@ -13,6 +13,7 @@
 
 #include "gtest/gtest.h"
 #include "tests/support/binaries.h"
+#include "tests/support/child_process.h"
 #include "yaml-cpp/yaml.h"
 
 namespace sprung {
@@ -80,6 +81,23 @@ TEST(DeployCompose, EveryBuildTargetExistsInTheDockerfile) {
     EXPECT_TRUE(targets.count(it->second["build"]["target"].as<std::string>()))
         << it->first.as<std::string>();
   }
+}
+
+// Debian 12's only Compose client is docker-compose 1.29, which refuses a top-level `name:`;
+// the project name comes from deploy/.env instead, which 1.x and v2 both read from the file's
+// directory (docs/operations.md).
+TEST(DeployCompose, DebiansComposeClientAcceptsTheFileAndTheProjectIsNamedSprung) {
+  const YAML::Node compose = LoadAll("docker-compose.yml").at(0);
+  EXPECT_FALSE(compose["name"].IsDefined()) << "docker-compose 1.29 refuses a top-level name:";
+  EXPECT_NE(ReadFile(DeployPath(".env")).find("\nCOMPOSE_PROJECT_NAME=sprung\n"),
+            std::string::npos);
+  testing::ChildProcessOptions options;
+  options.binary = "/usr/bin/env";  // docker-compose from PATH (scripts/packages-test.txt)
+  options.args = {"docker-compose", "-f", DeployPath("docker-compose.yml"), "config", "-q"};
+  absl::StatusOr<testing::CommandResult> r = testing::RunCommand(options, absl::Minutes(2));
+  ASSERT_TRUE(r.ok()) << r.status();
+  EXPECT_EQ(r->exit.code, 0) << "docker-compose config (install it: scripts/bootstrap --tests):\n"
+                             << r->stderr_text;
 }
 
 TEST(Dockerfile, RuntimeImagesRunAsAnUnprivilegedUser) {

@@ -10,6 +10,7 @@
 
 #include "Eigen/Dense"
 #include "absl/strings/str_cat.h"
+#include "common/text/suggest.h"
 #include "absl/strings/str_join.h"
 #include "common/status_macros.h"
 #include "coordinator/analysis/distributions.h"
@@ -88,7 +89,9 @@ absl::StatusOr<std::vector<std::vector<int>>> ResolveTerms(const DoeData& data,
     for (const std::string& name : options.terms[t]) {
       auto it = index.find(name);
       if (it == index.end()) {
-        return absl::InvalidArgumentError(absl::StrCat("terms[", t, "]: unknown factor ", name));
+        return absl::InvalidArgumentError(absl::StrCat("terms[", t, "]: unknown factor '", name,
+                                                       "' ",
+                                                       text::KnownNamesHint(name, data.factor_names)));
       }
       term.push_back(it->second);
     }

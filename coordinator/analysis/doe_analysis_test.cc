@@ -102,7 +102,7 @@ TEST(AnalyzeDoe, RefusesUnknownTermsAndConstantFactors) {
   options.terms = {{"A"}, {"Z"}};
   absl::StatusOr<DoeFit> fit = AnalyzeDoe(TwoByTwo(), options);
   ASSERT_EQ(fit.status().code(), absl::StatusCode::kInvalidArgument);
-  EXPECT_NE(fit.status().message().find("terms[1]: unknown factor Z"), std::string::npos);
+  EXPECT_NE(fit.status().message().find("terms[1]: unknown factor 'Z' (known: "), std::string::npos);
   DoeData data = TwoByTwo();
   for (auto& row : data.factors) row[1] = 5;
   fit = AnalyzeDoe(data, {});

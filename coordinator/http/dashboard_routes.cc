@@ -10,12 +10,23 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_split.h"
 #include "cli/study_output.h"
+#include "common/version/version.h"
 #include "coordinator/http/static_files.h"
 #include "coordinator/service/study_convert.h"
+#include "storage/validation.h"
 
 namespace sprung::http {
 
 namespace {
+
+// The build that answers (/readyz, /api/version; the dashboard's header shows it).
+nlohmann::json BuildJson() {
+  const BuildVersion& b = ThisBuild();
+  return {{"program", "sprung-coordinator"},
+          {"version", b.version},
+          {"commit", b.commit},
+          {"build_type", b.build_type}};
+}
 
 constexpr int kMaxEvaluationPage = 10000;
 // Hypervolumes read for the convergence plot: every generation up to this many, else a
@@ -83,7 +94,9 @@ HttpResponse DashboardRoutes::Handle(const HttpRequest& request) {
     response = HttpResponse{200, "text/plain; charset=utf-8", "ok\n", {}};
   } else if (request.path == "/readyz") {
     const Readiness r = readiness_->Check();
-    response = Json(r.ready ? 200 : 503, r.ToJson());
+    nlohmann::json body = r.ToJson();
+    body["build"] = BuildJson();
+    response = Json(r.ready ? 200 : 503, body);
   } else if (request.path == "/metrics") {
     response = HttpResponse{200, "text/plain; version=0.0.4; charset=utf-8",
                             registry_->Exposition(), {}};
@@ -280,6 +293,7 @@ absl::StatusOr<HttpResponse> DashboardRoutes::Api(const HttpRequest& request,
                                                   const std::string& caller) {
   std::vector<std::string> parts =
       absl::StrSplit(request.path.substr(std::string("/api/").size()), '/', absl::SkipEmpty());
+  if (parts.size() == 1 && parts[0] == "version") return Json(200, BuildJson());
   if (parts.empty() || parts[0] != "studies" || parts.size() > 3) {
     return absl::NotFoundError(absl::StrCat("no API endpoint ", request.path));
   }
@@ -336,12 +350,9 @@ absl::StatusOr<HttpResponse> DashboardRoutes::Api(const HttpRequest& request,
       filter.generation = static_cast<int>(*g);
     }
     if (auto it = request.query.find("status"); it != request.query.end()) {
-      if (it->second != "ok" && it->second != "invalid" && it->second != "failed") {
-        return absl::InvalidArgumentError(
-            absl::StrCat("status: '", it->second, "' is not ok, invalid or failed"));
-      }
       filter.status = it->second;
     }
+    SPRUNG_RETURN_IF_ERROR(storage::ValidateEvaluationFilter(filter));
     auto rows = store_->ListEvaluations(id, filter);
     if (!rows.ok()) return rows.status();
     nlohmann::json out = nlohmann::json::array();

@@ -9,6 +9,7 @@
 #include "boost/asio/post.hpp"
 #include "coordinator/service/studies_service.h"
 #include "coordinator/service/study_convert.h"
+#include "storage/validation.h"
 #include "worker/service/grpc_status.h"
 
 namespace sprung::coordinator {
@@ -168,6 +169,10 @@ class ListEvaluationsReactor : public grpc::ServerWriteReactor<v1::StoredEvaluat
       auto study = service_->LookupStudy(id_, caller_);
       if (!study.ok()) {
         Finish(worker::ToGrpcStatus(study.status()));
+        return;
+      }
+      if (absl::Status s = storage::ValidateEvaluationFilter(filter_); !s.ok()) {
+        Finish(worker::ToGrpcStatus(s));
         return;
       }
     }

@@ -5,6 +5,8 @@
 #include <cstdlib>
 
 #include "absl/strings/str_cat.h"
+#include "absl/time/time.h"
+#include "tests/support/child_process.h"
 
 namespace sprung::testing {
 namespace {
@@ -40,5 +42,20 @@ absl::StatusOr<std::string> BuiltBinary(const std::string& relative) {
 
 absl::StatusOr<std::string> WorkerBinary() { return BuiltBinary("worker/sprung-worker"); }
 absl::StatusOr<std::string> CliBinary() { return BuiltBinary("cli/sprung"); }
+
+absl::StatusOr<std::string> VersionOutput(const std::string& relative) {
+  absl::StatusOr<std::string> path = BuiltBinary(relative);
+  if (!path.ok()) return path.status();
+  ChildProcessOptions options;
+  options.binary = *path;
+  options.args = {"--version"};
+  absl::StatusOr<CommandResult> r = RunCommand(options, absl::Seconds(30));
+  if (!r.ok()) return r.status();
+  if (!r->exit.success()) {
+    return absl::InternalError(absl::StrCat(relative, " --version: ", r->exit.ToString(), " ",
+                                            r->stderr_text));
+  }
+  return r->stdout_text;
+}
 
 }  // namespace sprung::testing

@@ -19,6 +19,10 @@ absl::StatusOr<std::string> BuiltBinary(const std::string& relative);
 absl::StatusOr<std::string> WorkerBinary();  // worker/sprung-worker
 absl::StatusOr<std::string> CliBinary();     // cli/sprung
 
+// What `<relative> --version` prints (one line, with its newline); an error when the binary
+// is missing, does not exit 0 within 30 s.
+absl::StatusOr<std::string> VersionOutput(const std::string& relative);
+
 }  // namespace sprung::testing
 
 #endif  // SPRUNG_TESTS_SUPPORT_BINARIES_H_

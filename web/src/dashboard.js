@@ -463,6 +463,14 @@
     statusLine.textContent = 'report generated ' + new Date(b.generated_at_ms).toLocaleString();
     renderStudy(b);
   } else {
+    // Which build answers, beside the Sprung link (GET /api/version).
+    getJson('/api/version').then((v) => {
+      const span = document.createElement('span');
+      span.id = 'build';
+      span.className = 'count';
+      span.textContent = v.program + ' ' + v.version + ' (' + v.commit + ', ' + v.build_type + ')';
+      statusLine.before(span, ' ');
+    }).catch(() => {});
     window.addEventListener('hashchange', navigate);
     navigate();
   }

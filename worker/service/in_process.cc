@@ -31,13 +31,15 @@ v1::Evaluation EvaluateCandidate(const sim::PreparedRequest& prepared,
   }
 }
 
-absl::StatusOr<v1::EvaluateResponse> EvaluateInProcess(const v1::EvaluateRequest& request,
-                                                       const sim::Limits& limits) {
+absl::StatusOr<v1::EvaluateResponse> EvaluateInProcess(
+    const v1::EvaluateRequest& request, const sim::Limits& limits,
+    const std::function<void(int done)>& on_candidate) {
   absl::StatusOr<std::unique_ptr<sim::PreparedRequest>> prepared = PrepareRequest(request, limits);
   if (!prepared.ok()) return prepared.status();
   v1::EvaluateResponse response;
   for (const v1::Candidate& candidate : request.candidates()) {
     *response.add_evaluations() = EvaluateCandidate(**prepared, candidate);
+    if (on_candidate) on_candidate(response.evaluations_size());
   }
   return response;
 }

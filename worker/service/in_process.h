@@ -5,6 +5,7 @@
 #ifndef SPRUNG_WORKER_SERVICE_IN_PROCESS_H_
 #define SPRUNG_WORKER_SERVICE_IN_PROCESS_H_
 
+#include <functional>
 #include <memory>
 
 #include "absl/status/statusor.h"
@@ -24,8 +25,10 @@ v1::Evaluation EvaluateCandidate(const sim::PreparedRequest& prepared,
                                  const v1::Candidate& candidate);
 
 // Prepares `request` and evaluates its candidates in order. `response.worker` is left empty.
-absl::StatusOr<v1::EvaluateResponse> EvaluateInProcess(const v1::EvaluateRequest& request,
-                                                       const sim::Limits& limits = {});
+// `on_candidate` (may be empty) is told the number of candidates done after each one.
+absl::StatusOr<v1::EvaluateResponse> EvaluateInProcess(
+    const v1::EvaluateRequest& request, const sim::Limits& limits = {},
+    const std::function<void(int done)>& on_candidate = {});
 
 }  // namespace sprung::worker
 

@@ -8,6 +8,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "boost/asio/post.hpp"
+#include "common/version/version.h"
 #include "boost/asio/thread_pool.hpp"
 #include "worker/service/convert.h"
 #include "worker/service/grpc_status.h"
@@ -63,13 +64,25 @@ int ResolveThreads(int requested) {
   if (requested > 0) return requested;
   return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
 }
+
+// The catalogue, with this build's version so that a client can tell which build answered.
+v1::ListModelsResponse CatalogueOfThisBuild() {
+  v1::ListModelsResponse catalogue = ToProto(sim::GetCatalogue());
+  const BuildVersion& b = ThisBuild();
+  v1::BuildInfo* build = catalogue.mutable_build();
+  build->set_program("sprung-worker");
+  build->set_version(b.version);
+  build->set_commit(b.commit);
+  build->set_build_type(b.build_type);
+  return catalogue;
+}
 }  // namespace
 
 SimulatorService::SimulatorService(const SimulatorServiceOptions& options)
     : options_(options),
       worker_name_(options.worker_name),
       threads_(ResolveThreads(options.threads)),
-      catalogue_(ToProto(sim::GetCatalogue())),
+      catalogue_(CatalogueOfThisBuild()),
       cache_(options.prepared_cache),
       pool_(std::make_unique<Pool>(threads_)) {}
 

@@ -8,6 +8,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
+#include "common/text/suggest.h"
 #include "common/status_macros.h"
 
 namespace sprung::sim {
@@ -163,7 +164,8 @@ absl::StatusOr<ChannelsTable> ParseChannelsCsv(std::string_view text,
         if (time_col == header.size()) {
           return absl::InvalidArgumentError(
               absl::StrCat(source, ": time_column: '", options.time_column,
-                           "' is not in the header (has: ", absl::StrJoin(header, ", "), ")"));
+                           "' is not in the header ",
+                           text::KnownNamesHint(options.time_column, header)));
         }
       }
       if (options.channels.empty()) {
@@ -173,10 +175,17 @@ absl::StatusOr<ChannelsTable> ParseChannelsCsv(std::string_view text,
       } else {
         for (const std::string& name : options.channels) {
           const std::size_t c = find(name);
-          if (c == header.size() || c == time_col) {
+          if (c != header.size() && c == time_col) {
             return absl::InvalidArgumentError(absl::StrCat(
-                source, ": channels: column '", name, "' is not a channel of the header (has: ",
-                absl::StrJoin(header, ", "), "; time column '", header[time_col], "')"));
+                source, ": channels: column '", name, "' is the time column, not a channel"));
+          }
+          if (c == header.size()) {
+            std::vector<std::string> channels = header;
+            if (time_col < header.size()) channels.erase(channels.begin() + time_col);
+            return absl::InvalidArgumentError(
+                absl::StrCat(source, ": channels: column '", name,
+                             "' is not a channel of the header ",
+                             text::KnownNamesHint(name, channels)));
           }
           cols.push_back(c);
         }

@@ -105,10 +105,14 @@ TEST(ParseChannelsCsv, NanOrTextNamesTheLineAndColumn) {
 TEST(ParseChannelsCsv, MissingChannelOrTimeColumnNamesTheOptionAndTheHeader) {
   CsvChannelsOptions missing;
   missing.channels = {"fl", "rr"};
-  ExpectInvalid(kLinear, missing, "csv: channels: column 'rr' is not a channel of the header");
+  ExpectInvalid(kLinear, missing,
+                "csv: channels: column 'rr' is not a channel of the header (did you mean 'fr'? "
+                "known: fl, fr)");
+  missing.channels = {"time"};
+  ExpectInvalid(kLinear, missing, "csv: channels: column 'time' is the time column, not a channel");
   CsvChannelsOptions time;
   time.time_column = "t";
-  ExpectInvalid(kLinear, time, "csv: time_column: 't' is not in the header (has: time, fl, fr)");
+  ExpectInvalid(kLinear, time, "csv: time_column: 't' is not in the header (known: time, fl, fr)");
 }
 
 TEST(ParseChannelsCsv, TooFewRowsDuplicateNamesAndABadRateAreRejected) {

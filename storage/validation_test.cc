@@ -1,0 +1,32 @@
+#include "storage/validation.h"
+
+#include "gmock/gmock.h"
+#include "gtest/gtest.h"
+
+namespace sprung::storage {
+namespace {
+
+using ::testing::HasSubstr;
+
+TEST(ValidateEvaluationFilter, AcceptsNoStatusAndTheThreeStoredOnes) {
+  EXPECT_TRUE(ValidateEvaluationFilter({}).ok());
+  for (const char* status : {"ok", "invalid", "failed"}) {
+    EvaluationFilter filter;
+    filter.status = status;
+    EXPECT_TRUE(ValidateEvaluationFilter(filter).ok()) << status;
+  }
+}
+
+TEST(ValidateEvaluationFilter, RefusesAnUnknownStatusNamingTheFieldAndTheNearest) {
+  EvaluationFilter filter;
+  filter.status = "OK";  // stored statuses are lower case
+  const absl::Status s = ValidateEvaluationFilter(filter);
+  EXPECT_EQ(s.code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_THAT(s.message(), HasSubstr("status: unknown evaluation status 'OK'"));
+  EXPECT_THAT(s.message(), HasSubstr("did you mean 'ok'?"));
+  filter.status = "faild";
+  EXPECT_THAT(ValidateEvaluationFilter(filter).message(), HasSubstr("did you mean 'failed'?"));
+}
+
+}  // namespace
+}  // namespace sprung::storage
