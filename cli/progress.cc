@@ -32,7 +32,8 @@ Progress::Progress(std::string verb, Mode mode, std::ostream* out, bool upper_bo
       out_(out),
       upper_bound_total_(upper_bound_total),
       now_(now ? std::move(now) : std::function<absl::Time()>(&absl::Now)),
-      start_(now_()) {}
+      start_(now_()),
+      start_of_unit_(start_) {}
 
 Progress::~Progress() { Finish(); }
 
@@ -44,7 +45,8 @@ std::string Progress::Duration(double seconds) {
 }
 
 std::string Progress::Line(std::string_view phase, int64_t done, int64_t total,
-                           bool upper_bound, double rate, int width) {
+                           bool upper_bound, double rate, std::string_view unit,
+                           int width) {
   std::string line;
   const bool known = total > 0 && total >= done;
   if (known && width > 0) {
@@ -53,7 +55,7 @@ std::string Progress::Line(std::string_view phase, int64_t done, int64_t total,
   }
   absl::StrAppend(&line, done);
   if (known) absl::StrAppend(&line, "/", upper_bound ? "max " : "", total);
-  absl::StrAppend(&line, " evals");
+  absl::StrAppend(&line, " ", std::string(unit));
   if (rate > 0) {
     absl::StrAppend(&line, "  ", rate >= 10 ? absl::StrFormat("%.0f", rate)
                                             : absl::StrFormat("%.1f", rate), "/s");
@@ -65,11 +67,17 @@ std::string Progress::Line(std::string_view phase, int64_t done, int64_t total,
   return line;
 }
 
-void Progress::Update(std::string_view phase, int64_t done, int64_t total) {
+void Progress::Update(std::string_view phase, int64_t done, int64_t total,
+                      std::string_view unit) {
   if (mode_ == Mode::kNone) return;
   std::lock_guard<std::mutex> lock(mu_);
   if (finished_) return;
+  const absl::Time now = now_();
+  // A new count starts its rate from where the last one ended.
+  if (!unit_.empty() && unit != unit_) start_of_unit_ = last_update_;
+  last_update_ = now;
   phase_ = std::string(phase);
+  unit_ = std::string(unit);
   done_ = done;
   total_ = total;
   Write(false);
@@ -117,17 +125,19 @@ void Progress::Write(bool force) {
   if (!force && now - last_written_ < interval) return;
   last_written_ = now;
   const double elapsed = absl::ToDoubleSeconds(now - start_);
-  const double rate = elapsed > 0 ? done_ / elapsed : 0;
+  const double counting = absl::ToDoubleSeconds(now - start_of_unit_);
+  const double rate = counting > 0 ? done_ / counting : 0;
   if (mode_ == Mode::kJson) {
-    nlohmann::json j{{"verb", verb_},   {"event", "progress"}, {"phase", phase_},
-                     {"done", done_},   {"total", total_},     {"rate", rate},
-                     {"eta_seconds", nullptr}, {"elapsed_seconds", elapsed}};
+    nlohmann::json j{{"verb", verb_},         {"event", "progress"}, {"phase", phase_},
+                     {"done", done_},         {"total", total_},     {"unit", unit_},
+                     {"rate", rate},          {"eta_seconds", nullptr},
+                     {"elapsed_seconds", elapsed}};
     if (rate > 0 && total_ >= done_) j["eta_seconds"] = (total_ - done_) / rate;
     *out_ << j.dump() << std::endl;
     return;
   }
   std::string line = absl::StrCat("sprung ", verb_, " ",
-                                  Line(phase_, done_, total_, upper_bound_total_, rate));
+                                  Line(phase_, done_, total_, upper_bound_total_, rate, unit_));
   if (mode_ == Mode::kLines) {
     *out_ << line << std::endl;
     return;

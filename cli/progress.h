@@ -12,7 +12,8 @@
 //   85/s  eta max 1m32s".
 // - kLines (not a terminal): the same text as plain lines, at most one per kLineInterval.
 // - kJson (--json): JSON lines {"verb", "event": "progress"|"note"|"done", "phase", "done",
-//   "total", "rate", "eta_seconds", "elapsed_seconds", "message"}, progress at most once a second.
+//   "total", "unit", "rate", "eta_seconds", "elapsed_seconds", "message"}, progress at most
+//   once a second.
 // - kNone (--quiet): nothing.
 // Notes are never dropped; progress updates in between the bounded rate are. The total is an
 // count or an upper bound (0: unknown); below `done`, the bar shows no total and no ETA.
@@ -49,7 +50,9 @@ class Progress {
   Progress(const Progress&) = delete;
   Progress& operator=(const Progress&) = delete;
 
-  void Update(std::string_view phase, int64_t done, int64_t total);
+  // `unit` names what `done` counts ("evals", "rows", "fronts").
+  void Update(std::string_view phase, int64_t done, int64_t total,
+              std::string_view unit = "evals");
   void Note(std::string_view message);
   // Ends the live line (a newline) and, in kJson, writes the "done" event. Idempotent.
   void Finish();
@@ -57,7 +60,8 @@ class Progress {
   // The bar's text without the verb, e.g. "[####--] 12/40 evals  3.0/s  eta 9s  phase"
   // (exposed for tests). `width` is the bar's number of cells.
   static std::string Line(std::string_view phase, int64_t done, int64_t total,
-                          bool upper_bound, double rate, int width = 20);
+                          bool upper_bound, double rate, std::string_view unit = "evals",
+                          int width = 20);
   // "9s", "1m32s", "2h05m".
   static std::string Duration(double seconds);
 
@@ -72,7 +76,10 @@ class Progress {
   const std::function<absl::Time()> now_;
   const absl::Time start_;
   std::mutex mu_;
+  absl::Time start_of_unit_;  // when the count of unit_ began
+  absl::Time last_update_;
   std::string phase_;
+  std::string unit_;  // empty before the first Update
   int64_t done_ = 0;
   int64_t total_ = 0;
   absl::Time last_written_ = absl::InfinitePast();

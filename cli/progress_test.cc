@@ -29,16 +29,16 @@ std::vector<std::string> Lines(const std::string& s) {
 
 TEST(ProgressLine, BarCountRateAndEtaFromTheFigures) {
   // 25 of 100 at 5/s: a quarter of the cells, 75 left take 15 s.
-  EXPECT_EQ(Progress::Line("sweep c25", 25, 100, false, 5.0, 8),
+  EXPECT_EQ(Progress::Line("sweep c25", 25, 100, false, 5.0, "evals", 8),
             "[##------] 25/100 evals  5.0/s  eta 15s  sweep c25");
-  EXPECT_EQ(Progress::Line("", 25, 100, true, 50.0, 4),
-            "[#---] 25/max 100 evals  50/s  eta max 2s");
+  EXPECT_EQ(Progress::Line("", 25, 100, true, 50.0, "rows", 4),
+            "[#---] 25/max 100 rows  50/s  eta max 2s");
 }
 
 TEST(ProgressLine, NoTotalOrEtaWhenTheTotalIsUnknownOrPassed) {
   EXPECT_EQ(Progress::Line("p", 7, 0, false, 2.0), "7 evals  2.0/s  p");
   EXPECT_EQ(Progress::Line("p", 120, 100, true, 2.0), "120 evals  2.0/s  p");
-  EXPECT_EQ(Progress::Line("p", 0, 100, false, 0.0, 2), "[--] 0/100 evals  p");
+  EXPECT_EQ(Progress::Line("p", 0, 100, false, 0.0, "evals", 2), "[--] 0/100 evals  p");
 }
 
 TEST(ProgressLine, DurationsInSecondsMinutesAndHours) {
@@ -108,6 +108,23 @@ TEST(Progress, JsonLinesCarryEveryFigure) {
   EXPECT_DOUBLE_EQ(progress["eta_seconds"].get<double>(), 6.0);
   EXPECT_EQ(nlohmann::json::parse(lines[1])["message"], "iteration 1: error 0.1");
   EXPECT_EQ(nlohmann::json::parse(lines[2])["event"], "done");
+}
+
+TEST(Progress, ANewUnitStartsItsRateAgain) {
+  FakeClock clock;
+  std::ostringstream out;
+  Progress p("report", Progress::Mode::kJson, &out, false, clock.Fn());
+  clock.t += absl::Seconds(10);
+  p.Update("reading evaluations", 1000, 1000, "rows");  // 100 rows/s
+  clock.t += absl::Seconds(2);
+  p.Update("reading fronts", 4, 10, "fronts");  // 4 fronts in the 2 s since the rows
+  const std::vector<std::string> lines = Lines(out.str());
+  ASSERT_EQ(lines.size(), 2u) << out.str();
+  EXPECT_DOUBLE_EQ(nlohmann::json::parse(lines[0])["rate"].get<double>(), 100.0);
+  const nlohmann::json fronts = nlohmann::json::parse(lines[1]);
+  EXPECT_EQ(fronts["unit"], "fronts");
+  EXPECT_DOUBLE_EQ(fronts["rate"].get<double>(), 2.0);
+  EXPECT_DOUBLE_EQ(fronts["eta_seconds"].get<double>(), 3.0);
 }
 
 TEST(Progress, QuietPrintsNothing) {

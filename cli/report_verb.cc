@@ -16,6 +16,7 @@
 #include "absl/strings/str_cat.h"
 #include "absl/time/clock.h"
 #include "cli/client/studies_client.h"
+#include "cli/progress.h"
 #include "cli/verbs.h"
 #include "common/security/bearer_tokens.h"
 #include "coordinator/http/view/http_fetch.h"
@@ -37,9 +38,10 @@ struct ReportFlags {
   std::string web_root;
   int evaluation_rows = 200;
   bool json = false;
+  bool quiet = false;
 };
 
-absl::StatusOr<nlohmann::json> BundleFromStudiesApi(const ReportFlags& f) {
+absl::StatusOr<nlohmann::json> BundleFromStudiesApi(const ReportFlags& f, Progress& progress) {
   StudiesClient client(f.coordinator);
   view::StudyData data;
   auto study = client.Get(f.id);
@@ -48,14 +50,21 @@ absl::StatusOr<nlohmann::json> BundleFromStudiesApi(const ReportFlags& f) {
   auto front = client.Front(f.id);
   if (!front.ok()) return front.status();
   data.front = *std::move(front);
-  auto evaluations = client.Evaluations(f.id);
+  const int64_t stored = data.study.evaluations_done();
+  auto evaluations = client.Evaluations(f.id, -1, "", [&](int64_t read) {
+    progress.Update("reading evaluations", read, stored, "rows");
+  });
   if (!evaluations.ok()) return evaluations.status();
   view::ConvergenceAccumulator convergence(data.study.spec());
   for (const auto& e : *evaluations) convergence.Add(e);
   std::map<int, double> hypervolumes;
-  for (int g : view::HypervolumeSampleGenerations(data.study.generation(), kMaxHypervolumeFronts)) {
-    auto front_g = client.Front(f.id, g);
-    if (front_g.ok()) hypervolumes[g] = front_g->hypervolume();
+  const std::vector<int> generations =
+      view::HypervolumeSampleGenerations(data.study.generation(), kMaxHypervolumeFronts);
+  for (std::size_t i = 0; i < generations.size(); ++i) {
+    progress.Update("reading fronts for the convergence plot", static_cast<int64_t>(i),
+                    static_cast<int64_t>(generations.size()), "fronts");
+    auto front_g = client.Front(f.id, generations[i]);
+    if (front_g.ok()) hypervolumes[generations[i]] = front_g->hypervolume();
   }
   data.convergence = convergence.ToJson(hypervolumes);
   data.evaluations_total = static_cast<int64_t>(evaluations->size());
@@ -103,7 +112,9 @@ int RunReport(const ReportFlags& f) {
     return Fail("report", absl::Status(s.code(), absl::StrCat("--web-root: ", s.message())),
                 f.web_root.empty() ? kExitFailure : kExitUsage);
   }
-  auto bundle = f.http.empty() ? BundleFromStudiesApi(f) : BundleFromHttp(f);
+  Progress progress("report", Progress::ModeFor(f.quiet, f.json), &std::cerr);
+  auto bundle = f.http.empty() ? BundleFromStudiesApi(f, progress) : BundleFromHttp(f);
+  progress.Finish();
   if (!bundle.ok()) return Fail("report", bundle.status(), kExitFailure);
   (*bundle)["generated_at_ms"] = absl::ToUnixMillis(absl::Now());
   auto html = view::ReportHtml(web_root, *bundle);
@@ -167,6 +178,7 @@ Verb AddReportVerb(CLI::App& app) {
                   "newest evaluations listed in the report (default 200)")
       ->check(CLI::Range(0, 1000000));
   cmd->add_flag("--json", f->json, "print what was written as JSON");
+  cmd->add_flag("--quiet", f->quiet, "no progress on stderr");
   return {cmd, [f] { return RunReport(*f); }};
 }
 

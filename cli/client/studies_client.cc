@@ -141,7 +141,8 @@ absl::StatusOr<v1::ParetoFront> StudiesClient::Front(const std::string& id, int 
 }
 
 absl::StatusOr<std::vector<v1::StoredEvaluation>> StudiesClient::Evaluations(
-    const std::string& id, int generation, const std::string& status) {
+    const std::string& id, int generation, const std::string& status,
+    const std::function<void(int64_t read)>& on_read) {
   if (!setup_.ok()) return setup_;
   grpc::ClientContext ctx;
   SetDeadline(ctx, absl::Minutes(5));
@@ -152,7 +153,10 @@ absl::StatusOr<std::vector<v1::StoredEvaluation>> StudiesClient::Evaluations(
   auto reader = stub_->ListEvaluations(&ctx, req);
   std::vector<v1::StoredEvaluation> out;
   v1::StoredEvaluation e;
-  while (reader->Read(&e)) out.push_back(e);
+  while (reader->Read(&e)) {
+    out.push_back(e);
+    if (on_read) on_read(static_cast<int64_t>(out.size()));
+  }
   absl::Status s = FromGrpc(reader->Finish());
   if (!s.ok()) return s;
   return out;

@@ -37,9 +37,10 @@ class StudiesClient {
   absl::StatusOr<v1::Decision> Decide(const std::string& id, const v1::DecisionSpec& decision);
   // The study's stored analyses and decisions.
   absl::StatusOr<v1::StudyResults> Results(const std::string& id);
-  absl::StatusOr<std::vector<v1::StoredEvaluation>> Evaluations(const std::string& id,
-                                                               int generation = -1,
-                                                               const std::string& status = "");
+  // `on_read` (may be empty) is told the number of rows read so far after each one.
+  absl::StatusOr<std::vector<v1::StoredEvaluation>> Evaluations(
+      const std::string& id, int generation = -1, const std::string& status = "",
+      const std::function<void(int64_t read)>& on_read = {});
 
  private:
   // Every call's deadline.
