@@ -396,6 +396,12 @@ TEST_F(DashboardTest, MetricsMoveByTheEvaluationsTheStudyRanAndHistogramsAreWell
   EXPECT_GT(counts["sprung_worker_call_seconds{outcome=\"ok\"}"], 0.0);
 }
 
+// /api/version without its "workers": the coordinator's own build, as /readyz's "build".
+nlohmann::json BuildOnly(nlohmann::json version) {
+  version.erase("workers");
+  return version;
+}
+
 // The build that answers, on /api/version, /readyz and /metrics, is the one that
 // `sprung-coordinator --version` names.
 TEST_F(DashboardTest, TheCoordinatorSaysWhichBuildAnswers) {
@@ -412,9 +418,18 @@ TEST_F(DashboardTest, TheCoordinatorSaysWhichBuildAnswers) {
                          v["build_type"].get<std::string>(), ")\n"));
   EXPECT_EQ(v["program"], "sprung-coordinator");
 
+  // Both workers, asked by the readiness probe, with what their --version says.
+  absl::StatusOr<std::string> worker_line = testing::VersionOutput("worker/sprung-worker");
+  ASSERT_TRUE(worker_line.ok()) << worker_line.status();
+  const std::string worker_build = worker_line->substr(0, worker_line->find('\n'));
+  ASSERT_EQ(v["workers"].size(), 2u) << v;
+  for (const auto& w : v["workers"]) EXPECT_EQ(w["build"], worker_build) << w;
+
   auto ready = HttpGet(*http_, "/readyz");
   ASSERT_TRUE(ready.ok()) << ready.status();
-  EXPECT_EQ(nlohmann::json::parse(ready->body)["build"], v);
+  const nlohmann::json r = nlohmann::json::parse(ready->body);
+  EXPECT_EQ(r["build"], BuildOnly(v));
+  for (const auto& w : r["workers"]) EXPECT_EQ(w["build"], worker_build) << w;
 
   auto metrics = HttpGet(*http_, "/metrics");
   ASSERT_TRUE(metrics.ok()) << metrics.status();
@@ -501,6 +516,13 @@ TEST_F(DashboardTest, ChromiumShowsTheRunningStudysProgressAndFront) {
   EXPECT_GT(shown_done, 0);
   EXPECT_LE(shown_done, now->evaluations_done());
   EXPECT_THAT(*dom, HasSubstr(absl::StrCat(" / ", study->evaluations_total(), " evaluations")));
+  // The header says which coordinator and worker builds answer.
+  absl::StatusOr<std::string> coordinator = testing::VersionOutput("coordinator/sprung-coordinator");
+  absl::StatusOr<std::string> worker = testing::VersionOutput("worker/sprung-worker");
+  ASSERT_TRUE(coordinator.ok() && worker.ok());
+  EXPECT_THAT(Element(*dom, "span", "build"),
+              HasSubstr(absl::StrCat(coordinator->substr(0, coordinator->find('\n')),
+                                     "; workers: ", worker->substr(0, worker->find('\n')))));
 
   // The front the page drew is exactly the stored front of the generation it names.
   int generation = -1;

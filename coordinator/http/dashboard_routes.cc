@@ -293,7 +293,14 @@ absl::StatusOr<HttpResponse> DashboardRoutes::Api(const HttpRequest& request,
                                                   const std::string& caller) {
   std::vector<std::string> parts =
       absl::StrSplit(request.path.substr(std::string("/api/").size()), '/', absl::SkipEmpty());
-  if (parts.size() == 1 && parts[0] == "version") return Json(200, BuildJson());
+  if (parts.size() == 1 && parts[0] == "version") {
+    nlohmann::json body = BuildJson();
+    body["workers"] = nlohmann::json::array();
+    for (const Readiness::Worker& w : readiness_->Check().workers) {
+      body["workers"].push_back({{"target", w.target}, {"build", w.build}});
+    }
+    return Json(200, body);
+  }
   if (parts.empty() || parts[0] != "studies" || parts.size() > 3) {
     return absl::NotFoundError(absl::StrCat("no API endpoint ", request.path));
   }

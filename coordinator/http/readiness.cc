@@ -1,6 +1,10 @@
 #include "coordinator/http/readiness.h"
 
+#include <algorithm>
+
+#include "absl/strings/str_cat.h"
 #include "coordinator/dispatch/grpc_evaluator.h"
+#include "sprung/v1/simulator.grpc.pb.h"
 
 namespace sprung::http {
 
@@ -26,12 +30,32 @@ const char* StateName(grpc_connectivity_state s) {
 // round trip.
 constexpr char kProbeStudyId[] = "readyz/probe";
 
+// "sprung-worker 0.1.0 (commit ..., RelWithDebInfo)" from the worker's ListModels, or "".
+std::string WorkerBuild(const std::shared_ptr<grpc::Channel>& channel,
+                        std::chrono::system_clock::time_point deadline) {
+  auto stub = v1::Simulator::NewStub(channel);
+  grpc::ClientContext ctx;
+  ctx.set_deadline(std::max(deadline, std::chrono::system_clock::now() +
+                                          std::chrono::milliseconds(200)));
+  v1::ListModelsResponse catalogue;
+  if (!stub->ListModels(&ctx, v1::ListModelsRequest(), &catalogue).ok() ||
+      !catalogue.has_build()) {
+    return "";
+  }
+  const v1::BuildInfo& b = catalogue.build();
+  return absl::StrCat(b.program(), " ", b.version(), " (commit ", b.commit(), ", ",
+                      b.build_type(), ")");
+}
+
 }  // namespace
 
 nlohmann::json Readiness::ToJson() const {
   nlohmann::json w = nlohmann::json::array();
   for (const auto& x : workers) {
-    w.push_back({{"target", x.target}, {"connected", x.connected}, {"state", x.state}});
+    w.push_back({{"target", x.target},
+                 {"connected", x.connected},
+                 {"state", x.state},
+                 {"build", x.build}});
   }
   return {{"ready", ready},
           {"database", {{"ok", database_ok}, {"error", database_error}}},
@@ -73,7 +97,8 @@ Readiness ReadinessProbe::Probe() {
     while (s != GRPC_CHANNEL_READY && t.channel->WaitForStateChange(s, deadline)) {
       s = t.channel->GetState(true);
     }
-    r.workers.push_back({t.name, s == GRPC_CHANNEL_READY, StateName(s)});
+    r.workers.push_back({t.name, s == GRPC_CHANNEL_READY, StateName(s),
+                         s == GRPC_CHANNEL_READY ? WorkerBuild(t.channel, deadline) : ""});
   }
   bool any_worker = false;
   for (const auto& w : r.workers) any_worker = any_worker || w.connected;

@@ -6,7 +6,8 @@
 //   workers: for each target of --workers, a gRPC channel of its own (not the dispatcher's,
 //     so probing never disturbs work) reaches the READY connectivity state within
 //     `worker_wait`. A dns:/// or ipv4: pool target is one channel that is READY as soon as
-//     any address behind it is.
+//     any address behind it is. A connected target is asked for its build (ListModels, within
+//     the same wait): "sprung-worker 0.1.0 (commit 6e3e486a1b2c, RelWithDebInfo)", or empty.
 //
 // Results are cached for `cache_for`, so a probe storm costs one round of checks.
 // Thread-safe.
@@ -40,6 +41,7 @@ struct Readiness {
     std::string target;
     bool connected = false;
     std::string state;  // "READY", "CONNECTING", "TRANSIENT_FAILURE", ...
+    std::string build;  // what the worker says it is (one replica of a pool); "" unknown
   };
   std::vector<Worker> workers;
   // {"ready", "database": {"ok", "error"}, "workers": [{"target", "connected", "state"}]}

@@ -468,7 +468,9 @@
       const span = document.createElement('span');
       span.id = 'build';
       span.className = 'count';
-      span.textContent = v.program + ' ' + v.version + ' (' + v.commit + ', ' + v.build_type + ')';
+      const workers = [...new Set(v.workers.map((w) => w.build).filter((b) => b))];
+      span.textContent = v.program + ' ' + v.version + ' (commit ' + v.commit + ', ' + v.build_type + ')' +
+        (workers.length ? '; workers: ' + workers.join(', ') : '');
       statusLine.before(span, ' ');
     }).catch(() => {});
     window.addEventListener('hashchange', navigate);
