@@ -13,6 +13,7 @@
 #include "cli/client/proto_file.h"
 #include "cli/topsis_flags.h"
 #include "cli/verbs.h"
+#include "common/text/suggest.h"
 #include "common/status_macros.h"
 #include "coordinator/analysis/analysis_json.h"
 #include "coordinator/analysis/csv_table.h"
@@ -73,10 +74,13 @@ int RunTopsis(const TopsisFlags& flags) {
   for (const TopsisCriterion& criterion : criteria) {
     absl::StatusOr<int> column = table->Column(criterion.name);
     if (!column.ok() || *column == 0) {
+      const std::vector<std::string> criteria_columns(table->header.begin() + 1,
+                                                      table->header.end());
       return Fail(kVerb,
-                  absl::InvalidArgumentError(absl::StrCat("--criteria ", criterion.name, ": ",
-                                                          flags.matrix_path,
-                                                          " has no such criterion column")),
+                  absl::InvalidArgumentError(absl::StrCat(
+                      "--criteria ", criterion.name, ": ", flags.matrix_path,
+                      " has no such criterion column ",
+                      text::KnownNamesHint(criterion.name, criteria_columns))),
                   kExitUsage);
     }
     columns.push_back(*column);

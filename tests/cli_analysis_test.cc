@@ -168,6 +168,10 @@ TEST(CliTopsis, UnknownCriterionIsAUsageErrorNamingIt) {
   const testing::CommandResult result = Sprung({"topsis", matrix.path(), "--criteria", "d:cost"});
   EXPECT_EQ(result.exit.code, 2);
   EXPECT_THAT(result.stderr_text, HasSubstr("--criteria d"));
+  // The criterion columns are listed (the first column names the alternatives).
+  EXPECT_THAT(result.stderr_text, HasSubstr("(known: a, b, c)"));
+  const testing::CommandResult near = Sprung({"topsis", matrix.path(), "--criteria", "A:cost"});
+  EXPECT_THAT(near.stderr_text, HasSubstr("did you mean 'a'?"));
 }
 
 // A three-point stiffness sweep at a held damping, in-process; its CSV is a TOPSIS matrix.

@@ -1,1 +1,1 @@
-sprung_folder_library(sprung_algorithms LIBS sprung_common nlohmann_json::nlohmann_json TEST_LIBS sprung_sim_benchmarks)
+sprung_folder_library(sprung_algorithms LIBS sprung_common sprung_text nlohmann_json::nlohmann_json TEST_LIBS sprung_sim_benchmarks)

@@ -180,6 +180,9 @@ TEST(CreateAlgorithm, RefusesAnUnknownNameListingTheKnownOnes) {
   const auto a = CreateAlgorithm(p, o);
   ASSERT_FALSE(a.ok());
   EXPECT_NE(a.status().message().find("nsga2, miga"), std::string::npos) << a.status();
+  o.name = "nsga";
+  EXPECT_NE(CreateAlgorithm(p, o).status().message().find("did you mean 'nsga2'?"),
+            std::string::npos);
   o.name = "miga";
   o.miga.elite_size = -1;
   EXPECT_NE(CreateAlgorithm(p, o).status().message().find("elite_size"), std::string::npos);

@@ -2,6 +2,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
+#include "common/text/suggest.h"
 
 namespace sprung::coordinator {
 
@@ -19,8 +20,9 @@ absl::StatusOr<std::unique_ptr<Algorithm>> CreateAlgorithm(const Problem& proble
     if (!a.ok()) return a.status();
     return std::unique_ptr<Algorithm>(std::move(a).value());
   }
-  return absl::InvalidArgumentError(absl::StrCat(
-      "unknown algorithm \"", options.name, "\"; known: ", absl::StrJoin(AlgorithmNames(), ", ")));
+  return absl::InvalidArgumentError(absl::StrCat("unknown algorithm '", options.name, "' ",
+                                                 text::KnownNamesHint(options.name,
+                                                                      AlgorithmNames())));
 }
 
 }  // namespace sprung::coordinator

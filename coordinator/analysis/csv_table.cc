@@ -9,6 +9,7 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_split.h"
 #include "absl/strings/string_view.h"
+#include "common/text/suggest.h"
 
 namespace sprung::analysis {
 namespace {
@@ -31,7 +32,8 @@ absl::StatusOr<int> CsvTable::Column(const std::string& name) const {
   for (std::size_t c = 0; c < header.size(); ++c) {
     if (header[c] == name) return static_cast<int>(c);
   }
-  return absl::NotFoundError(absl::StrCat(source, ": no column named ", name));
+  return absl::NotFoundError(absl::StrCat(source, ": no column named '", name, "' ",
+                                          text::KnownNamesHint(name, header)));
 }
 
 absl::StatusOr<double> CsvTable::Number(int row, int column) const {

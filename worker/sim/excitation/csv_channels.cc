@@ -8,8 +8,8 @@
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
-#include "common/text/suggest.h"
 #include "common/status_macros.h"
+#include "common/text/suggest.h"
 
 namespace sprung::sim {
 namespace {
