@@ -50,6 +50,23 @@ std::string Trimmed(std::string text) {
   return text;
 }
 
+// CLI11 lists an option's "Excludes:" and "Needs:" in the order of the options' addresses,
+// which differs from run to run: the page and the comparison use them sorted.
+std::string SortedRelations(const std::string& help) {
+  std::vector<std::string> lines = absl::StrSplit(help, '\n');
+  for (std::string& line : lines) {
+    for (const char* relation : {" Excludes: ", " Needs: "}) {
+      const std::size_t at = line.find(relation);
+      if (at == std::string::npos) continue;
+      const std::size_t from = at + std::string(relation).size();
+      std::vector<std::string> names = absl::StrSplit(line.substr(from), ' ', absl::SkipEmpty());
+      std::sort(names.begin(), names.end());
+      line = absl::StrCat(line.substr(0, from), absl::StrJoin(names, " "));
+    }
+  }
+  return absl::StrJoin(lines, "\n");
+}
+
 std::string Help(const std::vector<std::string>& verb) {
   std::vector<std::string> args = verb;
   args.push_back("--help");
@@ -57,7 +74,7 @@ std::string Help(const std::vector<std::string>& verb) {
   EXPECT_TRUE(r.ok()) << r.status();
   if (!r.ok()) return "";
   EXPECT_EQ(r->exit.code, 0) << absl::StrJoin(verb, " ") << ": " << r->stderr_text;
-  return Trimmed(r->stdout_text);
+  return SortedRelations(Trimmed(r->stdout_text));
 }
 
 // The names listed under "Subcommands:" of a help text.

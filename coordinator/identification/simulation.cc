@@ -116,6 +116,7 @@ absl::StatusOr<std::unique_ptr<Simulation>> Simulation::Create(
     scenario.solver.method = "fixed";
     scenario.solver.max_step =
         problem.budget.max_step > 0.0 ? problem.budget.max_step : std::min(dt / 4, kAutoMaxStep);
+    scenario.solver.min_step = scenario.solver.max_step * kMinStepFraction;
     for (const ChannelMap& m : problem.inputs) {
       sim::ExcitationSpec e;
       e.type = "series";

@@ -60,7 +60,7 @@ sim::ScenarioSpec ToSim(const v1::Scenario& scenario) {
     out.channels[channel] = ToSim(excitation);
   }
   out.solver = {scenario.solver().method(), scenario.solver().rtol(), scenario.solver().atol(),
-                scenario.solver().max_step()};
+                scenario.solver().max_step(), scenario.solver().min_step()};
   return out;
 }
 
@@ -142,12 +142,14 @@ v1::Scenario ToProto(const sim::ScenarioSpec& scenario) {
     (*out.mutable_channels())[channel] = ToProto(excitation);
   }
   if (scenario.solver.method != "" || scenario.solver.rtol != 0.0 ||
-      scenario.solver.atol != 0.0 || scenario.solver.max_step != 0.0) {
+      scenario.solver.atol != 0.0 || scenario.solver.max_step != 0.0 ||
+      scenario.solver.min_step != 0.0) {
     v1::Solver* solver = out.mutable_solver();
     solver->set_method(scenario.solver.method);
     solver->set_rtol(scenario.solver.rtol);
     solver->set_atol(scenario.solver.atol);
     solver->set_max_step(scenario.solver.max_step);
+    solver->set_min_step(scenario.solver.min_step);
   }
   return out;
 }

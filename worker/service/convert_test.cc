@@ -35,6 +35,12 @@ v1::EvaluateRequest EveryRequestField() {
   (*scenario->mutable_excitation()->mutable_parameters())["seed"] = 7.0;
   v1::Excitation& rear = (*scenario->mutable_channels())["rear"];
   rear.set_type("step");
+  v1::Solver* solver = scenario->mutable_solver();
+  solver->set_method("rk4");
+  solver->set_rtol(1e-7);
+  solver->set_atol(1e-11);
+  solver->set_max_step(5e-4);
+  solver->set_min_step(2.5e-5);
   v1::Metric* metric = request.add_metrics();
   metric->set_name("band");
   metric->set_scenario("road");

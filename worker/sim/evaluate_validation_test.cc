@@ -140,6 +140,12 @@ TEST(Prepare, SolverSettingsAreCheckedWithTheirPaths) {
   EXPECT_EQ(PrepareError(in), "scenarios[0].solver.atol: must be positive and finite (got -1e-09)");
   in.scenarios[0].solver = {"", 0.0, 0.0, -2.0};
   EXPECT_EQ(PrepareError(in), "scenarios[0].solver.max_step: must be positive and finite (got -2 s)");
+  in.scenarios[0].solver = {"", 0.0, 0.0, 0.0, -1e-6};
+  EXPECT_EQ(PrepareError(in),
+            "scenarios[0].solver.min_step: must be positive and finite (got -1e-06 s)");
+  in.scenarios[0].solver = {"rk4", 0.0, 0.0, 1e-4, 2e-4};
+  EXPECT_EQ(PrepareError(in), "scenarios[0].solver.min_step: must not exceed the RK4 step bound "
+                              "max_step 0.0001 s (got 0.0002 s)");
 }
 
 TEST(Prepare, SeriesOutputMustExist) {

@@ -65,6 +65,7 @@ struct SolverSpec {
   double rtol = 0.0;
   double atol = 0.0;
   double max_step = 0.0;
+  double min_step = 0.0;
 };
 
 struct ScenarioSpec {

@@ -204,6 +204,14 @@ SimulationSummary IntegrateFixed(ModelRhs& rhs, const DynamicModel& model, std::
   summary.substeps = static_cast<int>(std::min(plan.substeps, 2.0e9));
   summary.step = interval / summary.substeps;
   const double total = plan.substeps * static_cast<double>(samples - 1);
+  if (plan.method == Method::kRungeKutta4 && summary.step < options.min_step * (1.0 - 1e-12)) {
+    summary.termination = SimulationSummary::Termination::kTooManySteps;
+    summary.message = absl::StrFormat(
+        "the model needs RK4 steps of %.3g s (its fastest mode is too fast), below "
+        "solver.min_step %.3g s",
+        summary.step, options.min_step);
+    return summary;
+  }
   if (total > options.max_steps) {
     summary.termination = SimulationSummary::Termination::kTooManySteps;
     summary.message = absl::StrFormat(

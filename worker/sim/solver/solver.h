@@ -69,6 +69,10 @@ struct SolverOptions {
   // Refuse runs that would need more internal steps than this (a stiff model with a long
   // duration); they end as kTooManySteps before any work.
   double max_steps = 2.0e9;
+  // Refuse RK4 runs whose step, set by the fastest linearised mode, would be shorter than this
+  // (s; 0: no floor): kTooManySteps before any work. Fits use it so that a candidate that made
+  // a branch absurdly stiff (a 1 us time constant) fails at once instead of crawling.
+  double min_step = 0.0;
 };
 
 // What drives one input channel: u(t) = excitation(t - delay), or 0 when excitation is null.

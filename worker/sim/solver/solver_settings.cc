@@ -54,6 +54,18 @@ absl::StatusOr<SolverOptions> ResolveSolver(const SolverSpec& spec, const Solver
     out.adaptive_max_step = spec.max_step;
     out.max_step = spec.max_step;
   }
+  if (spec.min_step != 0.0) {
+    if (!(spec.min_step > 0.0 && std::isfinite(spec.min_step))) {
+      return FieldError(field + ".min_step",
+                        absl::StrCat("must be positive and finite (got ", spec.min_step, " s)"));
+    }
+    if (spec.min_step > out.max_step) {
+      return FieldError(field + ".min_step",
+                        absl::StrCat("must not exceed the RK4 step bound max_step ", out.max_step,
+                                     " s (got ", spec.min_step, " s)"));
+    }
+    out.min_step = spec.min_step;
+  }
   return out;
 }
 

@@ -12,10 +12,10 @@
 namespace sprung::sim {
 
 // `base` with the settings of `spec` applied: the method by name (MethodName's, or "fixed":
-// exact steps for a linear model when they cost less, RK4 otherwise), rtol, atol and max_step
-// when non-zero. Errors are INVALID_ARGUMENT naming `field` + ".method" and so on: an unknown
-// method, a tolerance outside (0, 0.1] (rtol) or not positive and finite (atol), a negative or
-// non-finite max_step.
+// exact steps for a linear model when they cost less, RK4 otherwise), rtol, atol, max_step and
+// min_step when non-zero. Errors are INVALID_ARGUMENT naming `field` + ".method" and so on: an
+// unknown method, a tolerance outside (0, 0.1] (rtol) or not positive and finite (atol), a
+// negative or non-finite max_step or min_step, a min_step above the RK4 step bound.
 absl::StatusOr<SolverOptions> ResolveSolver(const SolverSpec& spec, const SolverOptions& base,
                                             const std::string& field);
 

@@ -99,6 +99,28 @@ TEST(Simulate, TooManyStepsIsRefusedBeforeAnyWork) {
   EXPECT_EQ(s.steps, 0);
 }
 
+TEST(Simulate, AnRk4StepBelowMinStepIsRefusedBeforeAnyWork) {
+  // The stiff light wheel above needs steps of about 1e-5 s (its mode, closed form).
+  std::unique_ptr<DynamicModel> model =
+      BuildModel(testing::Spec("quarter_car"), {{"kt", 1e8}, {"mu", 0.1}, {"ct", 0.0}});
+  const double h = MaxStableStep(*model, {});
+  const ChannelDrive none{};
+  const int outputs[] = {0};
+  std::vector<std::vector<double>> r;
+  SolverOptions options;
+  options.method = SolverOptions::Method::kRungeKutta4;
+  options.min_step = 2 * h;
+  SimulationSummary refused = Simulate(*model, {&none, 1}, 0.1, 100.0, outputs, &r, options);
+  EXPECT_EQ(refused.termination, SimulationSummary::Termination::kTooManySteps);
+  EXPECT_EQ(refused.steps, 0);
+  EXPECT_NE(refused.message.find("below solver.min_step"), std::string::npos) << refused.message;
+  // A floor below the step it needs changes nothing.
+  options.min_step = h / 2;
+  SimulationSummary run = Simulate(*model, {&none, 1}, 0.1, 100.0, outputs, &r, options);
+  EXPECT_EQ(run.termination, SimulationSummary::Termination::kCompleted) << run.message;
+  EXPECT_GT(run.steps, 0);
+}
+
 TEST(Simulate, ChannelDelayShiftsTheInputInTime) {
   // Half car with only the rear driven, delayed by 0.5 s: nothing moves before 0.5 s.
   std::unique_ptr<DynamicModel> model = BuildModel(testing::Spec("half_car"));
