@@ -1,5 +1,6 @@
 #include "cli/evaluation_output.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -24,10 +25,15 @@ std::string StatusName(v1::Evaluation::Status status) {
 absl::StatusOr<v1::EvaluateResponse> EvaluateHere(std::string_view verb,
                                                   const RequestFlags& flags,
                                                   const v1::EvaluateRequest& request) {
+  // Counted in simulations, one per candidate and scenario, so that one candidate with many
+  // scenarios shows progress too.
   Progress progress(std::string(verb), Progress::ModeFor(flags.quiet, flags.json), &std::cerr);
-  const int total = request.candidates_size();
-  return worker::EvaluateInProcess(request, {}, [&](int done) {
-    progress.Update(absl::StrCat("candidate ", request.candidates(done - 1).id()), done, total);
+  const int64_t scenarios = std::max(1, request.scenarios_size());
+  const int64_t total = request.candidates_size() * scenarios;
+  return worker::EvaluateInProcess(request, {}, [&](int candidates, int scenarios_done) {
+    const int current = std::min(candidates, request.candidates_size() - 1);
+    progress.Update(absl::StrCat("candidate ", request.candidates(current).id()),
+                    candidates * scenarios + scenarios_done, total, "runs");
   });
 }
 

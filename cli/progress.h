@@ -7,7 +7,7 @@
 //
 // Modes (docs/cli.md, "Reference, verb by verb"):
 // - kLive (stderr is a terminal): one line rewritten in place at most 10 times a second:
-//   "sprung sweep [######------] 12/40 evals  3.0/s  eta 9s  candidate c12"; with an upper
+//   "sprung sweep [######------] 12/40 runs  3.0/s  eta 9s  candidate c12"; with an upper
 //   bound for the total (identify stops when no effect is accepted) "1234/max 9000 evals
 //   85/s  eta max 1m32s".
 // - kLines (not a terminal): the same text as plain lines, at most one per kLineInterval.

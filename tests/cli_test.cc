@@ -6,6 +6,7 @@
 #include <memory>
 #include <regex>
 #include <set>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -110,6 +111,43 @@ TEST(CliSimulate, YamlScenarioFileGivesTheSameNumbersAsFlags) {
   ASSERT_EQ(from_flags.exit.code, 0) << from_flags.stderr_text;
   EXPECT_EQ(ParseJson(from_file)["evaluations"][0]["metrics"],
             ParseJson(from_flags)["evaluations"][0]["metrics"]);
+}
+
+// Progress counts simulations, one per candidate and scenario: one candidate on three roads
+// is three runs. With --json the progress is JSON lines on stderr, the last a "done" event.
+TEST(CliSimulate, JsonProgressOnStderrCountsEveryScenarioOfACandidate) {
+  const std::string path = (std::filesystem::temp_directory_path() /
+                            ("sprung-cli-roads-" + std::to_string(getpid()) + ".yaml"))
+                               .string();
+  {
+    std::ofstream out(path);
+    out << "model: {topology: quarter_car}\nscenarios:\n";
+    for (const char* road : {"A", "B", "C"}) {
+      out << "  - {name: road_" << road << ", duration: 1, sample_rate: 200, speed: 20, "
+          << "excitation: {type: iso8608, road_class: " << road << "}}\n";
+    }
+  }
+  const testing::CommandResult result = Sprung({"simulate", "--scenario", path, "--json"});
+  std::filesystem::remove(path);
+  ASSERT_EQ(result.exit.code, 0) << result.stderr_text;
+  EXPECT_EQ(ParseJson(result)["evaluations"].size(), 1u);
+  std::vector<nlohmann::json> events;
+  std::istringstream lines(result.stderr_text);
+  for (std::string line; std::getline(lines, line);) {
+    events.push_back(nlohmann::json::parse(line, nullptr, false));
+    ASSERT_FALSE(events.back().is_discarded()) << "not a JSON line: " << line;
+  }
+  ASSERT_FALSE(events.empty());
+  EXPECT_EQ(events.front()["event"], "progress");
+  EXPECT_EQ(events.front()["total"], 3);
+  EXPECT_EQ(events.front()["unit"], "runs");
+  EXPECT_EQ(events.back()["event"], "done");
+  EXPECT_EQ(events.back()["done"], 3);
+  // --quiet: nothing on stderr.
+  const testing::CommandResult quiet =
+      Sprung(Concat({"simulate", "--quiet"}, Concat(kRoadFlags, {"--json"})));
+  ASSERT_EQ(quiet.exit.code, 0);
+  EXPECT_EQ(quiet.stderr_text, "");
 }
 
 TEST(CliSimulate, ScenarioFileTypoIsAUsageErrorNamingTheField) {

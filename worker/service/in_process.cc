@@ -19,9 +19,10 @@ absl::StatusOr<std::unique_ptr<sim::PreparedRequest>> PrepareRequest(
 }
 
 v1::Evaluation EvaluateCandidate(const sim::PreparedRequest& prepared,
-                                 const v1::Candidate& candidate) {
+                                 const v1::Candidate& candidate,
+                                 const sim::ScenarioObserver& on_scenario) {
   try {
-    return ToProto(prepared.Evaluate(ToSim(candidate)));
+    return ToProto(prepared.Evaluate(ToSim(candidate), on_scenario));
   } catch (const std::exception& e) {
     v1::Evaluation failed;
     failed.set_candidate_id(candidate.id());
@@ -33,13 +34,16 @@ v1::Evaluation EvaluateCandidate(const sim::PreparedRequest& prepared,
 
 absl::StatusOr<v1::EvaluateResponse> EvaluateInProcess(
     const v1::EvaluateRequest& request, const sim::Limits& limits,
-    const std::function<void(int done)>& on_candidate) {
+    const std::function<void(int candidates_done, int scenarios_done)>& on_progress) {
   absl::StatusOr<std::unique_ptr<sim::PreparedRequest>> prepared = PrepareRequest(request, limits);
   if (!prepared.ok()) return prepared.status();
   v1::EvaluateResponse response;
   for (const v1::Candidate& candidate : request.candidates()) {
-    *response.add_evaluations() = EvaluateCandidate(**prepared, candidate);
-    if (on_candidate) on_candidate(response.evaluations_size());
+    const int done = response.evaluations_size();
+    sim::ScenarioObserver on_scenario;
+    if (on_progress) on_scenario = [&](int scenarios) { on_progress(done, scenarios); };
+    *response.add_evaluations() = EvaluateCandidate(**prepared, candidate, on_scenario);
+    if (on_progress) on_progress(response.evaluations_size(), 0);
   }
   return response;
 }

@@ -21,14 +21,17 @@ absl::StatusOr<std::unique_ptr<sim::PreparedRequest>> PrepareRequest(
     const v1::EvaluateRequest& request, const sim::Limits& limits);
 
 // One candidate, with the same guard: an exception becomes a FAILED evaluation.
+// `on_scenario` (may be empty) is told the scenarios done after each.
 v1::Evaluation EvaluateCandidate(const sim::PreparedRequest& prepared,
-                                 const v1::Candidate& candidate);
+                                 const v1::Candidate& candidate,
+                                 const sim::ScenarioObserver& on_scenario = {});
 
 // Prepares `request` and evaluates its candidates in order. `response.worker` is left empty.
-// `on_candidate` (may be empty) is told the number of candidates done after each one.
+// `on_progress` (may be empty) is told the candidates done and the scenarios done of the one
+// being evaluated, after each scenario and after each candidate.
 absl::StatusOr<v1::EvaluateResponse> EvaluateInProcess(
     const v1::EvaluateRequest& request, const sim::Limits& limits = {},
-    const std::function<void(int done)>& on_candidate = {});
+    const std::function<void(int candidates_done, int scenarios_done)>& on_progress = {});
 
 }  // namespace sprung::worker
 

@@ -11,6 +11,7 @@
 #ifndef SPRUNG_WORKER_SIM_EVALUATE_H_
 #define SPRUNG_WORKER_SIM_EVALUATE_H_
 
+#include <functional>
 #include <memory>
 
 #include "absl/status/statusor.h"
@@ -26,12 +27,21 @@ struct Limits {
   double max_samples = 2.0e7;          // duration * sample_rate per scenario
 };
 
+// Told how many scenarios of the candidate being evaluated are done (progress).
+using ScenarioObserver = std::function<void(int scenarios_done)>;
+
 class PreparedRequest {
  public:
   virtual ~PreparedRequest() = default;
   // Evaluates one candidate. Never aborts on bad values: a refused value is kInvalid with a
   // message naming the parameter; divergence or non-finite state is kFailed with the reason.
   virtual CandidateResult Evaluate(const Candidate& candidate) const = 0;
+  // The same, telling `on_scenario` after each simulated scenario; by default it is not told.
+  virtual CandidateResult Evaluate(const Candidate& candidate,
+                                   const ScenarioObserver& on_scenario) const {
+    (void)on_scenario;
+    return Evaluate(candidate);
+  }
 };
 
 // Checks the request as a whole: unknown topology, connection, element type, element role,

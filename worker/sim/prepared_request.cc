@@ -19,6 +19,11 @@ void Fail(EvaluationStatus status, std::string message, CandidateResult* result)
 }  // namespace
 
 CandidateResult PreparedRequestImpl::Evaluate(const Candidate& candidate) const {
+  return Evaluate(candidate, ScenarioObserver());
+}
+
+CandidateResult PreparedRequestImpl::Evaluate(const Candidate& candidate,
+                                              const ScenarioObserver& on_scenario) const {
   const auto start = std::chrono::steady_clock::now();
   CandidateResult result;
   result.candidate_id = candidate.id;
@@ -26,7 +31,7 @@ CandidateResult PreparedRequestImpl::Evaluate(const Candidate& candidate) const 
   if (!values.ok()) {
     Fail(EvaluationStatus::kInvalid, std::string(values.status().message()), &result);
   } else if (plan_.model->dynamic()) {
-    EvaluateDynamic(*values, &result);
+    EvaluateDynamic(*values, on_scenario, &result);
   } else {
     EvaluateStatic(*values, &result);
   }
@@ -50,6 +55,7 @@ void PreparedRequestImpl::EvaluateStatic(std::span<const double> values,
 }
 
 void PreparedRequestImpl::EvaluateDynamic(std::span<const double> values,
+                                          const ScenarioObserver& on_scenario,
                                           CandidateResult* result) const {
   for (const PreparedScenario& s : plan_.scenarios) {
     if (!s.limit_error.empty()) return Fail(EvaluationStatus::kInvalid, s.limit_error, result);
@@ -74,6 +80,7 @@ void PreparedRequestImpl::EvaluateDynamic(std::span<const double> values,
       return Fail(EvaluationStatus::kFailed,
                   absl::StrCat("scenario '", s.spec.name, "': ", summary.message), result);
     }
+    if (on_scenario) on_scenario(static_cast<int>(si) + 1);
   }
   for (const PreparedMetric& m : plan_.metrics) {
     const PreparedScenario& s = plan_.scenarios[m.scenario];

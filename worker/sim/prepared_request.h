@@ -59,11 +59,14 @@ class PreparedRequestImpl final : public PreparedRequest {
  public:
   explicit PreparedRequestImpl(Plan plan) : plan_(std::move(plan)) {}
   CandidateResult Evaluate(const Candidate& candidate) const override;
+  CandidateResult Evaluate(const Candidate& candidate,
+                           const ScenarioObserver& on_scenario) const override;
 
  private:
   // Fills result metrics (or the failure) for a static model.
   void EvaluateStatic(std::span<const double> values, CandidateResult* result) const;
-  void EvaluateDynamic(std::span<const double> values, CandidateResult* result) const;
+  void EvaluateDynamic(std::span<const double> values, const ScenarioObserver& on_scenario,
+                       CandidateResult* result) const;
 
   const Plan plan_;
 };
