@@ -75,17 +75,20 @@ std::string BashCompletion(const CLI::App& app, const std::string& program) {
   }
   absl::StrAppend(
       &script, "  esac\n",
-      "  if [[ -n \"$valued\" && \" $valued \" == *\" $prev \"* ]]; then\n",
+      // File names one per line (they may hold spaces), marked as file names only there, so
+      // that a verb is never completed as a directory of the same name.
+      "  if [[ -n \"$valued\" && \" $valued \" == *\" $prev \"* ]] ||\n",
+      "     [[ \"$cur\" != -* && -z \"$verbs\" ]]; then\n",
+      "    local IFS=$'\\n'\n",
+      "    compopt -o filenames 2>/dev/null\n",
       "    COMPREPLY=($(compgen -f -- \"$cur\"))\n",
       "  elif [[ \"$cur\" == -* ]]; then\n",
       "    COMPREPLY=($(compgen -W \"$flags\" -- \"$cur\"))\n",
-      "  elif [[ -n \"$verbs\" ]]; then\n",
-      "    COMPREPLY=($(compgen -W \"$verbs\" -- \"$cur\"))\n",
       "  else\n",
-      "    COMPREPLY=($(compgen -f -- \"$cur\"))\n",
+      "    COMPREPLY=($(compgen -W \"$verbs\" -- \"$cur\"))\n",
       "  fi\n",
       "}\n",
-      "complete -o filenames -F ", function, " ", program, "\n");
+      "complete -F ", function, " ", program, "\n");
   return script;
 }
 

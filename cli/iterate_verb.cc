@@ -100,8 +100,8 @@ int RunIterate(const IterateFlags& flags) {
   Progress progress(kVerb, Progress::ModeFor(flags.quiet, flags.json), &std::cerr);
   const int runs = setup->problem.iterations + 1;
   id::VirtualIterationObserver on_step = [&](const id::VirtualIterationStep& s) {
+    progress.Update(absl::StrCat("iteration ", s.iteration), s.iteration + 1, runs, "runs");
     progress.Note(absl::StrFormat("iteration %d: error %.5f", s.iteration, s.error));
-    progress.Update(absl::StrCat("iteration ", s.iteration), s.iteration + 1, runs);
   };
   absl::StatusOr<id::VirtualIterationResult> result =
       id::VirtualIteration(setup->problem, evaluator, {}, on_step);

@@ -161,14 +161,14 @@ int RunModels(const ModelsFlags& flags) {
     std::cout << MessageToJson(catalogue) << "\n";
     return kExitOk;
   }
+  if (flags.brief) {  // one line per model and nothing else, for scripts
+    PrintBrief(catalogue, std::cout);
+    return kExitOk;
+  }
   if (catalogue.has_build()) {
     const v1::BuildInfo& b = catalogue.build();
     std::cout << "worker " << flags.worker << ": " << b.program() << " " << b.version()
               << " (commit " << b.commit() << ", " << b.build_type() << ")\n";
-  }
-  if (flags.brief) {
-    PrintBrief(catalogue, std::cout);
-    return kExitOk;
   }
   for (const auto& m : catalogue.models()) PrintModel(m, std::cout);
   PrintTypes("force elements", catalogue.element_types(), flags.name, std::cout);

@@ -1,5 +1,6 @@
 #include "cli/progress.h"
 
+#include <sys/ioctl.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -14,8 +15,13 @@
 namespace sprung::cli {
 namespace {
 
-// A live line longer than a common terminal would wrap and no longer rewrite in place.
-constexpr std::size_t kLiveColumns = 110;
+// A live line longer than the terminal would wrap and no longer rewrite in place: cut one
+// column short of the terminal's width (80 when it cannot be read).
+std::size_t LiveColumns() {
+  winsize w{};
+  if (ioctl(STDERR_FILENO, TIOCGWINSZ, &w) == 0 && w.ws_col > 10) return w.ws_col - 1;
+  return 79;
+}
 
 }  // namespace
 
@@ -33,12 +39,15 @@ Progress::Progress(std::string verb, Mode mode, std::ostream* out, bool upper_bo
       upper_bound_total_(upper_bound_total),
       now_(now ? std::move(now) : std::function<absl::Time()>(&absl::Now)),
       start_(now_()),
-      start_of_unit_(start_) {}
+      start_of_unit_(start_),
+      // Plain lines begin after one interval, so that short work in scripts prints none.
+      last_written_(mode_ == Mode::kLines ? start_ : absl::InfinitePast()) {}
 
 Progress::~Progress() { Finish(); }
 
 std::string Progress::Duration(double seconds) {
-  const int64_t s = static_cast<int64_t>(std::llround(std::max(0.0, seconds)));
+  // Clamped: an upper-bound total at a slow rate can give any number of seconds.
+  const int64_t s = static_cast<int64_t>(std::llround(std::clamp(seconds, 0.0, 1e9)));
   if (s < 60) return absl::StrCat(s, "s");
   if (s < 3600) return absl::StrFormat("%dm%02ds", s / 60, s % 60);
   return absl::StrFormat("%dh%02dm", s / 3600, (s % 3600) / 60);
@@ -91,9 +100,15 @@ void Progress::Note(std::string_view message) {
           << std::endl;
     return;
   }
+  const bool shown = live_shown_;
   ClearLive();
   *out_ << "sprung " << verb_ << ": " << message << std::endl;
-  if (mode_ == Mode::kLive && !finished_) Write(true);  // the bar comes back below the note
+  // The bar comes back below the note, without using up the next update's turn.
+  if (shown && !finished_) {
+    const absl::Time turn = last_written_;
+    Write(true);
+    last_written_ = turn;
+  }
 }
 
 void Progress::Finish() {
@@ -108,6 +123,7 @@ void Progress::Finish() {
                  .dump()
           << std::endl;
   } else if (mode_ == Mode::kLive && live_shown_) {
+    Write(true);  // the last count, not the last one the rate limit let through
     *out_ << "\n" << std::flush;
   }
 }
@@ -142,7 +158,8 @@ void Progress::Write(bool force) {
     *out_ << line << std::endl;
     return;
   }
-  if (line.size() > kLiveColumns) line.resize(kLiveColumns);
+  const std::size_t columns = LiveColumns();
+  if (line.size() > columns) line.resize(columns);  // the line is ASCII but for the phase
   *out_ << "\r\033[K" << line << std::flush;
   live_shown_ = true;
 }

@@ -10,7 +10,8 @@
 //   "sprung sweep [######------] 12/40 runs  3.0/s  eta 9s  candidate c12"; with an upper
 //   bound for the total (identify stops when no effect is accepted) "1234/max 9000 evals
 //   85/s  eta max 1m32s".
-// - kLines (not a terminal): the same text as plain lines, at most one per kLineInterval.
+// - kLines (not a terminal): the same text as plain lines, at most one per kLineInterval,
+//   the first after one interval (short work prints none).
 // - kJson (--json): JSON lines {"verb", "event": "progress"|"note"|"done", "phase", "done",
 //   "total", "unit", "rate", "eta_seconds", "elapsed_seconds", "message"}, progress at most
 //   once a second.
@@ -82,7 +83,7 @@ class Progress {
   std::string unit_;  // empty before the first Update
   int64_t done_ = 0;
   int64_t total_ = 0;
-  absl::Time last_written_ = absl::InfinitePast();
+  absl::Time last_written_;
   bool live_shown_ = false;
   bool finished_ = false;
 };

@@ -53,19 +53,21 @@ TEST(Progress, PlainLinesAreRateBoundedAndNotesAlwaysPrinted) {
   std::ostringstream out;
   {
     Progress p("sweep", Progress::Mode::kLines, &out, false, clock.Fn());
-    p.Update("a", 1, 10);  // the first is printed
-    clock.t += absl::Seconds(1);
-    p.Update("b", 2, 10);  // within kLineInterval: dropped
-    p.Note("candidate c2 failed");
+    p.Update("a", 1, 10);  // within the first interval: short work prints no line
     clock.t += Progress::kLineInterval;
-    p.Update("c", 3, 10);
+    p.Update("b", 2, 10);  // printed
+    clock.t += absl::Seconds(1);
+    p.Update("c", 3, 10);  // within kLineInterval of the last: dropped
+    p.Note("candidate c3 failed");
+    clock.t += Progress::kLineInterval;
+    p.Update("d", 4, 10);
   }
   const std::vector<std::string> lines = Lines(out.str());
   ASSERT_EQ(lines.size(), 3u) << out.str();
-  EXPECT_THAT(lines[0], HasSubstr("1/10 evals"));
-  EXPECT_EQ(lines[1], "sprung sweep: candidate c2 failed");
-  // 3 evaluations in 11 s.
-  EXPECT_EQ(lines[2], "sprung sweep [######--------------] 3/10 evals  0.3/s  eta 26s  c");
+  EXPECT_THAT(lines[0], HasSubstr("2/10 evals"));
+  EXPECT_EQ(lines[1], "sprung sweep: candidate c3 failed");
+  // 4 evaluations in 21 s.
+  EXPECT_EQ(lines[2], "sprung sweep [########------------] 4/10 evals  0.2/s  eta 32s  d");
   EXPECT_THAT(out.str(), Not(HasSubstr("\r")));
 }
 
@@ -80,8 +82,9 @@ TEST(Progress, LiveLineIsRewrittenInPlaceAndEndsWithANewline) {
   p.Finish();
   p.Finish();  // idempotent
   const std::string s = out.str();
-  // Two updates, then the note clears the line, prints itself, and the bar comes back.
-  EXPECT_EQ(std::count(s.begin(), s.end(), '\r'), 4) << s;
+  // Two updates, then the note clears the line, prints itself, and the bar comes back; the
+  // end draws the last count once more.
+  EXPECT_EQ(std::count(s.begin(), s.end(), '\r'), 5) << s;
   EXPECT_THAT(s, HasSubstr("\r\033[Ksprung identify: step 0 (nominal): fit 0.5\n"));
   EXPECT_EQ(s.back(), '\n');
   EXPECT_THAT(s, HasSubstr("20/max 100 evals"));

@@ -255,7 +255,11 @@ int main(int argc, char** argv) {
   std::unique_ptr<sprung::http::DashboardRoutes> routes;
   std::unique_ptr<sprung::http::HttpServer> http_server;
   if (!http_listen.empty()) {
-    readiness = std::make_unique<sprung::http::ReadinessProbe>(store, eval_options.targets);
+    // The probe reaches the workers as the dispatcher does: with TLS to TLS workers.
+    sprung::http::ReadinessOptions readiness_options;
+    readiness_options.credentials = eval_options.credentials;
+    readiness = std::make_unique<sprung::http::ReadinessProbe>(store, eval_options.targets,
+                                                               readiness_options);
     routes = std::make_unique<sprung::http::DashboardRoutes>(&service, readiness.get(),
                                                              &registry, web_root);
     if (http_tokens != nullptr) routes->RequireTokens(http_tokens);

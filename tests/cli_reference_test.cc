@@ -113,27 +113,20 @@ std::map<std::vector<std::string>, std::string> AllHelp() {
   return all;
 }
 
-// The ```help blocks of the page, by the verb their usage line names ("Usage: sprung doe
-// design [OPTIONS]" -> {"doe", "design"}), with the first line of each block's fence.
+// The ```help blocks of the page, each under a heading "### sprung VERB" that names its verb
+// ("### sprung doe design" -> {"doe", "design"}); `text` is empty for an empty block, whose
+// help SPRUNG_UPDATE_CLI_DOCS then fills in.
 struct HelpBlock {
   std::string text;
   std::size_t begin = 0;  // offset of the text in the page
-  std::size_t end = 0;
+  std::size_t end = 0;    // one past it (begin for an empty block)
 };
 
-std::vector<std::string> UsageVerb(const std::string& text) {
-  for (absl::string_view line : absl::StrSplit(text, '\n')) {
-    if (!absl::ConsumePrefix(&line, "Usage: sprung ")) continue;
-    std::vector<std::string> verb;
-    for (absl::string_view word : absl::StrSplit(line, ' ')) {
-      if (word.empty() || word[0] == '[' || word[0] == '-' || absl::AsciiStrToUpper(word) == word) {
-        break;
-      }
-      verb.push_back(std::string(word));
-    }
-    return verb;
-  }
-  return {};
+std::vector<std::string> HeadingVerb(const std::string& page, std::size_t before) {
+  const std::size_t heading = page.rfind("\n### sprung ", before);
+  if (heading == std::string::npos) return {};
+  const std::size_t from = heading + std::string("\n### sprung ").size();
+  return absl::StrSplit(page.substr(from, page.find('\n', from) - from), ' ', absl::SkipEmpty());
 }
 
 std::map<std::vector<std::string>, HelpBlock> HelpBlocks(const std::string& page) {
@@ -142,11 +135,20 @@ std::map<std::vector<std::string>, HelpBlock> HelpBlocks(const std::string& page
   while ((at = page.find(absl::StrCat("\n", kHelpFence, "\n"), at)) != std::string::npos) {
     HelpBlock b;
     b.begin = at + 2 + std::string(kHelpFence).size();
-    b.end = page.find(absl::StrCat("\n", kFence), b.begin - 1);
-    if (b.end == std::string::npos) break;
-    b.text = page.substr(b.begin, b.end - b.begin);
-    const std::vector<std::string> verb = UsageVerb(b.text);
-    EXPECT_FALSE(verb.empty()) << "a help block without 'Usage: sprung VERB':\n" << b.text;
+    if (page.compare(b.begin, std::string(kFence).size(), kFence) == 0) {
+      b.end = b.begin;  // an empty block
+    } else {
+      b.end = page.find(absl::StrCat("\n", kFence), b.begin);
+      if (b.end == std::string::npos) break;
+      b.text = page.substr(b.begin, b.end - b.begin);
+    }
+    const std::vector<std::string> verb = HeadingVerb(page, at);
+    EXPECT_FALSE(verb.empty()) << "a help block under no '### sprung VERB' heading:\n" << b.text;
+    if (!b.text.empty()) {
+      EXPECT_THAT(b.text, HasSubstr(absl::StrCat("Usage: sprung ", absl::StrJoin(verb, " "))))
+          << "the help block under '### sprung " << absl::StrJoin(verb, " ")
+          << "' is another verb's";
+    }
     EXPECT_EQ(blocks.count(verb), 0u) << absl::StrJoin(verb, " ") << ": two help blocks";
     blocks[verb] = b;
     at = b.end;
@@ -156,7 +158,7 @@ std::map<std::vector<std::string>, HelpBlock> HelpBlocks(const std::string& page
 
 TEST(CliReference, EveryVerbsHelpIsItsBlockInDocsCliMd) {
   const std::map<std::vector<std::string>, std::string> help = AllHelp();
-  ASSERT_GE(help.size(), 20u);  // 21 verbs and doe's two
+  ASSERT_GE(help.size(), 20u);  // 21 verbs, doe's two and completion
   std::string page = ReadFile(DocsPath());
   ASSERT_FALSE(page.empty()) << DocsPath();
   const std::map<std::vector<std::string>, HelpBlock> blocks = HelpBlocks(page);
@@ -168,13 +170,16 @@ TEST(CliReference, EveryVerbsHelpIsItsBlockInDocsCliMd) {
               [](const auto& a, const auto& b) { return a.second.begin > b.second.begin; });
     for (const auto& [verb, block] : by_place) {
       auto h = help.find(verb);
-      if (h != help.end()) page.replace(block.begin, block.end - block.begin, h->second);
+      if (h == help.end()) continue;
+      page.replace(block.begin, block.end - block.begin,
+                   block.end == block.begin ? h->second + "\n" : h->second);
     }
     std::ofstream(DocsPath(), std::ios::binary) << page;
     for (const auto& [verb, text] : help) {
       if (blocks.count(verb) == 0) {
         ADD_FAILURE() << "docs/cli.md has no section for 'sprung " << absl::StrJoin(verb, " ")
-                      << "'; add one with an empty ```help block and run again";
+                      << "'; add '### sprung " << absl::StrJoin(verb, " ")
+                      << "' with an empty ```help block and run again";
       }
     }
     return;
@@ -240,6 +245,7 @@ TEST(CliCompletion, BashCompletesVerbsNestedVerbsFlagsAndFiles) {
   const std::string script = dir + "/sprung.bash";
   std::ofstream(script) << r->stdout_text;
   std::ofstream(dir + "/run-sheet.csv") << "x\n";
+  std::ofstream(dir + "/my runs.csv") << "x\n";
 
   // The first word: every verb of --help and nothing else.
   EXPECT_THAT(Complete(script, "sprung "), UnorderedElementsAreArray(Subcommands(Help({}))));
@@ -253,6 +259,9 @@ TEST(CliCompletion, BashCompletesVerbsNestedVerbsFlagsAndFiles) {
               ElementsAre(dir + "/run-sheet.csv"));
   EXPECT_THAT(Complete(script, absl::StrCat("sprung doe analyze ", dir, "/run-")),
               ElementsAre(dir + "/run-sheet.csv"));
+  // A file name with a space is one completion.
+  EXPECT_THAT(Complete(script, absl::StrCat("sprung doe analyze ", dir, "/my")),
+              ElementsAre(dir + "/my runs.csv"));
   // A flag that takes no value is followed by flags or files, not by a value.
   EXPECT_THAT(Complete(script, "sprung identify --json --qu"), ElementsAre("--quiet"));
   std::filesystem::remove_all(dir);

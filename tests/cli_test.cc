@@ -249,10 +249,9 @@ TEST(Versions, AWorkerReportsItsBuildInListModels) {
   absl::StatusOr<std::string> version = testing::VersionOutput("worker/sprung-worker");
   ASSERT_TRUE(version.ok()) << version.status();
 
-  const testing::CommandResult brief =
-      Sprung({"models", "--worker", (*worker)->address(), "--brief"});
-  ASSERT_EQ(brief.exit.code, 0) << brief.stderr_text;
-  EXPECT_EQ(brief.stdout_text.substr(0, brief.stdout_text.find('\n') + 1),
+  const testing::CommandResult listing = Sprung({"models", "--worker", (*worker)->address()});
+  ASSERT_EQ(listing.exit.code, 0) << listing.stderr_text;
+  EXPECT_EQ(listing.stdout_text.substr(0, listing.stdout_text.find('\n') + 1),
             absl::StrCat("worker ", (*worker)->address(), ": ", *version));
   const testing::CommandResult json = Sprung({"models", "--worker", (*worker)->address(), "--json"});
   ASSERT_EQ(json.exit.code, 0) << json.stderr_text;

@@ -100,7 +100,8 @@ struct EffectSites {
 inline constexpr double kAutoMaxStep = 5e-4;
 
 // A fit's RK4 step floor as a fraction of its step bound: a candidate whose fastest mode would
-// need steps shorter than max_step / 20 (a Maxwell branch with a 1 us time constant) fails at
+// need steps shorter than a twentieth of its longest possible RK4 step (max_step, or the sample
+// interval when that is shorter; a Maxwell branch with a 1 us time constant) fails at
 // once as too stiff. Such a point crawled through 40 s of record in 2 s of CPU per evaluation
 // (docs/identification.md, "Simulation step").
 inline constexpr double kMinStepFraction = 1.0 / 20;

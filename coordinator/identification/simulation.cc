@@ -116,7 +116,8 @@ absl::StatusOr<std::unique_ptr<Simulation>> Simulation::Create(
     scenario.solver.method = "fixed";
     scenario.solver.max_step =
         problem.budget.max_step > 0.0 ? problem.budget.max_step : std::min(dt / 4, kAutoMaxStep);
-    scenario.solver.min_step = scenario.solver.max_step * kMinStepFraction;
+    // Of the step RK4 can take at most: no longer than the bound, nor than a sample interval.
+    scenario.solver.min_step = std::min(scenario.solver.max_step, dt) * kMinStepFraction;
     for (const ChannelMap& m : problem.inputs) {
       sim::ExcitationSpec e;
       e.type = "series";
