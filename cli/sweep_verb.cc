@@ -132,7 +132,7 @@ int RunSweep(const SweepFlags& flags) {
                                  {"parameter", c.parameter},
                                  {"value", c.value},
                                  {"parameters", c.parameters},
-                                 {"status", e.status() == v1::Evaluation::OK ? "OK" : "FAILED"},
+                                 {"status", v1::Evaluation::Status_Name(e.status())},
                                  {"message", e.message()},
                                  {"metrics", values}});
       continue;

@@ -195,6 +195,21 @@ TEST(CliSweep, CsvHasOneRowPerCandidateAndFeedsTopsis) {
   EXPECT_EQ(ParseJson(ranked)["alternatives"].size(), 3u);
 }
 
+// A swept value the model refuses is INVALID in the JSON, as simulate prints it, not FAILED;
+// the run exits 1 and the other candidates are still there.
+TEST(CliSweep, ARefusedValueIsInvalidAndTheOthersAreEvaluated) {
+  const testing::CommandResult result =
+      Sprung({"sweep", "--model", "quarter_car", "--excitation", "iso8608", "--road-class", "C",
+              "--duration", "1", "--rate", "200", "--vary", "ks:-10000:10000:n3", "--json",
+              "--quiet"});
+  EXPECT_EQ(result.exit.code, 1) << result.stderr_text;
+  const nlohmann::json candidates = ParseJson(result)["candidates"];
+  ASSERT_EQ(candidates.size(), 3u);
+  EXPECT_EQ(candidates[0]["status"], "INVALID");
+  EXPECT_THAT(candidates[0]["message"].get<std::string>(), HasSubstr("ks"));
+  EXPECT_EQ(candidates[2]["status"], "OK");
+}
+
 TEST(CliSweep, BadVaryIsAUsageErrorNamingIt) {
   const testing::CommandResult result =
       Sprung({"sweep", "--model", "quarter_car", "--vary", "ks:1:2"});
