@@ -17,6 +17,7 @@
 #include "cli/verbs.h"
 #include "cli/worker_client.h"
 #include "common/text/suggest.h"
+#include "common/version/version.h"
 #include "worker/service/convert.h"
 #include "worker/sim/catalogue.h"
 #include "worker/sim/models/builtin_definitions.h"
@@ -167,8 +168,8 @@ int RunModels(const ModelsFlags& flags) {
   }
   if (catalogue.has_build()) {
     const v1::BuildInfo& b = catalogue.build();
-    std::cout << "worker " << flags.worker << ": " << b.program() << " " << b.version()
-              << " (commit " << b.commit() << ", " << b.build_type() << ")\n";
+    std::cout << "worker " << flags.worker << ": "
+              << VersionLine(b.program(), {b.version(), b.commit(), b.build_type()}) << "\n";
   }
   for (const auto& m : catalogue.models()) PrintModel(m, std::cout);
   PrintTypes("force elements", catalogue.element_types(), flags.name, std::cout);

@@ -13,8 +13,9 @@ const BuildVersion& ThisBuild() {
   return *build;
 }
 
-std::string VersionLine(const std::string& program) {
-  const BuildVersion& b = ThisBuild();
+std::string VersionLine(const std::string& program) { return VersionLine(program, ThisBuild()); }
+
+std::string VersionLine(const std::string& program, const BuildVersion& b) {
   return program + " " + b.version + " (commit " + b.commit + ", " + b.build_type + ")";
 }
 

@@ -19,6 +19,8 @@ const BuildVersion& ThisBuild();
 
 // "<program> 0.1.0 (commit 6e3e486a1b2c, RelWithDebInfo)": what --version prints.
 std::string VersionLine(const std::string& program);
+// The same line for another binary's build (a worker's, as its ListModels reports it).
+std::string VersionLine(const std::string& program, const BuildVersion& build);
 
 }  // namespace sprung
 

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "absl/strings/str_cat.h"
+#include "common/version/version.h"
 #include "coordinator/dispatch/grpc_evaluator.h"
 #include "sprung/v1/simulator.grpc.pb.h"
 
@@ -43,8 +43,7 @@ std::string WorkerBuild(const std::shared_ptr<grpc::Channel>& channel,
     return "";
   }
   const v1::BuildInfo& b = catalogue.build();
-  return absl::StrCat(b.program(), " ", b.version(), " (commit ", b.commit(), ", ",
-                      b.build_type(), ")");
+  return VersionLine(b.program(), {b.version(), b.commit(), b.build_type()});
 }
 
 }  // namespace
