@@ -6,7 +6,9 @@
 #include <numbers>
 #include <thread>
 
+#include "absl/strings/str_cat.h"
 #include "gtest/gtest.h"
+#include "worker/sim/catalogue.h"
 #include "worker/sim/evaluate_test_util.h"
 
 namespace sprung::sim {
@@ -219,6 +221,77 @@ TEST(Evaluate, ConcurrentEvaluationsGiveTheSameResultsAsSequentialOnes) {
     EXPECT_EQ(concurrent[i].metrics, sequential[i].metrics) << i;
   }
   EXPECT_NE(sequential[0].metrics, sequential[3].metrics);
+}
+
+// A half car on 3 s of class C road at 1 kHz (three blocks of recorded outputs, a shared input
+// grid): the RMS of every output and three bands of bounce_acc's spectrum.
+EvaluateInput HalfCarOnRoadEveryOutput() {
+  EvaluateInput in;
+  in.model.topology = "half_car";
+  ScenarioSpec road;
+  road.name = "road";
+  road.duration = 3.0;
+  road.sample_rate = 1000.0;
+  road.speed = 20.0;
+  road.excitation.type = "iso8608";
+  road.excitation.road_class = "C";
+  in.scenarios.push_back(road);
+  for (const OutputInfo& o : GetCatalogue().models[1].outputs) {
+    MetricSpec m;
+    m.output = o.name;
+    m.kind = "rms";
+    in.metrics.push_back(m);
+  }
+  for (const auto& [lo, hi] : {std::pair{0.5, 2.0}, std::pair{2.0, 8.0}, std::pair{8.0, 20.0}}) {
+    MetricSpec m;
+    m.name = absl::StrCat("band_", lo);
+    m.output = "bounce_acc";
+    m.kind = "psd_band";
+    m.f_low = lo;
+    m.f_high = hi;
+    in.metrics.push_back(m);
+  }
+  return in;
+}
+
+TEST(Evaluate, ACandidateEvaluatedAgainThroughTheSamePlanOrAFreshOneGivesTheSameMetricsBitForBit) {
+  // The second and later candidates of a plan read the road from the plan's shared grid and
+  // their bands from one spectrum; the determinism contract wants the same bits as the first.
+  const EvaluateInput in = HalfCarOnRoadEveryOutput();
+  ASSERT_EQ(GetCatalogue().models[1].name, "half_car");
+  std::unique_ptr<PreparedRequest> plan = MustPrepare(in), fresh = MustPrepare(in);
+  ASSERT_NE(plan, nullptr);
+  const Candidate c = MakeCandidate("c", {{"l2", 1.6}});  // a wheelbase: a delayed rear road
+  const CandidateResult first = plan->Evaluate(c);
+  ASSERT_EQ(first.status, EvaluationStatus::kOk) << first.message;
+  EXPECT_EQ(first.metrics.size(), in.metrics.size());
+  for (int again = 0; again < 2; ++again) EXPECT_EQ(plan->Evaluate(c).metrics, first.metrics);
+  EXPECT_EQ(fresh->Evaluate(c).metrics, first.metrics);
+}
+
+TEST(Evaluate, ExactStepsGiveRk4sMetricsOnARoadWithin1e6Relative) {
+  // Two methods, so closeness, not equality: the exact path (block output products, the
+  // shared grid) against RK4 at a 2e-5 s step, whose own error here is below 1e-9.
+  const EvaluateInput in = HalfCarOnRoadEveryOutput();
+  SolverOptions rk4;
+  rk4.method = SolverOptions::Method::kRungeKutta4;
+  rk4.max_step = 2e-5;
+  absl::StatusOr<std::unique_ptr<PreparedRequest>> exact = Prepare(in), reference =
+      Prepare(in, {}, rk4);
+  ASSERT_TRUE(exact.ok() && reference.ok());
+  const Candidate c = MakeCandidate("c", {});
+  for (int run = 0; run < 2; ++run) {  // the second run reads the cached grid
+    const CandidateResult a = (*exact)->Evaluate(c), b = (*reference)->Evaluate(c);
+    ASSERT_EQ(a.status, EvaluationStatus::kOk) << a.message;
+    ASSERT_EQ(b.status, EvaluationStatus::kOk) << b.message;
+    for (const auto& [name, value] : b.metrics) {
+      if (value == 0.0) {
+        EXPECT_EQ(a.metrics.at(name), 0.0) << name;
+        continue;
+      }
+      EXPECT_NEAR(a.metrics.at(name) / value, 1.0, 1e-6) << name << " run " << run;
+    }
+  }
 }
 
 }  // namespace

@@ -75,18 +75,19 @@ void PreparedRequestImpl::EvaluateDynamic(std::span<const double> values,
       drives[j].delay = s.spec.speed > 0.0 ? extra / s.spec.speed : 0.0;
     }
     SimulationSummary summary = Simulate(*model, drives, s.spec.duration, s.spec.sample_rate,
-                                         s.outputs, &records[si], s.solver);
+                                         s.outputs, &records[si], s.solver, s.input_grids.get());
     if (!summary.ok()) {
       return Fail(EvaluationStatus::kFailed,
                   absl::StrCat("scenario '", s.spec.name, "': ", summary.message), result);
     }
     if (on_scenario) on_scenario(static_cast<int>(si) + 1);
   }
+  SpectrumCache spectra;  // the bands of one output share its spectrum
   for (const PreparedMetric& m : plan_.metrics) {
     const PreparedScenario& s = plan_.scenarios[m.scenario];
     std::vector<std::span<const double>> inputs;
     for (int r : m.records) inputs.push_back(records[m.scenario][r]);
-    absl::StatusOr<double> v = ComputeMetric(m.spec, inputs, s.spec.sample_rate);
+    absl::StatusOr<double> v = ComputeMetric(m.spec, inputs, s.spec.sample_rate, &spectra);
     if (!v.ok() || !std::isfinite(*v)) {
       std::string why =
           v.ok() ? absl::StrCat("value ", *v, " is not finite") : std::string(v.status().message());

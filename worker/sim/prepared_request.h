@@ -13,6 +13,7 @@
 #include "worker/sim/evaluate.h"
 #include "worker/sim/excitation/excitation.h"
 #include "worker/sim/models/compiled_model.h"
+#include "worker/sim/solver/input_grid.h"
 #include "worker/sim/solver/solver.h"
 #include "worker/sim/spec.h"
 
@@ -29,6 +30,8 @@ struct PreparedScenario {
   std::vector<int> outputs;             // output indices any metric or series needs
   SolverOptions solver;                 // Prepare's options with the scenario's settings
   bool needed = false;                  // false: no metric or series reads this scenario
+  // The inputs sampled on the fixed-step grids the candidates use (shared and thread-safe).
+  std::unique_ptr<InputGridCache> input_grids = std::make_unique<InputGridCache>();
 };
 
 struct PreparedMetric {

@@ -5,6 +5,7 @@
 #include <numbers>
 #include <string>
 
+#include "Eigen/Core"
 #include "absl/strings/ascii.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
@@ -115,6 +116,10 @@ absl::Status ValidateIsoSettings(const MetricSpec& spec, double sample_rate,
 // so a NaN outside the window would still reach it.
 absl::Status CheckFinite(const MetricSpec& spec, std::span<const double> x, std::size_t offset,
                          std::string_view output) {
+  // A vectorised scan first (x * 0 is 0 for a finite x, NaN otherwise, so the sum is 0
+  // exactly when every sample is finite); the loop below only runs to name the sample.
+  const Eigen::Map<const Eigen::ArrayXd> all(x.data(), static_cast<Eigen::Index>(x.size()));
+  if ((all * 0.0).sum() == 0.0) return absl::OkStatus();
   for (std::size_t i = 0; i < x.size(); ++i) {
     if (!std::isfinite(x[i])) {
       const std::string which =
@@ -266,7 +271,7 @@ absl::StatusOr<double> ComputeMetric(const MetricSpec& spec, std::span<const dou
 
 absl::StatusOr<double> ComputeMetric(const MetricSpec& spec,
                                      std::span<const std::span<const double>> records,
-                                     double sample_rate) {
+                                     double sample_rate, SpectrumCache* spectra) {
   SPRUNG_RETURN_IF_ERROR(ValidateMetric(spec, sample_rate, 0.0, Label(spec)));
   const std::size_t outputs = MetricOutputs(spec).size();
   if (records.size() != outputs) {
@@ -292,11 +297,10 @@ absl::StatusOr<double> ComputeMetric(const MetricSpec& spec,
   SPRUNG_RETURN_IF_ERROR(CheckFinite(spec, x, range.begin, ""));
   const auto n = static_cast<double>(x.size());
   const std::string& kind = spec.kind;
-  if (kind == "rms" || kind == "mean") {
-    double sum = 0.0;
-    for (double v : x) sum += kind == "rms" ? v * v : v;
-    return kind == "rms" ? std::sqrt(sum / n) : sum / n;
-  }
+  // Eigen's sums run in SIMD lanes (a fixed order for a given build).
+  const Eigen::Map<const Eigen::ArrayXd> values(x.data(), static_cast<Eigen::Index>(x.size()));
+  if (kind == "rms") return std::sqrt(values.square().sum() / n);
+  if (kind == "mean") return values.sum() / n;
   if (kind == "min") return *std::min_element(x.begin(), x.end());
   if (kind == "max") return *std::max_element(x.begin(), x.end());
   if (kind == "max_abs" || kind == "max_abs_deg") {
@@ -315,6 +319,7 @@ absl::StatusOr<double> ComputeMetric(const MetricSpec& spec,
     return absl::InvalidArgumentError(absl::StrCat(Label(spec), ": psd_band needs at least ",
                                                    kMinWelchSamples, " samples, has ", x.size()));
   }
+  if (spectra != nullptr) return BandIntegral(spectra->Get(x, sample_rate), spec.f_low, spec.f_high);
   return BandIntegral(Welch(x, sample_rate), spec.f_low, spec.f_high);
 }
 

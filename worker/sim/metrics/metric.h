@@ -13,6 +13,7 @@
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
 #include "worker/sim/catalogue.h"
+#include "worker/sim/metrics/welch.h"
 #include "worker/sim/spec.h"
 
 namespace sprung::sim {
@@ -36,10 +37,11 @@ absl::StatusOr<double> ComputeMetric(const MetricSpec& spec, std::span<const dou
 std::vector<std::string> MetricOutputs(const MetricSpec& spec);
 
 // As above with records[i] the samples of MetricOutputs(spec)[i], all of one length.
-// INVALID_ARGUMENT when the count or the lengths do not match.
+// INVALID_ARGUMENT when the count or the lengths do not match. With `spectra`, psd_band
+// metrics of the same samples share one Welch spectrum (the same values as without).
 absl::StatusOr<double> ComputeMetric(const MetricSpec& spec,
                                      std::span<const std::span<const double>> records,
-                                     double sample_rate);
+                                     double sample_rate, SpectrumCache* spectra = nullptr);
 
 // Every metric kind with its settings (for the catalogue).
 std::vector<TypeInfo> MetricKinds();

@@ -69,6 +69,16 @@ Spectrum Welch(std::span<const double> samples, double sample_rate, const WelchO
   return spectrum;
 }
 
+const Spectrum& SpectrumCache::Get(std::span<const double> samples, double sample_rate) {
+  for (const Entry& e : entries_) {
+    if (e.data == samples.data() && e.size == samples.size() && e.sample_rate == sample_rate) {
+      return e.spectrum;
+    }
+  }
+  entries_.push_back({samples.data(), samples.size(), sample_rate, Welch(samples, sample_rate)});
+  return entries_.back().spectrum;
+}
+
 double BandIntegral(const Spectrum& spectrum, double f_low, double f_high) {
   // Bin k stands for [(k - 1/2) df, (k + 1/2) df] clipped to [0, Nyquist] and holds the power
   // psd[k] df spread evenly over that interval; the clipped DC and Nyquist bins are thus

@@ -26,6 +26,25 @@ struct Spectrum {
 Spectrum Welch(std::span<const double> samples, double sample_rate,
                const WelchOptions& options = {});
 
+// Welch spectra shared by the metrics of one candidate: a record's window is transformed once,
+// however many psd_band metrics read it (bands of one output are the usual request). Keyed by
+// the samples' address and length and the rate, so it is valid only while the records it saw
+// are alive and unchanged: one cache per evaluated candidate. Not thread-safe.
+class SpectrumCache {
+ public:
+  // Welch(samples, sample_rate) with the default options, computed on the first call.
+  const Spectrum& Get(std::span<const double> samples, double sample_rate);
+
+ private:
+  struct Entry {
+    const double* data;
+    std::size_t size;
+    double sample_rate;
+    Spectrum spectrum;
+  };
+  std::vector<Entry> entries_;  // a handful per candidate: a linear search
+};
+
 // Integral of the PSD over [f_low, f_high] Hz, bins weighted by their overlap with the band.
 double BandIntegral(const Spectrum& spectrum, double f_low, double f_high);
 

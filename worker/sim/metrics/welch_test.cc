@@ -129,5 +129,20 @@ TEST(BandIntegral, WeightsPartialBinsByOverlap) {
   EXPECT_DOUBLE_EQ(BandIntegral(s, 3.0, 2.0), 0.0);
 }
 
+TEST(SpectrumCache, GivesWelchsSpectrumOncePerRecordAndWindow) {
+  const std::vector<double> x = WhiteNoise(4096, 7);
+  SpectrumCache cache;
+  const Spectrum& first = cache.Get(x, 500.0);
+  const Spectrum direct = Welch(x, 500.0);
+  EXPECT_EQ(first.psd, direct.psd);
+  EXPECT_EQ(first.df, direct.df);
+  EXPECT_EQ(&cache.Get(x, 500.0), &first);  // the same spectrum, not computed again
+  // Another window of the record or another rate is another spectrum.
+  const std::span<const double> head(x.data(), 2048);
+  EXPECT_EQ(cache.Get(head, 500.0).psd, Welch(head, 500.0).psd);
+  EXPECT_NE(cache.Get(head, 500.0).psd.size(), first.psd.size());
+  EXPECT_EQ(cache.Get(x, 250.0).df, direct.df / 2.0);
+}
+
 }  // namespace
 }  // namespace sprung::sim

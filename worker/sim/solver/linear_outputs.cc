@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "Eigen/Core"
+
 namespace sprung::sim {
 namespace {
 
@@ -58,6 +60,35 @@ void LinearOutputs::Evaluate(const double* z, const double* u, const double* ud,
   for (const double wj : w_) {
     for (int k = 0; k < outputs_; ++k) sums[k] += column[k] * wj;
     column += outputs_;
+  }
+}
+
+void LinearOutputs::AppendBlock(const double* w, std::int64_t stride, std::int64_t count,
+                                std::vector<std::vector<double>>* records) {
+  const int cols = columns();
+  block_.resize(static_cast<size_t>(count));
+  // Four samples at a time in registers (Eigen's fixed-size arrays, SIMD whatever the
+  // optimisation level) while the columns are summed, then stored once; element by element
+  // the same products and sums, in the same order, as Evaluate's.
+  using Chunk = Eigen::Array<double, 4, 1>;
+  for (int k = 0; k < outputs_; ++k) {
+    const double* c = matrix_.data() + k;  // C(k, j) at c[j * outputs_]
+    std::int64_t i = 0;
+    for (; i + 4 <= count; i += 4) {
+      Chunk sums = Chunk::Constant(offset_[k]);
+      for (int j = 0; j < cols; ++j) {
+        sums += c[j * outputs_] * Eigen::Map<const Chunk>(w + j * stride + i);
+      }
+      Eigen::Map<Chunk> out(block_.data() + i);
+      out = sums;
+    }
+    for (; i < count; ++i) {
+      double sum = offset_[k];
+      for (int j = 0; j < cols; ++j) sum += c[j * outputs_] * w[j * stride + i];
+      block_[i] = sum;
+    }
+    std::vector<double>& record = (*records)[k];
+    record.insert(record.end(), block_.begin(), block_.end());
   }
 }
 

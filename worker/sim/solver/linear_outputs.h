@@ -11,6 +11,7 @@
 #ifndef SPRUNG_WORKER_SIM_SOLVER_LINEAR_OUTPUTS_H_
 #define SPRUNG_WORKER_SIM_SOLVER_LINEAR_OUTPUTS_H_
 
+#include <cstdint>
 #include <optional>
 #include <span>
 #include <vector>
@@ -29,6 +30,14 @@ class LinearOutputs {
   // Does not allocate; not thread-safe (one instance per run).
   void Evaluate(const double* z, const double* u, const double* ud, double* out);
 
+  // Many samples at once: w holds `count` samples of [z; u; u'] column by column, entry j of
+  // sample i at w[j * stride + i] (stride >= count); appends output k's values to
+  // (*records)[k]. The same sums in the same order as Evaluate, so the same values, in loops
+  // that run over the samples and vectorise. Not thread-safe.
+  void AppendBlock(const double* w, std::int64_t stride, std::int64_t count,
+                   std::vector<std::vector<double>>* records);
+  int columns() const { return states_ + 2 * inputs_; }
+
  private:
   LinearOutputs(int states, int inputs, int outputs)
       : states_(states), inputs_(inputs), outputs_(outputs) {}
@@ -38,6 +47,7 @@ class LinearOutputs {
   // product's inner loop runs over the outputs and vectorises.
   std::vector<double> matrix_;
   std::vector<double> w_;  // [z; u; u'] of the sample being evaluated
+  std::vector<double> block_;  // one output of AppendBlock's samples
 };
 
 }  // namespace sprung::sim

@@ -33,6 +33,36 @@ TEST(LinearOutputs, GiveTheModelsOwnOutputsOfTheQuarterCarWithinRounding) {
   }
 }
 
+TEST(LinearOutputs, AppendBlockGivesEvaluatesValuesBitForBitForAnyNumberOfSamples) {
+  // The header promises the same sums in the same order, so equality, not closeness.
+  std::unique_ptr<DynamicModel> model = testing::BuildModel(testing::Spec("half_car"));
+  const ChannelDrive none[2] = {};
+  ModelRhs rhs(*model, none);
+  std::vector<int> all(model->num_outputs());
+  for (int k = 0; k < model->num_outputs(); ++k) all[k] = k;
+  std::optional<LinearOutputs> linear = LinearOutputs::Probe(rhs, all);
+  ASSERT_TRUE(linear.has_value());
+  const int cols = linear->columns();
+  ASSERT_EQ(cols, 4 + 2 * 2);  // z = [q; q'] of two DOFs, then u and u' of two inputs
+  for (const int count : {1, 4, 13}) {  // a partial chunk, one chunk, chunks and a tail
+    const int stride = count + 3;
+    std::vector<double> w(static_cast<size_t>(cols) * stride);
+    for (size_t i = 0; i < w.size(); ++i) w[i] = std::sin(0.7 * static_cast<double>(i)) * 0.1;
+    std::vector<std::vector<double>> records(all.size(), std::vector<double>{42.0});
+    linear->AppendBlock(w.data(), stride, count, &records);
+    std::vector<double> sample(cols), out(all.size());
+    for (int i = 0; i < count; ++i) {
+      for (int j = 0; j < cols; ++j) sample[j] = w[j * stride + i];
+      linear->Evaluate(sample.data(), sample.data() + 4, sample.data() + 6, out.data());
+      for (size_t k = 0; k < all.size(); ++k) {
+        ASSERT_EQ(records[k].size(), 1u + count);
+        EXPECT_EQ(records[k][1 + i], out[k]) << "count " << count << " sample " << i;
+      }
+    }
+    EXPECT_EQ(records[0][0], 42.0);  // appended, not overwritten
+  }
+}
+
 // One mass on a spring to ground whose second output is q^2: not linear.
 class SquareOutput final : public DynamicModel {
  public:

@@ -69,6 +69,51 @@ LinearStepper::LinearStepper(const DynamicModel& model, double h)
   if (ni > 0) step.rightCols(4 * ni) = e.topRightCorner(size_, 4 * ni) * hermite;
 }
 
+namespace {
+
+// z = [Phi G] w column by column, so that the rows accumulate independently, in SIMD lanes
+// (Eigen's fixed-size arrays, whatever the optimisation level); with the size known at compile
+// time the sums stay in registers.
+template <int Size>
+void MultiplyFixed(const double* matrix, int cols, const double* w, double* z) {
+  using Column = Eigen::Array<double, Size, 1>;
+  // Four partial sums, columns k mod 4, so that four chains of additions run at once instead
+  // of one (the additions' latency, not their number, bounds a step this small).
+  Column s0 = Column::Zero(), s1 = Column::Zero(), s2 = Column::Zero(), s3 = Column::Zero();
+  int k = 0;
+  for (; k + 4 <= cols; k += 4, matrix += 4 * Size) {
+    s0 += Eigen::Map<const Column>(matrix) * w[k];
+    s1 += Eigen::Map<const Column>(matrix + Size) * w[k + 1];
+    s2 += Eigen::Map<const Column>(matrix + 2 * Size) * w[k + 2];
+    s3 += Eigen::Map<const Column>(matrix + 3 * Size) * w[k + 3];
+  }
+  for (; k < cols; ++k, matrix += Size) s0 += Eigen::Map<const Column>(matrix) * w[k];
+  Eigen::Map<Column> out(z);
+  out = (s0 + s1) + (s2 + s3);
+}
+
+void Multiply(const double* matrix, int size, int cols, const double* w, double* z) {
+  switch (size) {
+    case 2: return MultiplyFixed<2>(matrix, cols, w, z);
+    case 4: return MultiplyFixed<4>(matrix, cols, w, z);
+    case 6: return MultiplyFixed<6>(matrix, cols, w, z);
+    case 8: return MultiplyFixed<8>(matrix, cols, w, z);
+    case 10: return MultiplyFixed<10>(matrix, cols, w, z);
+    case 12: return MultiplyFixed<12>(matrix, cols, w, z);
+    case 14: return MultiplyFixed<14>(matrix, cols, w, z);
+    case 16: return MultiplyFixed<16>(matrix, cols, w, z);
+    default: break;
+  }
+  // The same sums in the same order for any size.
+  for (int i = 0; i < size; ++i) z[i] = 0.0;
+  for (int k = 0; k < cols; ++k, matrix += size) {
+    const double wk = w[k];
+    for (int i = 0; i < size; ++i) z[i] += matrix[i] * wk;
+  }
+}
+
+}  // namespace
+
 void LinearStepper::Step(const double* u0, const double* ud0, const double* u1,
                          const double* ud1, double* z) {
   // Plain loops: at these sizes library copies and fills cost more than the arithmetic.
@@ -81,13 +126,7 @@ void LinearStepper::Step(const double* u0, const double* ud0, const double* u1,
     input[2 * inputs_ + j] = u1[j];
     input[3 * inputs_ + j] = ud1[j];
   }
-  // Column by column, so that the rows accumulate independently (and in SIMD lanes).
-  for (int i = 0; i < size_; ++i) z[i] = 0.0;
-  const double* column = step_.data();
-  for (int k = 0; k < cols_; ++k, column += size_) {
-    const double wk = w[k];
-    for (int i = 0; i < size_; ++i) z[i] += column[i] * wk;
-  }
+  Multiply(step_.data(), size_, cols_, w, z);
 }
 
 double LinearStepper::CostPerStep(const DynamicModel& model) {

@@ -120,6 +120,11 @@ const std::vector<double>& ModelRhs::Outputs(double t, const double* y, const do
 }
 
 bool ModelRhs::Diverged(const double* y, double limit, std::string* why) const {
+  // A branch-free scan first: it runs after every step, and finds nothing almost always.
+  bool fine = true;
+  for (int i = 0; i < size_; ++i) fine &= std::isfinite(y[i]);
+  for (int i = 0; i < n_; ++i) fine &= std::abs(y[i]) <= limit;
+  if (fine) return false;
   for (int i = 0; i < size_; ++i) {
     if (!std::isfinite(y[i])) {
       *why = absl::StrFormat("non-finite state %s", StateName(i));

@@ -27,6 +27,7 @@ class ModelRhs {
 
   int size() const { return size_; }
   int num_inputs() const { return ni_; }
+  std::span<const ChannelDrive> drives() const { return drives_; }
   bool has_element_states() const { return size_ > 2 * n_; }
 
   // The state at static equilibrium: zeros, element states at their initial value.

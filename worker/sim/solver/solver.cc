@@ -9,6 +9,7 @@
 #include "absl/strings/str_format.h"
 #include "common/status_macros.h"
 #include "worker/sim/solver/adaptive_step.h"
+#include "worker/sim/solver/input_grid.h"
 #include "worker/sim/solver/linear_outputs.h"
 #include "worker/sim/solver/linear_step.h"
 #include "worker/sim/solver/model_rhs.h"
@@ -19,11 +20,13 @@ namespace {
 constexpr double kTwoPi = 6.283185307179586;
 
 // A fixed-step run (RK4 or exact steps): the state and the inputs at the step's start. Every
-// array is sized in the constructor so that the step loop never allocates.
+// array is sized in the constructor so that the step loop never allocates. With a grid the
+// inputs are read from it (input_grid.h), else sampled here; the values are the same.
 class FixedStepper {
  public:
-  explicit FixedStepper(ModelRhs& rhs)
+  FixedStepper(ModelRhs& rhs, const InputGrid* grid)
       : rhs_(rhs),
+        grid_(grid),
         y_(rhs.InitialState()),
         tmp_(y_.size()),
         k1_(y_.size()),
@@ -37,66 +40,88 @@ class FixedStepper {
         u1_(rhs.num_inputs()),
         ud1_(rhs.num_inputs()) {
     rhs_.Inputs(0.0, u0_.data(), ud0_.data());
+    start_u_ = u0_.data();
+    start_ud_ = ud0_.data();
   }
 
-  // One RK4 step from t to t + h. The inputs at t + h become those at t of the next step, so
-  // each step evaluates the excitations twice (mid and end) instead of four times; where an
+  // RK4 step i from t = i h to t + h. The inputs at t + h become those at t of the next step,
+  // so each step evaluates the excitations twice (mid and end) instead of four times; where an
   // input's rate jumps at step ends, the last stage takes the left limits and the next step
   // starts from the values after the jump (one more evaluation).
-  void Step(double t, double h) {
+  void Step(std::int64_t i, double t, double h) {
     const int size = static_cast<int>(y_.size());
-    rhs_.Inputs(t + 0.5 * h, um_.data(), udm_.data());
-    EndInputs(t + h);
-    rhs_.Derivative(y_.data(), u0_.data(), ud0_.data(), k1_.data());
-    for (int i = 0; i < size; ++i) tmp_[i] = y_[i] + 0.5 * h * k1_[i];
-    rhs_.Derivative(tmp_.data(), um_.data(), udm_.data(), k2_.data());
-    for (int i = 0; i < size; ++i) tmp_[i] = y_[i] + 0.5 * h * k2_[i];
-    rhs_.Derivative(tmp_.data(), um_.data(), udm_.data(), k3_.data());
-    for (int i = 0; i < size; ++i) tmp_[i] = y_[i] + h * k3_[i];
-    rhs_.Derivative(tmp_.data(), u1_.data(), ud1_.data(), k4_.data());
-    for (int i = 0; i < size; ++i) {
-      y_[i] += h / 6.0 * (k1_[i] + 2.0 * k2_[i] + 2.0 * k3_[i] + k4_[i]);
+    const double *um = um_.data(), *udm = udm_.data();
+    if (grid_ != nullptr) {
+      um = grid_->mid_u(i);
+      udm = grid_->mid_ud(i);
+    } else {
+      rhs_.Inputs(t + 0.5 * h, um_.data(), udm_.data());
     }
-    NextStart(t + h);
-    rhs_.AfterStep(u0_.data(), ud0_.data(), y_.data());
+    const End end = EndInputs(i, t + h);
+    rhs_.Derivative(y_.data(), start_u_, start_ud_, k1_.data());
+    for (int k = 0; k < size; ++k) tmp_[k] = y_[k] + 0.5 * h * k1_[k];
+    rhs_.Derivative(tmp_.data(), um, udm, k2_.data());
+    for (int k = 0; k < size; ++k) tmp_[k] = y_[k] + 0.5 * h * k2_[k];
+    rhs_.Derivative(tmp_.data(), um, udm, k3_.data());
+    for (int k = 0; k < size; ++k) tmp_[k] = y_[k] + h * k3_[k];
+    rhs_.Derivative(tmp_.data(), end.u, end.ud, k4_.data());
+    for (int k = 0; k < size; ++k) {
+      y_[k] += h / 6.0 * (k1_[k] + 2.0 * k2_[k] + 2.0 * k3_[k] + k4_[k]);
+    }
+    NextStart(i, t + h);
+    rhs_.AfterStep(start_u_, start_ud_, y_.data());
   }
 
-  // One exact step of a linear model from t to t + h (linear_step.h); the inputs at t + h
+  // Exact step i of a linear model from t to t + h (linear_step.h); the inputs at t + h
   // become those at t of the next step, as in Step (so the input's cubic hold between the
   // ends reproduces a series' straight segment exactly).
-  void StepExact(double t, double h, LinearStepper& stepper) {
-    EndInputs(t + h);
-    stepper.Step(u0_.data(), ud0_.data(), u1_.data(), ud1_.data(), y_.data());
-    NextStart(t + h);
+  void StepExact(std::int64_t i, double t, double h, LinearStepper& stepper) {
+    const End end = EndInputs(i, t + h);
+    stepper.Step(start_u_, start_ud_, end.u, end.ud, y_.data());
+    NextStart(i, t + h);
   }
 
   const double* y() const { return y_.data(); }
   // The inputs at the current time (after any jump there).
-  const double* u() const { return u0_.data(); }
-  const double* ud() const { return ud0_.data(); }
+  const double* u() const { return start_u_; }
+  const double* ud() const { return start_ud_; }
 
  private:
-  // The inputs a step ending at t uses there, into u1_ (left limits where rates jump).
-  void EndInputs(double t) {
+  struct End {
+    const double *u, *ud;
+  };
+  // The inputs step i, ending at t, uses there (left limits where rates jump).
+  End EndInputs(std::int64_t i, double t) {
+    if (grid_ != nullptr) return {grid_->end_u(i), grid_->end_ud(i)};
     if (rhs_.rates_jump()) {
       rhs_.InputsBefore(t, u1_.data(), ud1_.data());
     } else {
       rhs_.Inputs(t, u1_.data(), ud1_.data());
     }
+    return {u1_.data(), ud1_.data()};
   }
   // The next step's start at t: the end inputs, or the values after the jump.
-  void NextStart(double t) {
+  void NextStart(std::int64_t i, double t) {
+    if (grid_ != nullptr) {
+      start_u_ = grid_->next_u(i);
+      start_ud_ = grid_->next_ud(i);
+      return;
+    }
     if (rhs_.rates_jump()) {
       rhs_.Inputs(t, u0_.data(), ud0_.data());
     } else {
       std::swap(u0_, u1_);
       std::swap(ud0_, ud1_);
     }
+    start_u_ = u0_.data();
+    start_ud_ = ud0_.data();
   }
 
   ModelRhs& rhs_;
+  const InputGrid* grid_;
   std::vector<double> y_, tmp_, k1_, k2_, k3_, k4_;
   std::vector<double> u0_, ud0_, um_, udm_, u1_, ud1_;
+  const double *start_u_, *start_ud_;  // the inputs at the current step's start
 };
 
 }  // namespace
@@ -196,7 +221,8 @@ namespace {
 // The fixed-step loop of RK4 or exact steps; samples land on step boundaries.
 SimulationSummary IntegrateFixed(ModelRhs& rhs, const DynamicModel& model, std::int64_t samples,
                                  double sample_rate, const StepPlan& plan,
-                                 const SolverOptions& options, const SampleSink& sink) {
+                                 const SolverOptions& options, InputGridCache* input_cache,
+                                 const SampleSink& sink) {
   using Method = SolverOptions::Method;
   SimulationSummary summary;
   summary.method = plan.method;
@@ -220,7 +246,12 @@ SimulationSummary IntegrateFixed(ModelRhs& rhs, const DynamicModel& model, std::
         total, summary.step, options.max_steps);
     return summary;
   }
-  FixedStepper stepper(rhs);
+  std::shared_ptr<const InputGrid> grid;
+  if (input_cache != nullptr && rhs.num_inputs() > 0) {
+    grid = input_cache->Get(rhs, summary.step, summary.substeps * (samples - 1),
+                            plan.method == Method::kRungeKutta4);
+  }
+  FixedStepper stepper(rhs, grid.get());
   std::optional<LinearStepper> exact;
   if (plan.method == Method::kExact) exact.emplace(model, summary.step);
   sink(0.0, stepper.y(), stepper.u(), stepper.ud());
@@ -233,12 +264,15 @@ SimulationSummary IntegrateFixed(ModelRhs& rhs, const DynamicModel& model, std::
       const std::int64_t i = (k - 1) * per_sample + s;
       const double t = static_cast<double>(i) * h;
       if (exact) {
-        stepper.StepExact(t, h, *exact);
+        stepper.StepExact(i, t, h, *exact);
       } else {
-        stepper.Step(t, h);
+        stepper.Step(i, t, h);
       }
       ++summary.steps;
-      if (rhs.Diverged(stepper.y(), options.max_displacement, &why)) {
+      // Exact steps are checked once per sample: a non-finite state stays so, and the steps
+      // are cheap enough for the check to cost a fifth of them.
+      if ((!exact || s + 1 == per_sample) &&
+          rhs.Diverged(stepper.y(), options.max_displacement, &why)) {
         summary.termination = SimulationSummary::Termination::kDiverged;
         summary.failure_time = static_cast<double>(i + 1) * h;
         summary.message =
@@ -257,7 +291,7 @@ SimulationSummary IntegrateFixed(ModelRhs& rhs, const DynamicModel& model, std::
 SimulationSummary Simulate(const DynamicModel& model, std::span<const ChannelDrive> drives,
                            double duration, double sample_rate, std::span<const int> outputs,
                            std::vector<std::vector<double>>* records,
-                           const SolverOptions& options) {
+                           const SolverOptions& options, InputGridCache* input_cache) {
   using Method = SolverOptions::Method;
   SPRUNG_CHECK(static_cast<int>(drives.size()) == model.num_inputs());
   SPRUNG_CHECK(duration > 0.0 && sample_rate > 0.0);
@@ -275,27 +309,44 @@ SimulationSummary Simulate(const DynamicModel& model, std::span<const ChannelDri
   const StepPlan plan = PlanSteps(model, duration, sample_rate, options);
   for (std::vector<double>& r : *records) r.reserve(samples);
   ModelRhs rhs(model, drives);
-  // Under exact steps the outputs are one matrix product (linear_outputs.h).
+  // Under exact steps the outputs are one matrix product (linear_outputs.h) per block of
+  // samples, whose [z; u; u'] the sink collects.
   std::optional<LinearOutputs> linear;
   if (plan.method == Method::kExact) linear = LinearOutputs::Probe(rhs, outputs);
-  std::vector<double> values(outputs.size());
-  auto append = [&](const double* sample, const int* index) {
-    for (size_t k = 0; k < outputs.size(); ++k) {
-      (*records)[k].push_back(sample[index ? index[k] : k]);
-    }
+  constexpr std::int64_t kBlock = 1024;
+  std::vector<double> block;
+  std::int64_t in_block = 0;
+  auto flush = [&] {
+    if (in_block > 0) linear->AppendBlock(block.data(), kBlock, in_block, records);
+    in_block = 0;
   };
-  const SampleSink sink =
-      linear ? SampleSink([&](double, const double* y, const double* u, const double* ud) {
-        linear->Evaluate(y, u, ud, values.data());
-        append(values.data(), nullptr);
-      })
-             : SampleSink([&](double t, const double* y, const double* u, const double* ud) {
-                 append(rhs.Outputs(t, y, u, ud).data(), outputs.data());
-               });
-  if (plan.method == Method::kAdaptive) {
-    return IntegrateAdaptive(rhs, samples, sample_rate, options, sink);
+  auto append = [&](const std::vector<double>& all) {
+    for (size_t k = 0; k < outputs.size(); ++k) (*records)[k].push_back(all[outputs[k]]);
+  };
+  const int states = rhs.size(), ni = rhs.num_inputs();
+  SampleSink sink;
+  if (linear) {
+    block.resize(static_cast<size_t>(kBlock) * linear->columns());
+    sink = [&](double, const double* y, const double* u, const double* ud) {
+      // Column by column: entry j of the block's sample i at j * kBlock + i.
+      double* w = block.data() + in_block;
+      for (int j = 0; j < states; ++j) w[j * kBlock] = y[j];
+      for (int j = 0; j < ni; ++j) {
+        w[(states + j) * kBlock] = u[j];
+        w[(states + ni + j) * kBlock] = ud[j];
+      }
+      if (++in_block == kBlock) flush();
+    };
+  } else {
+    sink = [&](double t, const double* y, const double* u, const double* ud) {
+      append(rhs.Outputs(t, y, u, ud));
+    };
   }
-  return IntegrateFixed(rhs, model, samples, sample_rate, plan, options, sink);
+  SimulationSummary summary =
+      plan.method == Method::kAdaptive
+          ? IntegrateAdaptive(rhs, samples, sample_rate, options, sink)
+          : IntegrateFixed(rhs, model, samples, sample_rate, plan, options, input_cache, sink);
+  if (linear) flush();
+  return summary;
 }
-
 }  // namespace sprung::sim

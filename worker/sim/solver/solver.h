@@ -83,6 +83,8 @@ struct ChannelDrive {
   double delay = 0.0;  // s
 };
 
+class InputGridCache;  // input_grid.h
+
 struct SimulationSummary {
   enum class Termination { kCompleted, kDiverged, kTooManySteps, kUnsupported };
   Termination termination = Termination::kCompleted;
@@ -124,10 +126,13 @@ StepPlan PlanSteps(const DynamicModel& model, double duration, double sample_rat
 // (*records)[k], NumSamples(duration, sample_rate) values each (fewer when it diverges).
 // REQUIRES: drives.size() == model.num_inputs(), duration > 0, sample_rate > 0, every output
 // index valid.
+// With `input_cache`, the fixed-step methods read their inputs from a grid shared with the
+// other runs that use the cache (input_grid.h); the samples are the same as without.
 SimulationSummary Simulate(const DynamicModel& model, std::span<const ChannelDrive> drives,
                            double duration, double sample_rate, std::span<const int> outputs,
                            std::vector<std::vector<double>>* records,
-                           const SolverOptions& options = {});
+                           const SolverOptions& options = {},
+                           InputGridCache* input_cache = nullptr);
 
 }  // namespace sprung::sim
 
