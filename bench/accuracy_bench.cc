@@ -25,6 +25,7 @@ using Method = sim::SolverOptions::Method;
 struct Case {
   std::string label;
   v1::EvaluateRequest request;
+  bool stiff_rows = false;  // also implicit steps, and adaptive steps without the hand-over
 };
 
 // Every output's RMS and the first output's power in three bands, over 10 s of class C road.
@@ -114,8 +115,8 @@ std::string PlannedSteps(const v1::EvaluateRequest& request, const sim::SolverOp
   const sim::StepPlan plan =
       sim::PlanSteps(*(*compiled)->Instantiate(*values), s.duration, s.sample_rate, solver);
   const std::string name(sim::MethodName(plan.method));
-  if (plan.method == Method::kAdaptive) {
-    return absl::StrFormat("adaptive, rtol %g, atol %g", solver.rtol, solver.atol);
+  if (plan.method == Method::kAdaptive || plan.method == Method::kImplicit) {
+    return absl::StrFormat("%s, rtol %g, atol %g", name, solver.rtol, solver.atol);
   }
   return absl::StrFormat("%s, %g per ms", name, plan.substeps * s.sample_rate / 1000.0);
 }
@@ -128,7 +129,7 @@ void RecordTargets(const std::string& label, double worst_error, double per_seco
   } else if (label == "`cab_6dof`") {
     RecordTarget("cab_6dof, the same: evaluations / s / core", ">= 500", per_second, 500.0, true,
                  0);
-  } else if (label == "`quarter_car` + `bump_stop`") {
+  } else if (label == "`quarter_car` + 3e9 N/m `bump_stop`") {
     RecordTarget("quarter car on a bump stop, the same: evaluations / s / core", ">= 1000",
                  per_second, 1000.0, true, 0);
   }
@@ -169,7 +170,13 @@ void RunAccuracySection(const SuiteOptions& options) {
     v1::ForceElement* stop = c->add_elements();
     stop->set_type("bump_stop");
     stop->set_name("stop");
-    cases.push_back({"`quarter_car` + `bump_stop`", r});
+    cases.push_back({"`quarter_car` + `bump_stop`", r, true});
+    // Issue 17's stiff case: a 3e9 N/m stop on the 38 kg wheel's suspension, 5 mm clearances
+    // both ways, engaged many times on this road (8.9e3 rad/s while in contact).
+    (*stop->mutable_parameters())["k"] = 3e9;
+    (*stop->mutable_parameters())["gap_compression"] = 0.005;
+    (*stop->mutable_parameters())["gap_rebound"] = 0.005;
+    cases.push_back({"`quarter_car` + 3e9 N/m `bump_stop`", r, true});
   }
   {
     v1::EvaluateRequest r = AccuracyRequest("", seconds, {"body_acc", "pitch_acc", "roll_acc", "travel_fl", "travel_rr", "tyre_force_fl"});
@@ -191,6 +198,7 @@ void RunAccuracySection(const SuiteOptions& options) {
     reference_options.method = Method::kAdaptive;
     reference_options.rtol = 1e-12;
     reference_options.atol = 1e-14;
+    reference_options.implicit_when_stiff = false;  // the fifth-order method throughout
     const Measured reference = Evaluate(c.request, reference_options, 1);
     if (!reference.ok) continue;
     sim::SolverOptions fine_rk4;
@@ -211,6 +219,21 @@ void RunAccuracySection(const SuiteOptions& options) {
     sim::SolverOptions rk4;
     rk4.method = Method::kRungeKutta4;
     settings.push_back({"RK4", rk4});
+    if (c.stiff_rows) {
+      for (double rtol : {1e-6, 1e-8}) {
+        sim::SolverOptions s;
+        s.method = Method::kImplicit;
+        s.rtol = rtol;
+        s.atol = rtol * 1e-4;
+        settings.push_back({"implicit", s});
+      }
+      sim::SolverOptions explicit_only;
+      explicit_only.method = Method::kAdaptive;
+      explicit_only.implicit_when_stiff = false;
+      explicit_only.rtol = 1e-6;
+      explicit_only.atol = 1e-10;
+      settings.push_back({"adaptive, no hand-over", explicit_only});
+    }
     for (const auto& [name, solver] : settings) {
       const Measured m = Evaluate(c.request, solver, runs);
       if (!m.ok) continue;

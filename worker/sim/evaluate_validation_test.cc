@@ -132,8 +132,10 @@ TEST(Prepare, SolverSettingsAreCheckedWithTheirPaths) {
   EXPECT_EQ(PrepareError(in), "OK");
   in.scenarios[0].solver = {"dopri", 0.0, 0.0, 0.0};
   EXPECT_EQ(PrepareError(in),
-            "scenarios[0].solver.method: unknown method 'dopri' (known: auto, adaptive, exact, "
-            "rk4, fixed)");
+            "scenarios[0].solver.method: unknown method 'dopri' (known: auto, adaptive, "
+            "implicit, exact, rk4, fixed)");
+  in.scenarios[0].solver = {"implicit", 1e-6, 1e-9, 1e-3};
+  EXPECT_EQ(PrepareError(in), "OK");
   in.scenarios[0].solver = {"", 0.5, 0.0, 0.0};
   EXPECT_EQ(PrepareError(in), "scenarios[0].solver.rtol: must be in (0, 0.1] (got 0.5)");
   in.scenarios[0].solver = {"", 0.0, -1e-9, 0.0};

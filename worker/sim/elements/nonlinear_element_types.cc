@@ -70,7 +70,7 @@ void AddNonlinearElementTypes(std::vector<ElementType>* types) {
                      "k (overlap)^exponent beyond (a gap beyond any travel disables that side).",
                      {{"gap_compression", "m", "clearance in compression (x < 0)", 0.05, 0.0, 10.0},
                       {"gap_rebound", "m", "clearance in rebound (x > 0)", 0.08, 0.0, 10.0},
-                      {"k", "N/m^exponent", "stop stiffness", 1.0e5, 0.0, 1.0e9},
+                      {"k", "N/m^exponent", "stop stiffness", 1.0e5, 0.0, 1.0e12},
                       {"exponent", "-", "progression (1: linear)", 1.0, 1.0, 5.0}}},
                     [](std::span<const double> p) {
                       return std::make_unique<BumpStop>(p[0], p[1], p[2], p[3]);

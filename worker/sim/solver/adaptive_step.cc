@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "absl/strings/str_format.h"
+#include "worker/sim/solver/implicit_step.h"
 
 namespace sprung::sim {
 namespace {
@@ -54,7 +55,12 @@ class DormandPrince {
         us_(ni_),
         uds_(ni_) {}
 
-  SimulationSummary Run(std::int64_t samples, double sample_rate, const SampleSink& sink);
+  // From t = 0, or from *start (handed back by the implicit steps). Returns early with
+  // *handed_over set and *hand_over filled when the model is found stiff and implicit steps
+  // are allowed.
+  SimulationSummary Run(std::int64_t samples, double sample_rate, const SampleSink& sink,
+                        const HandOver* start, SimulationSummary summary, HandOver* hand_over,
+                        bool* handed_over);
 
  private:
   // Tries one step of h from t; true when accepted, with the error norm in *err.
@@ -181,22 +187,35 @@ double DormandPrince::InitialStep(double h_max) {
 }
 
 SimulationSummary DormandPrince::Run(std::int64_t samples, double sample_rate,
-                                     const SampleSink& sink) {
-  SimulationSummary summary;
-  summary.method = SolverOptions::Method::kAdaptive;
+                                     const SampleSink& sink, const HandOver* start,
+                                     SimulationSummary summary, HandOver* hand_over,
+                                     bool* handed_over) {
+  *handed_over = false;
   const double interval = 1.0 / sample_rate;
   const double t_end = static_cast<double>(samples - 1) * interval;
   const double h_max = options_.adaptive_max_step > 0.0 ? options_.adaptive_max_step : interval;
-  rhs_.Inputs(0.0, u_[0].data(), ud_[0].data());
-  sink(0.0, y_.data(), u_[0].data(), ud_[0].data());
-  if (samples < 2) return summary;
-  rhs_.Derivative(y_.data(), u_[0].data(), ud_[0].data(), k_[0].data());
-  double h = InitialStep(h_max);
-  summary.smallest_step = h_max;
-  double t = 0.0, err_old = 1e-4;
+  double t = 0.0, h = 0.0;
+  std::int64_t next = 1;  // the next sample to write
+  if (start == nullptr) {
+    summary.method = SolverOptions::Method::kAdaptive;
+    rhs_.Inputs(0.0, u_[0].data(), ud_[0].data());
+    sink(0.0, y_.data(), u_[0].data(), ud_[0].data());
+    if (samples < 2) return summary;
+    rhs_.Derivative(y_.data(), u_[0].data(), ud_[0].data(), k_[0].data());
+    h = InitialStep(h_max);
+    summary.smallest_step = h_max;
+  } else {
+    // Handed back by the implicit steps: their state and next step.
+    t = start->t;
+    next = start->next_sample;
+    y_ = start->y;
+    rhs_.Inputs(t, u_[0].data(), ud_[0].data());
+    rhs_.Derivative(y_.data(), u_[0].data(), ud_[0].data(), k_[0].data());
+    h = std::min(start->h, h_max);
+  }
+  double err_old = 1e-4;
   bool rejected_last = false;
   int stiff_steps = 0, non_stiff_steps = 0;
-  std::int64_t next = 1;  // the next sample to write
   std::string why;
   while (t < t_end) {
     if (summary.steps + summary.rejected_steps >= options_.max_steps) {
@@ -267,6 +286,15 @@ SimulationSummary DormandPrince::Run(std::int64_t samples, double sample_rate,
     rejected_last = false;
     err_old = std::max(err, 1e-4);
     h = std::min(h_new, h_max);
+    if (stiff_steps >= kStiffSteps && options_.implicit_when_stiff && t < t_end) {
+      // Stability, not accuracy, bounds these steps now: implicit steps from here.
+      hand_over->t = t;
+      hand_over->y = y_;
+      hand_over->next_sample = next;
+      hand_over->h = h;
+      *handed_over = true;
+      return summary;
+    }
   }
   summary.step = t_end / static_cast<double>(summary.steps);
   return summary;
@@ -276,7 +304,20 @@ SimulationSummary DormandPrince::Run(std::int64_t samples, double sample_rate,
 
 SimulationSummary IntegrateAdaptive(ModelRhs& rhs, std::int64_t samples, double sample_rate,
                                     const SolverOptions& options, const SampleSink& sink) {
-  return DormandPrince(rhs, options).Run(samples, sample_rate, sink);
+  DormandPrince explicit_steps(rhs, options);
+  SimulationSummary summary;
+  HandOver state;
+  bool resumed = false, handed = false;
+  // Explicit steps, implicit ones while the model is stiff, explicit again when it is not.
+  while (true) {
+    summary = explicit_steps.Run(samples, sample_rate, sink, resumed ? &state : nullptr,
+                                 std::move(summary), &state, &handed);
+    if (!handed) return summary;
+    summary = IntegrateImplicit(rhs, samples, sample_rate, options, sink, &state,
+                                std::move(summary), &state, &handed);
+    if (!handed) return summary;
+    resumed = true;
+  }
 }
 
 }  // namespace sprung::sim

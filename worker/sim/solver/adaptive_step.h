@@ -15,7 +15,9 @@
 // step control: the error estimate sees the kink and the step shrinks around it; a reset that
 // changes the state re-evaluates the first-same-as-last stage. Stiffness is detected as in
 // DOPRI5 (h |lambda| estimated from the last two stages above 3.25 for 15 accepted steps) and
-// reported in the summary.
+// reported in the summary; then, unless options.implicit_when_stiff is false, the run takes
+// implicit steps (implicit_step.h) under the same tolerances, and hands back to these once the
+// implicit steps find the model soft again (h |lambda| within the boundary for 6 steps).
 //
 // Deterministic: the same model, inputs and options give bit-identical samples. Allocates its
 // working arrays once, before the loop.
@@ -24,6 +26,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <vector>
 
 #include "worker/sim/solver/model_rhs.h"
 #include "worker/sim/solver/solver.h"
@@ -33,6 +36,15 @@ namespace sprung::sim {
 // Receives one sample: time t, state y and inputs (u, ud) at t.
 using SampleSink =
     std::function<void(double t, const double* y, const double* u, const double* ud)>;
+
+// Where one method hands a run over to another: time t, accepted state y, the next sample to
+// write and the step to try first.
+struct HandOver {
+  double t = 0.0;
+  std::vector<double> y;
+  std::int64_t next_sample = 1;
+  double h = 0.0;  // 0: chosen from the tolerances
+};
 
 // Integrates from t = 0 (state rhs.InitialState()) to the last of `samples` sample times
 // k / sample_rate and passes every sample, t = 0 included, to `sink` in order. Fills the

@@ -198,7 +198,9 @@ TEST(AdaptiveSteps, ReportAStiffElementAndStopAtTheStepLimit) {
   ASSERT_TRUE(s.ok()) << s.message;
   EXPECT_FALSE(s.stiff);
 
+  // Without the hand-over to implicit steps (implicit_step_test.cc) it crawls into the limit.
   SolverOptions limited = Adaptive();
+  limited.implicit_when_stiff = false;
   limited.max_steps = 1000;
   s = Simulated(*model, &road, 0.05, 1000.0, {0}, limited, &r);
   EXPECT_EQ(s.termination, SimulationSummary::Termination::kTooManySteps);

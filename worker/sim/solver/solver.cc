@@ -9,6 +9,7 @@
 #include "absl/strings/str_format.h"
 #include "common/status_macros.h"
 #include "worker/sim/solver/adaptive_step.h"
+#include "worker/sim/solver/implicit_step.h"
 #include "worker/sim/solver/input_grid.h"
 #include "worker/sim/solver/linear_outputs.h"
 #include "worker/sim/solver/linear_step.h"
@@ -136,6 +137,8 @@ std::string_view MethodName(SolverOptions::Method method) {
       return "exact";
     case SolverOptions::Method::kAdaptive:
       return "adaptive";
+    case SolverOptions::Method::kImplicit:
+      return "implicit";
     case SolverOptions::Method::kFixedStep:
       return "fixed";
   }
@@ -199,6 +202,7 @@ StepPlan PlanSteps(const DynamicModel& model, double duration, double sample_rat
                     StepsPerInterval(interval, MaxStableStep(model, options))};
   };
   if (options.method == Method::kRungeKutta4) return rk4();
+  if (options.method == Method::kImplicit) return StepPlan{Method::kImplicit, 0.0};
   // What runs when exact steps cannot or should not.
   auto other = [&] {
     return options.method == Method::kAdaptive ? StepPlan{Method::kAdaptive, 0.0} : rk4();
@@ -342,10 +346,14 @@ SimulationSummary Simulate(const DynamicModel& model, std::span<const ChannelDri
       append(rhs.Outputs(t, y, u, ud));
     };
   }
-  SimulationSummary summary =
-      plan.method == Method::kAdaptive
-          ? IntegrateAdaptive(rhs, samples, sample_rate, options, sink)
-          : IntegrateFixed(rhs, model, samples, sample_rate, plan, options, input_cache, sink);
+  SimulationSummary summary;
+  if (plan.method == Method::kAdaptive) {
+    summary = IntegrateAdaptive(rhs, samples, sample_rate, options, sink);
+  } else if (plan.method == Method::kImplicit) {
+    summary = IntegrateImplicit(rhs, samples, sample_rate, options, sink);
+  } else {
+    summary = IntegrateFixed(rhs, model, samples, sample_rate, plan, options, input_cache, sink);
+  }
   if (linear) flush();
   return summary;
 }

@@ -6,7 +6,10 @@
 //    h <= 2 pi / (steps_per_period * |lambda|max), lambda the eigenvalues of the linearised
 //    state matrix [0 I; -M^-1 K, -M^-1 C] and the elements' internal rates;
 //  - on request, error-controlled Dormand-Prince 5(4) steps with dense output
-//    (adaptive_step.h) under the tolerances rtol and atol.
+//    (adaptive_step.h) under the tolerances rtol and atol, handing over to implicit steps when
+//    the model turns stiff;
+//  - on request, error-controlled linearly implicit Rosenbrock-W steps (implicit_step.h) for
+//    stiff models.
 // The fixed-step methods use h = (1 / sample_rate) / m for the smallest integer m that meets
 // the bound, so samples land exactly on step boundaries. Deterministic: the same model, inputs
 // and options give bit-identical samples.
@@ -39,6 +42,7 @@ struct SolverOptions {
     kRungeKutta4,  // fixed-step RK4 whatever the model
     kExact,        // exact steps; a model that is not linear ends as kUnsupported
     kAdaptive,     // error-controlled Dormand-Prince 5(4) whatever the model
+    kImplicit,     // error-controlled Rosenbrock-W ROS34PW2 (implicit_step.h), for stiff models
     // Exact steps for a linear model when they cost less than RK4, else RK4: results smooth in
     // the model's numbers, as finite-difference fits need (an adaptive step sequence changes
     // with them). Stays so whatever kAuto becomes.
@@ -50,8 +54,12 @@ struct SolverOptions {
   // steps") has each model's metric error against a 1e-12 reference at these and others.
   double rtol = 1e-8;
   double atol = 1e-12;
-  // Upper bound on the adaptive step (s); 0: the output interval.
+  // Upper bound on the adaptive and implicit steps (s); 0: the output interval.
   double adaptive_max_step = 0.0;
+  // Adaptive: once the model is found stiff (see SimulationSummary::stiff), the rest of the run
+  // takes implicit steps (implicit_step.h) under the same tolerances instead of crawling at the
+  // explicit method's stability limit.
+  bool implicit_when_stiff = true;
   // Upper bound on the exact method's step (s). Its only error is the cubic hold of the input
   // between steps: nil for piecewise-cubic roads whose pieces the steps resolve, O(h^4) for
   // smooth inputs. 2.5e-4 s keeps every metric of the quarter car on class C road at 20 m/s
@@ -99,10 +107,11 @@ struct SimulationSummary {
   // Adaptive: the model turned stiff (h |lambda| beyond the stability boundary for 15
   // accepted steps in a row), so stability rather than accuracy limited the step.
   bool stiff = false;
+  std::int64_t implicit_steps = 0;  // accepted implicit steps (kImplicit, or adaptive after stiff)
   bool ok() const { return termination == Termination::kCompleted; }
 };
 
-// The method's name as specs write it: "auto", "rk4", "exact", "adaptive", "fixed".
+// The method's name as specs write it: "auto", "rk4", "exact", "adaptive", "implicit", "fixed".
 std::string_view MethodName(SolverOptions::Method method);
 
 // Number of samples of a record of `duration` s at `sample_rate` Hz: samples at k / sample_rate

@@ -20,7 +20,7 @@ absl::StatusOr<SolverOptions> ResolveSolver(const SolverSpec& spec, const Solver
   if (!spec.method.empty()) {
     bool known = false;
     for (Method m : {Method::kAuto, Method::kRungeKutta4, Method::kExact, Method::kAdaptive,
-                     Method::kFixedStep}) {
+                     Method::kImplicit, Method::kFixedStep}) {
       if (spec.method == MethodName(m)) {
         out.method = m;
         known = true;
@@ -29,7 +29,7 @@ absl::StatusOr<SolverOptions> ResolveSolver(const SolverSpec& spec, const Solver
     if (!known) {
       return FieldError(field + ".method",
                         absl::StrCat("unknown method '", spec.method,
-                                     "' (known: auto, adaptive, exact, rk4, fixed)"));
+                                     "' (known: auto, adaptive, implicit, exact, rk4, fixed)"));
     }
   }
   if (spec.rtol != 0.0) {
