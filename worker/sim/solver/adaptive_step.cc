@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "absl/strings/str_format.h"
 #include "worker/sim/solver/implicit_step.h"
+#include "worker/sim/solver/step_control.h"
 
 namespace sprung::sim {
 namespace {
@@ -36,6 +36,10 @@ constexpr double kAlpha = 0.2 - 0.75 * kBeta;
 // Stiffness test: h |lambda| beyond the pair's stability boundary on the real axis.
 constexpr double kStiffBoundary = 3.25;
 constexpr int kStiffSteps = 15, kNonStiffSteps = 6;
+// Hand-overs to implicit steps: worth it when their mean step is this many times the explicit
+// step at the hand-over; otherwise the next one waits four times as long, up to this.
+constexpr double kWorthwhileGain = 2.0;
+constexpr int kMaxHandOverAfter = 1 << 20;
 
 class DormandPrince {
  public:
@@ -61,6 +65,9 @@ class DormandPrince {
   SimulationSummary Run(std::int64_t samples, double sample_rate, const SampleSink& sink,
                         const HandOver* start, SimulationSummary summary, HandOver* hand_over,
                         bool* handed_over);
+  // Stiff steps in a row before a hand-over (kStiffSteps at first).
+  void set_hand_over_after(int steps) { hand_over_after_ = steps; }
+  int hand_over_after() const { return hand_over_after_; }
 
  private:
   // Tries one step of h from t; true when accepted, with the error norm in *err.
@@ -77,6 +84,7 @@ class DormandPrince {
   ModelRhs& rhs_;
   const SolverOptions& options_;
   const int n_, ni_;
+  int hand_over_after_ = kStiffSteps;
   std::vector<double> y_, y1_, tmp_;
   std::vector<std::vector<double>> k_, dense_;
   std::vector<double> ys_;  // the argument of stage 6, for the stiffness test
@@ -216,25 +224,9 @@ SimulationSummary DormandPrince::Run(std::int64_t samples, double sample_rate,
   double err_old = 1e-4;
   bool rejected_last = false;
   int stiff_steps = 0, non_stiff_steps = 0;
-  std::string why;
   while (t < t_end) {
-    if (summary.steps + summary.rejected_steps >= options_.max_steps) {
-      summary.termination = SimulationSummary::Termination::kTooManySteps;
-      summary.message = absl::StrFormat(
-          "the run took more than %.0f steps and stopped at t = %.6g s (the smallest step was "
-          "%.3g s)",
-          options_.max_steps, t, summary.smallest_step);
-      return summary;
-    }
-    // A step that would leave a sliver before the end stretches to the end instead.
-    const bool last = t + 1.01 * h >= t_end;
-    if (last) h = t_end - t;
-    // About 45 units in the last place of t: below that t + h rounds back onto t.
-    if (h <= 1e-14 * std::max(t, interval)) {
-      summary.termination = SimulationSummary::Termination::kDiverged;
-      summary.failure_time = t;
-      summary.message = absl::StrFormat(
-          "simulation diverged at t = %.6g s: the error-controlled step fell to %.3g s", t, h);
+    bool last = false;
+    if (!StepAllowed(options_, "error-controlled", t, t_end, interval, &h, &last, &summary)) {
       return summary;
     }
     double err = 0.0;
@@ -273,12 +265,7 @@ SimulationSummary DormandPrince::Run(std::int64_t samples, double sample_rate,
     if (rhs_.AfterStep(u_[0].data(), ud_[0].data(), y_.data())) {
       rhs_.Derivative(y_.data(), u_[0].data(), ud_[0].data(), k_[0].data());
     }
-    if (rhs_.Diverged(y_.data(), options_.max_displacement, &why)) {
-      summary.termination = SimulationSummary::Termination::kDiverged;
-      summary.failure_time = t;
-      summary.message = absl::StrFormat("simulation diverged at t = %.6g s: %s", t, why);
-      return summary;
-    }
+    if (DivergedAt(rhs_, y_.data(), t, options_, &summary)) return summary;
     double factor = fac11 / std::pow(err_old, kBeta);
     factor = std::clamp(factor / kSafety, 1.0 / kMaxFactor, 1.0 / kMinFactor);
     double h_new = h / factor;
@@ -286,7 +273,7 @@ SimulationSummary DormandPrince::Run(std::int64_t samples, double sample_rate,
     rejected_last = false;
     err_old = std::max(err, 1e-4);
     h = std::min(h_new, h_max);
-    if (stiff_steps >= kStiffSteps && options_.implicit_when_stiff && t < t_end) {
+    if (stiff_steps >= hand_over_after_ && options_.implicit_when_stiff && t < t_end) {
       // Stability, not accuracy, bounds these steps now: implicit steps from here.
       hand_over->t = t;
       hand_over->y = y_;
@@ -313,9 +300,21 @@ SimulationSummary IntegrateAdaptive(ModelRhs& rhs, std::int64_t samples, double 
     summary = explicit_steps.Run(samples, sample_rate, sink, resumed ? &state : nullptr,
                                  std::move(summary), &state, &handed);
     if (!handed) return summary;
+    const double t_over = state.t, h_over = state.h;
+    const std::int64_t implicit_before = summary.implicit_steps;
     summary = IntegrateImplicit(rhs, samples, sample_rate, options, sink, &state,
                                 std::move(summary), &state, &handed);
     if (!handed) return summary;
+    // A fast mode that is excited (a stiff stop ringing while in contact) is not damped out,
+    // so the implicit steps stay as short as the explicit ones were: where they were not at
+    // least twice as long, wait four times longer before the next hand-over.
+    const std::int64_t taken = summary.implicit_steps - implicit_before;
+    const double mean_step =
+        (state.t - t_over) / static_cast<double>(std::max<std::int64_t>(1, taken));
+    if (mean_step < kWorthwhileGain * h_over) {
+      explicit_steps.set_hand_over_after(
+          std::min(kMaxHandOverAfter, 4 * explicit_steps.hand_over_after()));
+    }
     resumed = true;
   }
 }

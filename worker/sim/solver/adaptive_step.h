@@ -17,7 +17,10 @@
 // DOPRI5 (h |lambda| estimated from the last two stages above 3.25 for 15 accepted steps) and
 // reported in the summary; then, unless options.implicit_when_stiff is false, the run takes
 // implicit steps (implicit_step.h) under the same tolerances, and hands back to these once the
-// implicit steps find the model soft again (h |lambda| within the boundary for 6 steps).
+// implicit steps find the model soft again (h |lambda| within the boundary for 6 steps). A
+// fast mode that is excited rather than damped (a stiff stop ringing in contact) keeps the
+// implicit steps short too: when their mean step was not twice the explicit one, the next
+// hand-over waits for four times as many stiff steps in a row.
 //
 // Deterministic: the same model, inputs and options give bit-identical samples. Allocates its
 // working arrays once, before the loop.

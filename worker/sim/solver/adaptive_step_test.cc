@@ -139,12 +139,7 @@ TEST(AdaptiveSteps, CrossAnInputJumpByShrinkingOntoIt) {
 TEST(AdaptiveSteps, ResolveABumpStopContactByStepControlAsAFineRungeKuttaReferenceDoes) {
   // A 5 cm, 2 Hz road drives the suspension through its 2 cm compression clearance into a
   // 1e6 N/m stop: a kink in the force at every contact.
-  ModelSpec spec = testing::Spec("quarter_car");
-  spec.connections = {
-      {"suspension",
-       false,
-       {{"bump_stop", "stop", {{"gap_compression", 0.02}, {"gap_rebound", 1.0}, {"k", 1e6}}}}}};
-  std::unique_ptr<DynamicModel> model = BuildModel(spec);
+  std::unique_ptr<DynamicModel> model = testing::QuarterCarWithStop(1e6);
   testing::TestSine road(0.05, 2.0 * kPi * 2.0);
   const std::vector<int> outputs = {testing::OutputIndex("quarter_car", "body_acc"),
                                     testing::OutputIndex("quarter_car", "susp_travel")};
@@ -160,12 +155,7 @@ TEST(AdaptiveSteps, ResolveABumpStopContactByStepControlAsAFineRungeKuttaReferen
   const double travel_min = *std::min_element(b[1].begin(), b[1].end());
   ASSERT_LT(travel_min, -0.021) << "the stop must engage";
   for (size_t k = 0; k < a.size(); ++k) {
-    double peak = 0.0, worst = 0.0;
-    for (size_t i = 0; i < a[k].size(); ++i) {
-      peak = std::max(peak, std::abs(b[k][i]));
-      worst = std::max(worst, std::abs(a[k][i] - b[k][i]));
-    }
-    EXPECT_LT(worst, 1e-6 * peak) << "output " << k;
+    EXPECT_LT(testing::WorstRelative(a[k], b[k]), 1e-6) << "output " << k;
   }
 }
 

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "Eigen/Dense"
-#include "absl/strings/str_format.h"
+#include "worker/sim/solver/step_control.h"
 
 namespace sprung::sim {
 namespace {
@@ -198,28 +198,12 @@ SimulationSummary Rosenbrock::Run(std::int64_t samples, double sample_rate,
   F(t, y_, &f0_);
   double h = start != nullptr && start->h > 0.0 ? std::min(start->h, h_max) : InitialStep(h_max);
   bool jacobian_current = false;
-  std::string why;
   const std::int64_t steps_before = summary.steps;
   int soft_steps = 0;
   double radius = 0.0;  // of the Jacobian of the step just taken
   while (t < t_end) {
-    if (summary.steps + summary.rejected_steps >= options_.max_steps) {
-      summary.termination = SimulationSummary::Termination::kTooManySteps;
-      summary.message = absl::StrFormat(
-          "the run took more than %.0f steps and stopped at t = %.6g s (the smallest step was "
-          "%.3g s)",
-          options_.max_steps, t, summary.smallest_step);
-      return summary;
-    }
-    const bool last = t + 1.01 * h >= t_end;
-    if (last) h = t_end - t;
-    if (h <= 1e-14 * std::max(t, interval)) {
-      summary.termination = SimulationSummary::Termination::kDiverged;
-      summary.failure_time = t;
-      summary.message = absl::StrFormat(
-          "simulation diverged at t = %.6g s: the implicit step fell to %.3g s", t, h);
-      return summary;
-    }
+    bool last = false;
+    if (!StepAllowed(options_, "implicit", t, t_end, interval, &h, &last, &summary)) return summary;
     // A rejected step is retried with the same Jacobian (same t and y), only a new LU.
     if (!jacobian_current) {
       Jacobian(t);
@@ -257,12 +241,7 @@ SimulationSummary Rosenbrock::Run(std::int64_t samples, double sample_rate,
     t = t1;
     rhs_.Inputs(t, u_.data(), ud_.data());
     if (rhs_.AfterStep(u_.data(), ud_.data(), y_.data())) F(t, y_, &f0_);
-    if (rhs_.Diverged(y_.data(), options_.max_displacement, &why)) {
-      summary.termination = SimulationSummary::Termination::kDiverged;
-      summary.failure_time = t;
-      summary.message = absl::StrFormat("simulation diverged at t = %.6g s: %s", t, why);
-      return summary;
-    }
+    if (DivergedAt(rhs_, y_.data(), t, options_, &summary)) return summary;
     jacobian_current = false;
     const double h_taken = h;
     h = std::min(h * factor, h_max);

@@ -23,6 +23,7 @@ namespace {
 
 using Method = SolverOptions::Method;
 using testing::BuildModel;
+using testing::WorstRelative;
 
 constexpr double kPi = 3.141592653589793;
 
@@ -39,16 +40,6 @@ SolverOptions With(Method method, double rtol, double atol) {
   o.rtol = rtol;
   o.atol = atol;
   return o;
-}
-
-// Worst |a - b| over every sample, relative to b's peak.
-double WorstRelative(const std::vector<double>& a, const std::vector<double>& b) {
-  double peak = 0.0, worst = 0.0;
-  for (size_t i = 0; i < b.size(); ++i) {
-    peak = std::max(peak, std::abs(b[i]));
-    worst = std::max(worst, std::abs(a[i] - b[i]));
-  }
-  return worst / peak;
 }
 
 TEST(ImplicitSteps, MatchTheClosedFormSteadyStateOfTheQuarterCarOnASineRoad) {
@@ -68,7 +59,8 @@ TEST(ImplicitSteps, MatchTheClosedFormSteadyStateOfTheQuarterCarOnASineRoad) {
     double worst = 0.0;  // from 8 s on, past the start-up transient
     for (size_t i = 800; i < r[0].size(); ++i) {
       const double t = static_cast<double>(i) / 100.0;
-      worst = std::max(worst, std::abs(r[0][i] - testing::QuarterCarSteadyBody(kAmplitude, kOmega, t)));
+      const double expected = testing::QuarterCarSteadyBody(kAmplitude, kOmega, t);
+      worst = std::max(worst, std::abs(r[0][i] - expected));
     }
     const double error = worst / scale;
     std::cout << "rtol " << rtol << ": worst relative error " << error << ", " << s.steps
@@ -102,7 +94,8 @@ TEST(ImplicitSteps, FollowAStiffMaxwellMountWithAHundredthOfTheExplicitStepsWith
   ASSERT_TRUE(s.ok()) << s.message;
   SolverOptions dopri = With(Method::kAdaptive, 1e-8, 1e-12);
   dopri.implicit_when_stiff = false;
-  const SimulationSummary d = Simulated(*model, &road, 0.1, 1000.0, outputs, dopri, &explicit_steps);
+  const SimulationSummary d =
+      Simulated(*model, &road, 0.1, 1000.0, outputs, dopri, &explicit_steps);
   ASSERT_TRUE(d.ok()) << d.message;
   std::cout << "implicit " << s.steps << " steps (" << s.rejected_steps
             << " rejected), explicit " << d.steps << "\n";
@@ -133,12 +126,7 @@ TEST(ImplicitSteps, TakeOverFromTheAdaptiveMethodOnceItFindsTheModelStiff) {
 
 TEST(ImplicitSteps, ResolveABumpStopContactAsAFineRungeKuttaReferenceDoes) {
   // A 5 cm, 2 Hz road drives the suspension through its 2 cm clearance into a 1e8 N/m stop.
-  ModelSpec spec = testing::Spec("quarter_car");
-  spec.connections = {
-      {"suspension",
-       false,
-       {{"bump_stop", "stop", {{"gap_compression", 0.02}, {"gap_rebound", 1.0}, {"k", 1e8}}}}}};
-  std::unique_ptr<DynamicModel> model = BuildModel(spec);
+  std::unique_ptr<DynamicModel> model = testing::QuarterCarWithStop(1e8);
   testing::TestSine road(0.05, 2.0 * kPi * 2.0);
   const std::vector<int> outputs = {testing::OutputIndex("quarter_car", "body_acc"),
                                     testing::OutputIndex("quarter_car", "susp_travel")};

@@ -6,6 +6,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "worker/sim/excitation/excitation.h"
 #include "worker/sim/models/compiled_model.h"
@@ -51,6 +52,13 @@ std::unique_ptr<DynamicModel> BuildModel(const ModelSpec& spec,
 double QuarterCarSteadyBody(double amplitude, double omega, double t);
 // Its amplitude.
 double QuarterCarSteadyBodyAmplitude(double amplitude, double omega);
+
+// The quarter car whose suspension also carries a bump stop of stiffness k (N/m) after a 2 cm
+// compression clearance (rebound disabled): the solver tests' contact case.
+std::unique_ptr<DynamicModel> QuarterCarWithStop(double k);
+
+// Worst |a_i - b_i| over the samples, relative to b's peak |b_i|.
+double WorstRelative(const std::vector<double>& a, const std::vector<double>& b);
 
 // The index of output `name` of built-in `topology` (a test failure, and 0, when unknown).
 int OutputIndex(const std::string& topology, const std::string& name);

@@ -1,6 +1,8 @@
 // Holds the definitions of test_util.h; a *_test.cc so that it only links into the test binary.
 #include "worker/sim/solver/test_util.h"
 
+#include <algorithm>
+#include <cmath>
 #include <complex>
 
 #include "common/status_macros.h"
@@ -37,6 +39,24 @@ double QuarterCarSteadyBody(double amplitude, double omega, double t) {
 
 double QuarterCarSteadyBodyAmplitude(double amplitude, double omega) {
   return amplitude * std::abs(QuarterCarBodyTransfer(omega));
+}
+
+std::unique_ptr<DynamicModel> QuarterCarWithStop(double k) {
+  ModelSpec spec = Spec("quarter_car");
+  spec.connections = {
+      {"suspension",
+       false,
+       {{"bump_stop", "stop", {{"gap_compression", 0.02}, {"gap_rebound", 1.0}, {"k", k}}}}}};
+  return BuildModel(spec);
+}
+
+double WorstRelative(const std::vector<double>& a, const std::vector<double>& b) {
+  double peak = 0.0, worst = 0.0;
+  for (size_t i = 0; i < b.size(); ++i) {
+    peak = std::max(peak, std::abs(b[i]));
+    worst = std::max(worst, std::abs(a[i] - b[i]));
+  }
+  return worst / peak;
 }
 
 int OutputIndex(const std::string& topology, const std::string& name) {
