@@ -24,6 +24,7 @@
 #include "coordinator/identification/spec_proto.h"
 #include "sprung/v1/identification.pb.h"
 #include "sprung/v1/studies.pb.h"
+#include "proto/json/study_json.h"
 #include "worker/service/convert.h"
 
 namespace sprung::cli {
@@ -156,17 +157,17 @@ int PrintStudyResult(const IdentifyFlags& flags, StudiesClient& client,
                      const std::string& study_id, const std::string& spec_file) {
   absl::StatusOr<v1::Study> study = client.Get(study_id);
   if (!study.ok()) return Fail(kVerb, study.status(), kExitFailure);
-  if (!IsTerminal(study->state())) {
+  if (!study_json::IsTerminal(study->state())) {
     return Fail(kVerb,
                 absl::FailedPreconditionError(absl::StrCat(
-                    "study ", study_id, " is ", StateName(study->state()),
+                    "study ", study_id, " is ", study_json::StateName(study->state()),
                     " (not finished; follow it with sprung watch ", study_id, ")")),
                 kExitFailure);
   }
   if (study->state() != v1::COMPLETED) {
     return Fail(kVerb,
                 absl::AbortedError(absl::StrCat("study ", study_id, " ended ",
-                                                StateName(study->state()), ": ",
+                                                study_json::StateName(study->state()), ": ",
                                                 study->message())),
                 kExitFailure);
   }

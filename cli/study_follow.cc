@@ -2,6 +2,7 @@
 
 #include "absl/time/time.h"
 #include "cli/study_output.h"
+#include "proto/json/study_json.h"
 
 namespace sprung::cli {
 namespace {
@@ -18,7 +19,7 @@ absl::StatusOr<v1::ProgressEvent> FollowStudy(StudiesClient& client, const std::
     last = e;
     if (out == nullptr) return;
     if (output.json) {
-      *out << ProgressToJson(e).dump() << std::endl;
+      *out << study_json::ProgressToJson(e).dump() << std::endl;
     } else if (output.live) {
       *out << "\r\033[K" << ProgressLine(e) << std::flush;
     } else {

@@ -14,7 +14,7 @@ namespace sprung::cli {
 
 struct FollowOutput {
   std::ostream* out = nullptr;  // nullptr: print nothing
-  bool json = false;            // JSON lines (ProgressToJson)
+  bool json = false;            // JSON lines (study_json::ProgressToJson)
   bool live = false;            // one line rewritten in place (a terminal)
 };
 

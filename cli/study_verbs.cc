@@ -13,6 +13,7 @@
 #include "cli/study_output.h"
 #include "cli/study_results_output.h"
 #include "cli/verbs.h"
+#include "proto/json/study_json.h"
 
 namespace sprung::cli {
 namespace {
@@ -44,7 +45,7 @@ int Follow(const char* verb, StudiesClient& client, const std::string& id, bool 
   absl::StatusOr<v1::ProgressEvent> last = FollowStudy(client, id, output);
   if (!last.ok()) return Fail(verb, last.status(), kExitFailure);
   if (last->state() != v1::COMPLETED) {
-    std::cerr << "sprung " << verb << ": study " << id << " ended " << StateName(last->state())
+    std::cerr << "sprung " << verb << ": study " << id << " ended " << study_json::StateName(last->state())
               << ": " << last->message() << "\n";
     return kExitFailure;
   }
@@ -62,7 +63,7 @@ int RunSubmit(const StudyFlags& f) {
                 absl::IsInvalidArgument(study.status()) ? kExitUsage : kExitFailure);
   }
   if (f.json) {
-    std::cout << StudyToJson(*study).dump() << std::endl;
+    std::cout << study_json::StudyToJson(*study).dump() << std::endl;
   } else {
     std::cout << "submitted " << study->id() << " (" << study->evaluations_total()
               << " evaluations)" << std::endl;
@@ -87,7 +88,7 @@ int RunStudies(const StudyFlags& f) {
   if (!list.ok()) return Fail("studies", list.status(), kExitFailure);
   if (f.json) {
     nlohmann::json out = nlohmann::json::array();
-    for (const auto& s : *list) out.push_back(StudyToJson(s));
+    for (const auto& s : *list) out.push_back(study_json::StudyToJson(s));
     std::cout << out.dump(2) << std::endl;
   } else {
     PrintStudyTable(*list, std::cout);
@@ -104,9 +105,9 @@ int RunShow(const StudyFlags& f) {
   auto results = client.Results(f.id);
   if (!results.ok()) return Fail("show", results.status(), kExitFailure);
   if (f.json) {
-    nlohmann::json out = StudyToJson(*study);
+    nlohmann::json out = study_json::StudyToJson(*study);
     out["spec"] = nlohmann::json::parse(MessageToJson(study->spec()));
-    out["front"] = FrontToJson(*front);
+    out["front"] = study_json::FrontToJson(*front);
     const nlohmann::json stored = ResultsToJson(*results);
     out["analyses"] = stored["analyses"];
     out["decisions"] = stored["decisions"];
@@ -124,7 +125,7 @@ int RunFront(const StudyFlags& f) {
   auto front = client.Front(f.id, f.generation);
   if (!front.ok()) return Fail("front", front.status(), kExitFailure);
   if (f.json) {
-    std::cout << FrontToJson(*front).dump(2) << std::endl;
+    std::cout << study_json::FrontToJson(*front).dump(2) << std::endl;
   } else if (f.csv) {
     PrintFrontCsv(*front, std::cout);
   } else {
@@ -139,7 +140,7 @@ int RunEvaluations(const StudyFlags& f) {
   if (!evals.ok()) return Fail("evaluations", evals.status(), kExitFailure);
   if (f.json) {
     nlohmann::json out = nlohmann::json::array();
-    for (const auto& e : *evals) out.push_back(EvaluationToJson(e));
+    for (const auto& e : *evals) out.push_back(study_json::EvaluationToJson(e));
     std::cout << out.dump(2) << std::endl;
   } else {
     PrintEvaluationsCsv(*evals, std::cout);
@@ -152,9 +153,9 @@ int RunCancel(const StudyFlags& f) {
   auto study = client.Cancel(f.id);
   if (!study.ok()) return Fail("cancel", study.status(), kExitFailure);
   if (f.json) {
-    std::cout << StudyToJson(*study).dump() << std::endl;
+    std::cout << study_json::StudyToJson(*study).dump() << std::endl;
   } else {
-    std::cout << study->id() << " " << StateName(study->state()) << "\n";
+    std::cout << study->id() << " " << study_json::StateName(study->state()) << "\n";
   }
   return kExitOk;
 }

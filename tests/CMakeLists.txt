@@ -144,3 +144,6 @@ sprung_test(sprung_defined_models_test SOURCES defined_models_test.cc
 # docs/cli.md's help blocks against every verb's --help, and the bash completion script.
 sprung_test(sprung_cli_reference_test SOURCES cli_reference_test.cc LIBS sprung_test_support)
 add_dependencies(sprung_cli_reference_test sprung)
+
+# Dependencies point one way: no server-side library includes or links the CLI.
+sprung_test(sprung_layering_test SOURCES layering_test.cc LIBS sprung_test_support)

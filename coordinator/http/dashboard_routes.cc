@@ -9,10 +9,10 @@
 #include "absl/strings/numbers.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_split.h"
-#include "cli/study_output.h"
 #include "common/version/version.h"
 #include "coordinator/http/static_files.h"
 #include "coordinator/service/study_convert.h"
+#include "proto/json/study_json.h"
 #include "storage/validation.h"
 
 namespace sprung::http {
@@ -129,10 +129,10 @@ std::optional<v1::ProgressEvent> DashboardRoutes::LiveProgress(const std::string
 absl::StatusOr<nlohmann::json> DashboardRoutes::StudyJson(const std::string& id) {
   auto study = service_->DoGet(id);
   if (!study.ok()) return study.status();
-  nlohmann::json out = cli::StudyToJson(*study);
+  nlohmann::json out = study_json::StudyToJson(*study);
   out["spec"] = view::SpecSummaryToJson(study->spec());
   auto live = LiveProgress(id);
-  out["progress"] = cli::ProgressToJson(live ? *live : view::ProgressFromStudy(*study));
+  out["progress"] = study_json::ProgressToJson(live ? *live : view::ProgressFromStudy(*study));
   return out;
 }
 
@@ -278,7 +278,7 @@ absl::StatusOr<nlohmann::json> DashboardRoutes::Bundle(const std::string& id) {
   if (!f->bundle.is_null() && (unchanged || fresh)) {
     nlohmann::json bundle = f->bundle;
     auto live = LiveProgress(id);
-    bundle["progress"] = cli::ProgressToJson(live ? *live : view::ProgressFromStudy(*study));
+    bundle["progress"] = study_json::ProgressToJson(live ? *live : view::ProgressFromStudy(*study));
     return bundle;
   }
   SPRUNG_RETURN_IF_ERROR(Refresh(*study, *f));
@@ -310,9 +310,9 @@ absl::StatusOr<HttpResponse> DashboardRoutes::Api(const HttpRequest& request,
     nlohmann::json studies = nlohmann::json::array();
     for (const auto& r : *list) {
       const v1::Study s = coordinator::ToProto(r);
-      nlohmann::json j = cli::StudyToJson(s);
+      nlohmann::json j = study_json::StudyToJson(s);
       auto live = LiveProgress(r.id);
-      j["progress"] = cli::ProgressToJson(live ? *live : view::ProgressFromStudy(s));
+      j["progress"] = study_json::ProgressToJson(live ? *live : view::ProgressFromStudy(s));
       studies.push_back(std::move(j));
     }
     return Json(200, {{"studies", studies}});
@@ -341,7 +341,7 @@ absl::StatusOr<HttpResponse> DashboardRoutes::Api(const HttpRequest& request,
     }
     auto front = service_->DoFront(req);
     if (!front.ok()) return front.status();
-    return Json(200, cli::FrontToJson(*front));
+    return Json(200, study_json::FrontToJson(*front));
   }
   if (what == "evaluations") {
     storage::EvaluationFilter filter;  // the study's existence was checked above
@@ -363,7 +363,7 @@ absl::StatusOr<HttpResponse> DashboardRoutes::Api(const HttpRequest& request,
     auto rows = store_->ListEvaluations(id, filter);
     if (!rows.ok()) return rows.status();
     nlohmann::json out = nlohmann::json::array();
-    for (const auto& e : *rows) out.push_back(cli::EvaluationToJson(coordinator::ToProto(e)));
+    for (const auto& e : *rows) out.push_back(study_json::EvaluationToJson(coordinator::ToProto(e)));
     nlohmann::json body = {{"evaluations", out}};
     if (static_cast<int64_t>(rows->size()) == filter.limit) body["next_after"] = rows->back().eval_id;
     return Json(200, body);

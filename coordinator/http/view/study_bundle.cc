@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "cli/study_output.h"
 #include "coordinator/analysis/analysis_json.h"
 #include "coordinator/analysis/topsis.h"
+#include "proto/json/study_json.h"
 
 namespace sprung::view {
 
@@ -185,14 +185,14 @@ nlohmann::json DecisionsToJson(const std::vector<StudyData::Decision>& decisions
 }
 
 nlohmann::json StudyBundle(const StudyData& data) {
-  nlohmann::json study = cli::StudyToJson(data.study);
+  nlohmann::json study = study_json::StudyToJson(data.study);
   study["spec"] = SpecSummaryToJson(data.study.spec());
   nlohmann::json rows = nlohmann::json::array();
-  for (const auto& e : data.newest_evaluations) rows.push_back(cli::EvaluationToJson(e));
+  for (const auto& e : data.newest_evaluations) rows.push_back(study_json::EvaluationToJson(e));
   return {{"study", study},
-          {"progress", cli::ProgressToJson(data.progress ? *data.progress
+          {"progress", study_json::ProgressToJson(data.progress ? *data.progress
                                                           : ProgressFromStudy(data.study))},
-          {"front", cli::FrontToJson(data.front)},
+          {"front", study_json::FrontToJson(data.front)},
           {"convergence", data.convergence},
           {"topsis", TopsisOfFront(data.study.spec(), data.front)},
           {"evaluations",
