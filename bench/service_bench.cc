@@ -98,7 +98,10 @@ double TimeGeneration(Evaluator& evaluator, const EvaluationJob& job,
 }  // namespace
 
 void RunServiceSection(const SuiteOptions& options) {
-  const int generation = options.quick ? 128 : 512;
+  // Large enough that the in-process generation takes about 0.3 s at today's simulation speed
+  // (512 took 20 ms once exact steps and shared inputs made this request 100 times cheaper,
+  // below the resolution of the CPU-time ratio).
+  const int generation = options.quick ? 512 : 8192;
   const int runs = options.quick ? 1 : 3;
   const double duration = 1.0;
   const v1::EvaluateRequest request =
