@@ -119,8 +119,11 @@ void RunServiceSection(const SuiteOptions& options) {
     return;
   }
   coordinator::InProcessEvaluator in_process(2);
-  const std::vector<int> batches = options.quick ? std::vector<int>{1, 8, 32, 64}
-                                                 : std::vector<int>{1, 2, 4, 8, 16, 32, 64, 128, 256};
+  // 0: the evaluator's automatic size (coordinator/dispatch/batch_size.h), learnt from the
+  // warm-up generation's simulation times.
+  const std::vector<int> batches = options.quick
+                                       ? std::vector<int>{0, 1, 8, 32, 64}
+                                       : std::vector<int>{0, 1, 2, 4, 8, 16, 32, 64, 128, 256};
   const std::vector<int> before_batches = {1, 8, 32};
   // Warm-up: connections, the workers' caches, page faults.
   TimeGeneration(*cached->evaluator, job, candidates, 64);
@@ -165,7 +168,7 @@ void RunServiceSection(const SuiteOptions& options) {
   std::vector<std::vector<std::string>> rows;
   for (int b : batches) {
     const bool has_before = remote_uncached.count(b) > 0;
-    rows.push_back({std::to_string(b), Fixed(generation / Median(remote[b]), 0),
+    rows.push_back({b == 0 ? "auto" : std::to_string(b), Fixed(generation / Median(remote[b]), 0),
                     Fixed(Median(ratio[b]), 3), Fixed(Median(cpu_ratio[b]), 3),
                     has_before ? Fixed(generation / Median(remote_uncached[b]), 0) : "",
                     has_before ? Fixed(Median(ratio_uncached[b]), 3) : ""});
@@ -188,6 +191,8 @@ void RunServiceSection(const SuiteOptions& options) {
                ">= 0.90", worst_from_32, 0.90, true, 3);
   RecordTarget("The same, CPU efficiency (in-process core-s / gRPC core-s, worst)", ">= 0.90",
                worst_cpu_from_32, 0.90, true, 3);
+  RecordTarget("The same with automatic batches (wall)", ">= 0.90", Median(ratio[0]), 0.90, true,
+               3);
 
   // Where the rest goes, per batch of 32: encoding and decoding both ways, and the round trip
   // of an empty call (channel, HTTP/2, the worker's hand-off to its pool and back).

@@ -29,7 +29,9 @@ struct Outcome {
 };
 
 struct EvaluateControl {
-  int batch_size = 16;  // candidates per worker call
+  // Candidates per worker call; 0: sized by the evaluator to the study's simulation cost
+  // (GrpcEvaluator: batch_size.h). The in-process evaluator does not batch.
+  int batch_size = 0;
   // Set by the caller to abandon the call (the study was cancelled); Evaluate then returns
   // CANCELLED promptly. May be null.
   const std::atomic<bool>* cancelled = nullptr;

@@ -1,6 +1,7 @@
 #include "coordinator/dispatch/grpc_evaluator.h"
 
 #include <algorithm>
+#include <cmath>
 #include <deque>
 #include <map>
 #include <thread>
@@ -10,6 +11,7 @@
 #include "absl/strings/str_split.h"
 #include "absl/strings/strip.h"
 #include "absl/synchronization/mutex.h"
+#include "coordinator/dispatch/batch_size.h"
 #include "grpcpp/grpcpp.h"
 #include "sprung/v1/simulator.grpc.pb.h"
 #include "worker/service/convert.h"
@@ -194,6 +196,10 @@ class GrpcEvaluator::Impl {
   absl::CondVar changed_;
   // Queued tasks per study; served round-robin starting after `last_study_`.
   std::map<std::string, std::deque<Task>> queues_ ABSL_GUARDED_BY(mu_);
+  // Mean simulation seconds per candidate of each study's last generation (automatic batch
+  // sizes); forgotten all at once beyond kMaxTimedStudies studies.
+  static constexpr size_t kMaxTimedStudies = 4096;
+  std::map<std::string, double> seconds_per_candidate_ ABSL_GUARDED_BY(mu_);
   std::string last_study_ ABSL_GUARDED_BY(mu_);
   std::vector<Rpc*> in_flight_ ABSL_GUARDED_BY(mu_);
   Stats stats_ ABSL_GUARDED_BY(mu_);
@@ -340,11 +346,17 @@ absl::StatusOr<std::vector<Outcome>> GrpcEvaluator::Impl::Evaluate(
   call->candidates = candidates;
   call->outcomes.resize(candidates.size());
   call->last_progress = Clock::now();
-  const size_t batch = static_cast<size_t>(std::max(1, control.batch_size));
-
   std::vector<Rpc*> start;
   {
     absl::MutexLock lock(&mu_);
+    size_t batch = static_cast<size_t>(std::max(1, control.batch_size));
+    if (control.batch_size <= 0) {
+      int slots = 0;
+      for (const auto& t : targets_) slots += t->max_in_flight;
+      auto cost = seconds_per_candidate_.find(job.study_id);
+      batch = static_cast<size_t>(AutoBatchSize(
+          candidates.size(), slots, cost == seconds_per_candidate_.end() ? 0.0 : cost->second));
+    }
     auto& q = queues_[job.study_id];
     for (size_t b = 0; b < candidates.size(); b += batch) {
       q.push_back(Task{call, b, std::min(candidates.size(), b + batch)});
@@ -389,6 +401,19 @@ absl::StatusOr<std::vector<Outcome>> GrpcEvaluator::Impl::Evaluate(
   if (call->pending > 0) {
     call->abandoned = true;
     return absl::CancelledError("evaluation cancelled");
+  }
+  // The study's simulation time per candidate, for the next generation's automatic batches.
+  double seconds = 0.0;
+  int timed = 0;
+  for (const Outcome& o : call->outcomes) {
+    if (o.result.sim_seconds > 0.0 && std::isfinite(o.result.sim_seconds)) {
+      seconds += o.result.sim_seconds;
+      ++timed;
+    }
+  }
+  if (timed > 0) {
+    if (seconds_per_candidate_.size() >= kMaxTimedStudies) seconds_per_candidate_.clear();
+    seconds_per_candidate_[job.study_id] = seconds / timed;
   }
   return std::move(call->outcomes);
 }

@@ -290,7 +290,7 @@ absl::StatusOr<std::unique_ptr<StudyPlan>> BuildStudyPlan(const v1::StudySpec& s
   }
   auto plan = std::make_unique<StudyPlan>();
   plan->study_id = study_id;
-  plan->batch_size = spec.batch_size() > 0 ? spec.batch_size() : 16;
+  plan->batch_size = spec.batch_size();  // 0: sized to the simulation's cost per generation
 
   auto input = std::make_shared<sim::EvaluateInput>();
   input->model = worker::ToSim(spec.model());

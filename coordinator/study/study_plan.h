@@ -44,7 +44,7 @@ struct StudyPlan {
   AlgorithmFactory make_algorithm;
   int64_t max_evaluations = 0;       // 0: as many as the algorithm asks for
   int64_t evaluations_total = 0;     // expected evaluations, for progress and ETA
-  int batch_size = 16;
+  int batch_size = 0;  // candidates per worker call; 0: automatic (dispatch/batch_size.h)
   // Hypervolume reference in the algorithm's space (objectives minimised, maximised ones
   // negated, normalised ones divided by the nominal value). Empty: derived from the first
   // generation (worst successful value of each objective plus 10 % of its range).
