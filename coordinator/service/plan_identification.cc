@@ -60,8 +60,8 @@ absl::StatusOr<std::unique_ptr<StudyPlan>> BuildIdentificationPlan(const v1::Stu
                    absl::StrCat("implies up to ", plan->evaluations_total,
                                 " evaluations, over the limit of ", limits.max_evaluations));
   }
-  plan->identification =
-      std::make_shared<const identification::IdentificationProblem>(*std::move(problem));
+  plan->kind = IdentificationDef{
+      std::make_shared<const identification::IdentificationProblem>(*std::move(problem))};
   return plan;
 }
 

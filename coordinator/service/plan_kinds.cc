@@ -191,7 +191,7 @@ absl::Status BuildWeighting(const v1::StudySpec& spec, const SpecLimits& limits,
   };
   auto probe = plan->make_algorithm();
   if (!probe.ok()) return WithPrefix(probe.status(), f + ": ");
-  plan->weighting = std::move(def);
+  plan->kind = std::move(def);
   return absl::OkStatus();
 }
 
@@ -311,7 +311,7 @@ absl::Status BuildDoe(const v1::StudySpec& spec, const SpecLimits& limits, Study
   std::vector<FixedPoint> points;
   for (const auto& run : def.design.runs) points.push_back({run.values, run.block - 1});
   SPRUNG_RETURN_IF_ERROR(FixedPlan(spec, limits, std::move(points), f, plan));
-  plan->doe = std::move(def);
+  plan->kind = std::move(def);
   return absl::OkStatus();
 }
 
@@ -394,7 +394,7 @@ absl::Status BuildSweep(const v1::StudySpec& spec, const SpecLimits& limits,
     def.decision = std::move(decision);
   }
   SPRUNG_RETURN_IF_ERROR(FixedPlan(spec, limits, std::move(points), f, plan));
-  plan->sweep = std::move(def);
+  plan->kind = std::move(def);
   return absl::OkStatus();
 }
 

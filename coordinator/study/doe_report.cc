@@ -9,7 +9,7 @@ namespace sprung::coordinator {
 absl::StatusOr<nlohmann::json> DoeReport(const FinishContext& context,
                                          const StoredResults& results) {
   const StudyPlan& plan = *context.plan;
-  const DoeDef& doe = *plan.doe;
+  const DoeDef& doe = *plan.doe();
   bool blocked = false;
   for (const auto& run : doe.design.runs) blocked = blocked || run.block != 1;
 

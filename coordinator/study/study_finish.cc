@@ -9,7 +9,7 @@
 namespace sprung::coordinator {
 
 bool NeedsFinishing(const StudyPlan& plan) {
-  return plan.weighting || plan.doe || plan.sweep || plan.validation;
+  return plan.weighting() || plan.doe() || plan.sweep() || plan.validation;
 }
 
 absl::StatusOr<std::vector<storage::EvaluationRecord>> LoadEvaluations(
@@ -50,15 +50,6 @@ absl::StatusOr<std::vector<Outcome>> EvaluateExtra(const FinishContext& context,
   return context.evaluator->Evaluate(job, candidates, control);
 }
 
-double AlgorithmValue(const FinishContext& context, size_t objective, double raw) {
-  const ObjectiveDef& o = context.plan->objectives[objective];
-  double v = o.maximize ? -raw : raw;
-  if (o.normalize_by_nominal && objective < context.nominal.size()) {
-    v /= std::fabs(context.nominal[objective]);
-  }
-  return v;
-}
-
 absl::Status FinishStudy(const FinishContext& context) {
   const StudyPlan& plan = *context.plan;
   SPRUNG_ASSIGN_OR_RETURN(auto stored, context.store->ListAnalyses(plan.study_id));
@@ -72,9 +63,9 @@ absl::Status FinishStudy(const FinishContext& context) {
 
   using Report = absl::StatusOr<nlohmann::json> (*)(const FinishContext&, const StoredResults&);
   const std::vector<std::tuple<bool, const char*, Report>> steps = {
-      {plan.weighting.has_value(), "weighting", WeightingReport},
-      {plan.doe.has_value(), "doe", DoeReport},
-      {plan.sweep.has_value(), "sweep", SweepReport},
+      {plan.weighting() != nullptr, "weighting", WeightingReport},
+      {plan.doe() != nullptr, "doe", DoeReport},
+      {plan.sweep() != nullptr, "sweep", SweepReport},
       {plan.validation.has_value(), "validation", ValidationReport},
   };
   for (const auto& [wanted, kind, report] : steps) {

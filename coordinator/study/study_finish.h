@@ -20,6 +20,7 @@
 
 #include "absl/status/status.h"
 #include "coordinator/dispatch/evaluator.h"
+#include "coordinator/study/objective_scaling.h"
 #include "coordinator/study/study_plan.h"
 #include "storage/study_store.h"
 
@@ -30,8 +31,7 @@ struct FinishContext {
   storage::StudyStore* store = nullptr;
   Evaluator* evaluator = nullptr;
   const std::atomic<bool>* cancelled = nullptr;
-  // Per objective: the nominal value that divides a normalised objective (1 otherwise).
-  std::vector<double> nominal;
+  ObjectiveScaling scaling;  // raw objective values to the algorithm's
   std::function<void(const std::string&)> progress;  // may be empty
 };
 

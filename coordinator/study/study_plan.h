@@ -8,6 +8,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "absl/status/statusor.h"
@@ -33,6 +34,19 @@ struct ConstraintDef {
 
 using AlgorithmFactory = std::function<absl::StatusOr<std::unique_ptr<Algorithm>>()>;
 
+// An NSGA-II or MIGA search: the algorithm is all it needs.
+struct SearchDef {};
+
+// An identification study (docs/identification.md): the runner runs the identification loop
+// instead of an algorithm; the plan's input, problem and goals stay empty.
+struct IdentificationDef {
+  std::shared_ptr<const identification::IdentificationProblem> problem;
+};
+
+// What a study is, with what only that kind needs (study_kinds.h). The kinds that end with
+// an analysis (weighting, DOE, sweep) are run by their algorithm first (study_finish.h).
+using StudyKind = std::variant<SearchDef, WeightingDef, DoeDef, SweepDef, IdentificationDef>;
+
 struct StudyPlan {
   std::string study_id;
   // Model, scenarios and every metric: one per objective and constraint (named after them)
@@ -50,16 +64,16 @@ struct StudyPlan {
   // generation (worst successful value of each objective plus 10 % of its range).
   std::vector<double> reference_point;
 
-  // Set for the study types that end with an analysis (study_finish.h); at most one of
-  // weighting, doe and sweep.
-  std::optional<WeightingDef> weighting;
-  std::optional<DoeDef> doe;
-  std::optional<SweepDef> sweep;
+  StudyKind kind;
+  // Set when the chosen designs are checked on other scenarios at the end, after any kind
+  // run by an algorithm.
   std::optional<ValidationDef> validation;
 
-  // Set for an identification study (docs/identification.md): the runner runs the
-  // identification loop instead of an algorithm; input, problem and goals stay empty.
-  std::shared_ptr<const identification::IdentificationProblem> identification;
+  // The kind's definition, or null when the study is of another kind.
+  const WeightingDef* weighting() const { return std::get_if<WeightingDef>(&kind); }
+  const DoeDef* doe() const { return std::get_if<DoeDef>(&kind); }
+  const SweepDef* sweep() const { return std::get_if<SweepDef>(&kind); }
+  const IdentificationDef* identification() const { return std::get_if<IdentificationDef>(&kind); }
 };
 
 }  // namespace sprung::coordinator

@@ -25,9 +25,6 @@ absl::StatusOr<std::vector<Outcome>> EvaluateExtra(const FinishContext& context,
                                                   std::shared_ptr<const sim::EvaluateInput> input,
                                                   const std::vector<sim::Candidate>& candidates);
 
-// The objective's value in the algorithm's space (minimised, normalised), from a raw one.
-double AlgorithmValue(const FinishContext& context, size_t objective, double raw);
-
 absl::StatusOr<nlohmann::json> WeightingReport(const FinishContext& context,
                                                const StoredResults& results);
 absl::StatusOr<nlohmann::json> DoeReport(const FinishContext& context,

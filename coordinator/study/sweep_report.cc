@@ -9,7 +9,7 @@ namespace sprung::coordinator {
 absl::StatusOr<nlohmann::json> SweepReport(const FinishContext& context,
                                            const StoredResults& results) {
   const StudyPlan& plan = *context.plan;
-  const SweepDef& sweep = *plan.sweep;
+  const SweepDef& sweep = *plan.sweep();
   nlohmann::json rows = nlohmann::json::array();
   for (size_t i = 0; i < sweep.candidates.size(); ++i) {
     const analysis::SweepCandidate& c = sweep.candidates[i];

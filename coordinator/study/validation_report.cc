@@ -34,13 +34,13 @@ absl::StatusOr<std::vector<const storage::EvaluationRecord*>> ChooseDesigns(
   }
   // BEST of a multi-objective search: the front member with the least weighted sum of the
   // objectives as the algorithm saw them. A weighting study's front is already its optima.
-  if (v.designs == ValidationDef::Designs::kBest && !plan.weighting && chosen.size() > 1) {
+  if (v.designs == ValidationDef::Designs::kBest && !plan.weighting() && chosen.size() > 1) {
     const storage::EvaluationRecord* best = nullptr;
     double best_value = std::numeric_limits<double>::infinity();
     for (const auto* e : chosen) {
       double s = 0;
       for (size_t i = 0; i < plan.objectives.size(); ++i) {
-        s += plan.objectives[i].weight * AlgorithmValue(context, i, e->objectives[i]);
+        s += plan.objectives[i].weight * context.scaling.ToAlgorithm(i, e->objectives[i]);
       }
       if (s < best_value) best_value = s, best = e;
     }

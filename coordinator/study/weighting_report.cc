@@ -40,7 +40,7 @@ absl::StatusOr<nlohmann::json> MountCurve(const WeightingDef& w, const sim::Comp
 absl::StatusOr<nlohmann::json> WeightingReport(const FinishContext& context,
                                                const StoredResults& results) {
   const StudyPlan& plan = *context.plan;
-  const WeightingDef& w = *plan.weighting;
+  const WeightingDef& w = *plan.weighting();
   const int64_t k_count = static_cast<int64_t>(w.weights.size());
 
   SPRUNG_ASSIGN_OR_RETURN(auto nominal_out,
@@ -78,7 +78,7 @@ absl::StatusOr<nlohmann::json> WeightingReport(const FinishContext& context,
     double fitness = 0;
     for (size_t i = 0; i < plan.objectives.size() && i < e.objectives.size(); ++i) {
       raw[plan.objectives[i].name] = e.objectives[i];
-      const double q = AlgorithmValue(context, i, e.objectives[i]);
+      const double q = context.scaling.ToAlgorithm(i, e.objectives[i]);
       normalised[plan.objectives[i].name] = q;
       fitness += w.weights[k][i] * q;
     }

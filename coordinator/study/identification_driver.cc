@@ -1,17 +1,5 @@
-// StudyRunner::RunIdentification: an identification study (docs/identification.md) on the
-// runner's thread. The engine's loop runs through the study's evaluator; every batch it
-// evaluates is committed as one generation (its evaluations with fit_error and
-// validation_error, the best-fitting evaluation so far as the front), each completed step is
-// saved as an "identification_step" analysis, the loop's state at the start of every step's
-// screening as an "identification_resume" analysis (resume.h), and the whole result, with its
-// series, as "identification" at the end.
-//
-// After a coordinator restart the loop continues from the last resume point saved: only the
-// screening it was in is done again, its new evaluations numbered after the stored ones, and
-// the steps saved since that point are not saved again. A study stopped before its first
-// resume point (during the nominal fit) starts again from the beginning: the loop is
-// deterministic, so the re-run asks for the same points in the same order, their evaluation
-// ids repeat and the store keeps each once. A study whose result was saved is not run again.
+#include "coordinator/study/identification_driver.h"
+
 #include <optional>
 #include <string>
 #include <utility>
@@ -21,7 +9,6 @@
 #include "coordinator/identification/identify.h"
 #include "coordinator/identification/result_json.h"
 #include "coordinator/identification/resume.h"
-#include "coordinator/study/study_runner.h"
 
 namespace sprung::coordinator {
 namespace {
@@ -65,13 +52,16 @@ absl::StatusOr<std::optional<std::pair<double, int64_t>>> StoredBest(storage::St
 
 }  // namespace
 
-absl::Status StudyRunner::RunIdentification() {
-  const id::IdentificationProblem& problem = *plan_.identification;
-  SPRUNG_ASSIGN_OR_RETURN(storage::StudyRecord study, store_->GetStudy(plan_.study_id));
-  done_ = done_at_start_ = study.evaluations_done;
-  failed_ = study.evaluations_failed;
+absl::Status IdentificationDriver::Run(StudyRun& run) {
+  const StudyPlan& plan = run.plan();
+  storage::StudyStore& store = run.store();
+  RunCounters& counters = run.counters();
+  const id::IdentificationProblem& problem = *plan.identification()->problem;
+  SPRUNG_ASSIGN_OR_RETURN(storage::StudyRecord study, store.GetStudy(plan.study_id));
+  counters.done = counters.done_at_start = study.evaluations_done;
+  counters.failed = study.evaluations_failed;
   // What a run before a coordinator restart already saved.
-  SPRUNG_ASSIGN_OR_RETURN(auto analyses, store_->ListAnalyses(plan_.study_id));
+  SPRUNG_ASSIGN_OR_RETURN(auto analyses, store.ListAnalyses(plan.study_id));
   int steps_saved = 0;
   const std::string* resume_json = nullptr;  // the latest resume point
   for (const auto& [kind, json] : analyses) {
@@ -92,8 +82,8 @@ absl::Status StudyRunner::RunIdentification() {
                              point.status().message(), ")");
     }
   }
-  SPRUNG_RETURN_IF_ERROR(SetState(storage::StudyState::kRunning, running));
-  PublishProgress(storage::StudyState::kRunning, running);
+  SPRUNG_RETURN_IF_ERROR(run.SetState(storage::StudyState::kRunning, running));
+  run.Publish(storage::StudyState::kRunning, running);
 
   int64_t next_id = 0;
   int batch = 0;
@@ -101,22 +91,22 @@ absl::Status StudyRunner::RunIdentification() {
   std::optional<std::pair<double, int64_t>> best;  // fit error, eval id
   if (resume) {
     // New evaluations follow the stored ones, and the front keeps the best stored fit.
-    next_id = done_at_start_;
+    next_id = counters.done_at_start;
     batch = study.generation + 1;
     steps_done = static_cast<int>(resume->steps.size());
-    SPRUNG_ASSIGN_OR_RETURN(best, StoredBest(*store_, plan_.study_id));
+    SPRUNG_ASSIGN_OR_RETURN(best, StoredBest(store, plan.study_id));
   }
   absl::Status step_status;  // a step analysis or resume point the store refused
   id::RunControl control;
   control.resume_from = resume ? &*resume : nullptr;
-  control.cancelled = &stop_;
-  control.on_waiting = [this](bool waiting, const std::string& why) {
-    OnPoolWaiting(waiting, why);
+  control.cancelled = run.stop_flag();
+  control.on_waiting = [&run](bool waiting, const std::string& why) {
+    run.OnPoolWaiting(waiting, why);
   };
   control.on_evaluated = [&](const id::EvaluatedBatch& b) -> absl::Status {
     SPRUNG_RETURN_IF_ERROR(step_status);
     storage::GenerationCommit commit;
-    commit.study_id = plan_.study_id;
+    commit.study_id = plan.study_id;
     commit.generation = batch;
     int64_t batch_done = 0, batch_failed = 0;
     for (std::size_t i = 0; i < b.points->size(); ++i) {
@@ -140,7 +130,7 @@ absl::Status StudyRunner::RunIdentification() {
         rec.error = r.message;
       }
       // A re-run after a restart repeats the stored evaluations: count only new ones.
-      if (rec.eval_id >= done_at_start_) {
+      if (rec.eval_id >= counters.done_at_start) {
         ++batch_done;
         if (!r.ok) ++batch_failed;
       }
@@ -149,38 +139,36 @@ absl::Status StudyRunner::RunIdentification() {
     if (best) commit.front = storage::FrontRecord{batch, {best->second}, 0.0};
     commit.checkpoint.generation = batch;
     commit.checkpoint.state = absl::StrCat("identification step ", b.step, ": ", b.phase);
-    commit.state = StaleStateFix();
-    SPRUNG_RETURN_IF_ERROR(CommitWithRetry(commit));
+    SPRUNG_RETURN_IF_ERROR(run.Commit(std::move(commit)));
     next_id += static_cast<int64_t>(b.points->size());
-    done_ += batch_done;
-    failed_ += batch_failed;
-    if (best) best_ = best->first;
-    front_size_ = best ? 1 : 0;
-    generation_ = batch++;
-    PublishProgress(storage::StudyState::kRunning, absl::StrCat("step ", b.step, ": ", b.phase));
+    counters.done += batch_done;
+    counters.failed += batch_failed;
+    if (best) counters.best = best->first;
+    counters.front_size = best ? 1 : 0;
+    counters.generation = batch++;
+    run.Publish(storage::StudyState::kRunning, absl::StrCat("step ", b.step, ": ", b.phase));
     return absl::OkStatus();
   };
   control.on_resume_point = [&](const id::ResumePoint& point) {
     if (!step_status.ok()) return;
     const std::string json = id::ResumeToJson(point).dump();
-    step_status = StoreWithRetry(
-        [&] { return store_->SaveAnalysis(plan_.study_id, kResumeAnalysis, json); });
+    step_status =
+        run.Store([&] { return store.SaveAnalysis(plan.study_id, kResumeAnalysis, json); });
   };
   control.on_step = [&](const id::Step& step) {
     if (++steps_done <= steps_saved || !step_status.ok()) return;
     const std::string json = id::StepToJson(step, /*with_series=*/false).dump();
-    step_status = StoreWithRetry(
-        [&] { return store_->SaveAnalysis(plan_.study_id, kStepAnalysis, json); });
+    step_status =
+        run.Store([&] { return store.SaveAnalysis(plan.study_id, kStepAnalysis, json); });
   };
 
-  StudyJobs evaluator(evaluator_, plan_.study_id);
+  StudyJobs evaluator(&run.evaluator(), plan.study_id);
   absl::StatusOr<id::IdentificationResult> result = id::Identify(problem, evaluator, control);
-  if (Stopping()) return absl::OkStatus();
+  if (run.Stopping()) return absl::OkStatus();
   if (!result.ok()) return result.status();
   SPRUNG_RETURN_IF_ERROR(step_status);
   const std::string json = id::ResultToJson(*result, /*with_series=*/true).dump();
-  return StoreWithRetry(
-      [&] { return store_->SaveAnalysis(plan_.study_id, kResultAnalysis, json); });
+  return run.Store([&] { return store.SaveAnalysis(plan.study_id, kResultAnalysis, json); });
 }
 
 }  // namespace sprung::coordinator

@@ -1,0 +1,262 @@
+#include "coordinator/study/algorithm_driver.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "absl/strings/str_cat.h"
+#include "common/status_macros.h"
+#include "coordinator/algorithms/hypervolume.h"
+#include "coordinator/study/study_finish.h"
+
+namespace sprung::coordinator {
+namespace {
+
+using storage::StudyState;
+
+const char* StatusText(sim::EvaluationStatus s) {
+  switch (s) {
+    case sim::EvaluationStatus::kOk:
+      return "ok";
+    case sim::EvaluationStatus::kInvalid:
+      return "invalid";
+    case sim::EvaluationStatus::kFailed:
+      return "failed";
+  }
+  return "failed";
+}
+
+// Reference point from the first generation: worst value of each objective plus 10 % of the
+// objective's range (or 1 when the range is zero), so every front point contributes.
+std::vector<double> DeriveReference(const std::vector<PointResult>& results, int m) {
+  std::vector<double> lo(m, std::numeric_limits<double>::infinity());
+  std::vector<double> hi(m, -std::numeric_limits<double>::infinity());
+  bool any = false;
+  for (const auto& r : results) {
+    if (!r.ok) continue;
+    any = true;
+    for (int j = 0; j < m; ++j) {
+      lo[j] = std::min(lo[j], r.objectives[j]);
+      hi[j] = std::max(hi[j], r.objectives[j]);
+    }
+  }
+  if (!any) return {};
+  std::vector<double> ref(m);
+  for (int j = 0; j < m; ++j) {
+    const double range = hi[j] - lo[j];
+    ref[j] = hi[j] + (range > 0 ? 0.1 * range : 1.0);
+  }
+  return ref;
+}
+
+// One candidate's evaluation as the algorithm sees it and as the store keeps it: objectives
+// and constraints must all be finite, or the candidate counts as failed.
+PointResult Score(const StudyPlan& plan, const ObjectiveScaling& scaling,
+                  const sim::CandidateResult& r, storage::EvaluationRecord& rec) {
+  PointResult pr;
+  rec.metrics = r.metrics;
+  rec.sim_ms = r.sim_seconds * 1000.0;
+  rec.status = StatusText(r.status);
+  rec.error = r.message;
+  pr.ok = r.status == sim::EvaluationStatus::kOk;
+  if (!pr.ok) return pr;
+  const int m = plan.problem.num_objectives;
+  const int c = plan.problem.num_constraints;
+  for (int j = 0; j < m && pr.ok; ++j) {
+    auto it = r.metrics.find(plan.objectives[j].name);
+    if (it == r.metrics.end() || !std::isfinite(it->second)) {
+      pr.ok = false;
+      rec.status = "failed";
+      rec.error = absl::StrCat("objective ", plan.objectives[j].name, " is not finite");
+      break;
+    }
+    pr.objectives.push_back(scaling.ToAlgorithm(j, it->second));
+    rec.objectives.push_back(it->second);
+  }
+  for (int k = 0; k < c && pr.ok; ++k) {
+    auto it = r.metrics.find(plan.constraints[k].name);
+    if (it == r.metrics.end() || !std::isfinite(it->second)) {
+      pr.ok = false;
+      rec.status = "failed";
+      rec.error = absl::StrCat("constraint ", plan.constraints[k].name, " is not finite");
+      break;
+    }
+    const ConstraintDef& cd = plan.constraints[k];
+    pr.violations.push_back(cd.less_equal ? std::max(0.0, it->second - cd.bound)
+                                          : std::max(0.0, cd.bound - it->second));
+    rec.constraints.push_back(it->second);
+  }
+  if (!pr.ok) {
+    pr.objectives.clear();
+    pr.violations.clear();
+    rec.objectives.clear();
+    rec.constraints.clear();
+  }
+  return pr;
+}
+
+}  // namespace
+
+absl::Status AlgorithmDriver::Resume(StudyRun& run) {
+  const StudyPlan& plan = run.plan();
+  SPRUNG_ASSIGN_OR_RETURN(algorithm_, plan.make_algorithm());
+  run.counters().generation = algorithm_->Generation() - 1;
+  SPRUNG_ASSIGN_OR_RETURN(storage::StudyRecord study, run.store().GetStudy(plan.study_id));
+  run.counters().done = run.counters().done_at_start = study.evaluations_done;
+  run.counters().failed = study.evaluations_failed;
+
+  SPRUNG_ASSIGN_OR_RETURN(auto checkpoint, run.store().LatestCheckpoint(plan.study_id));
+  if (checkpoint.has_value()) {
+    SPRUNG_ASSIGN_OR_RETURN(envelope_, DecodeCheckpoint(checkpoint->state));
+    SPRUNG_RETURN_IF_ERROR(algorithm_->Restore(envelope_.algorithm_state));
+    run.counters().generation = algorithm_->Generation() - 1;
+  }
+  if (envelope_.reference_point.empty()) envelope_.reference_point = plan.reference_point;
+  return absl::OkStatus();
+}
+
+absl::Status AlgorithmDriver::EvaluateNominal(StudyRun& run) {
+  // Kaldas et al.'s normalisation (objective_scaling.h): the nominal design is the model as
+  // given.
+  const StudyPlan& plan = run.plan();
+  sim::Candidate nominal{"nominal", {}};
+  EvaluateControl control;
+  control.batch_size = 1;
+  control.cancelled = run.stop_flag();
+  EvaluationJob job{plan.study_id, plan.input};
+  SPRUNG_ASSIGN_OR_RETURN(auto out, run.evaluator().Evaluate(job, {nominal}, control));
+  const sim::CandidateResult& r = out[0].result;
+  if (r.status != sim::EvaluationStatus::kOk) {
+    return absl::FailedPreconditionError(
+        absl::StrCat("the nominal design could not be evaluated: ", r.message));
+  }
+  envelope_.nominal.assign(plan.objectives.size(), 1.0);
+  for (size_t i = 0; i < plan.objectives.size(); ++i) {
+    if (!plan.objectives[i].normalize_by_nominal) continue;
+    auto it = r.metrics.find(plan.objectives[i].name);
+    if (it == r.metrics.end() || !std::isfinite(it->second) || it->second == 0.0) {
+      return absl::FailedPreconditionError(absl::StrCat(
+          "objectives[", i, "] (", plan.objectives[i].name,
+          "): the nominal value is zero or missing, so it cannot normalise"));
+    }
+    envelope_.nominal[i] = it->second;
+  }
+  return absl::OkStatus();
+}
+
+absl::Status AlgorithmDriver::Run(StudyRun& run) {
+  const StudyPlan& plan = run.plan();
+  SPRUNG_RETURN_IF_ERROR(Resume(run));
+  SPRUNG_RETURN_IF_ERROR(run.SetState(StudyState::kRunning, "running"));
+  run.Publish(StudyState::kRunning, "running");
+
+  const bool needs_nominal =
+      std::any_of(plan.objectives.begin(), plan.objectives.end(),
+                  [](const ObjectiveDef& o) { return o.normalize_by_nominal; });
+  if (needs_nominal && envelope_.nominal.empty()) SPRUNG_RETURN_IF_ERROR(EvaluateNominal(run));
+  scaling_ = ObjectiveScaling(plan.objectives, envelope_.nominal);
+
+  const EvaluateControl control = run.Control(plan.batch_size);
+  while (!algorithm_->Done() && !run.Stopping()) {
+    std::vector<CandidatePoint> points = algorithm_->Ask();
+    if (plan.max_evaluations > 0 &&
+        run.counters().done + static_cast<int64_t>(points.size()) > plan.max_evaluations) {
+      break;  // only whole generations run; the budget is reached
+    }
+    absl::Status s = RunGeneration(run, points, control);
+    if (!s.ok()) {
+      if (run.Stopping()) break;
+      return s;
+    }
+  }
+  if (run.Stopping() || !NeedsFinishing(plan)) return absl::OkStatus();
+
+  FinishContext context;
+  context.plan = &plan;
+  context.store = &run.store();
+  context.evaluator = &run.evaluator();
+  context.cancelled = run.stop_flag();
+  context.scaling = scaling_;
+  context.progress = [&run](const std::string& what) {
+    run.Publish(StudyState::kRunning, what);
+  };
+  return run.Finish([&] { return FinishStudy(context); });
+}
+
+absl::Status AlgorithmDriver::RunGeneration(StudyRun& run,
+                                            const std::vector<CandidatePoint>& points,
+                                            const EvaluateControl& control) {
+  const StudyPlan& plan = run.plan();
+  const int m = plan.problem.num_objectives;
+  std::vector<sim::Candidate> candidates(points.size());
+  for (size_t i = 0; i < points.size(); ++i) {
+    candidates[i].id = std::to_string(points[i].id);
+    for (size_t v = 0; v < plan.problem.variables.size(); ++v) {
+      candidates[i].parameters[plan.problem.variables[v].name] = points[i].x[v];
+    }
+  }
+  const EvaluationJob job{plan.study_id, plan.input};
+  SPRUNG_ASSIGN_OR_RETURN(std::vector<Outcome> outcomes,
+                          run.evaluator().Evaluate(job, candidates, control));
+
+  std::vector<PointResult> results(points.size());
+  int64_t generation_failed = 0;
+  storage::GenerationCommit commit;
+  commit.study_id = plan.study_id;
+  commit.generation = points.empty() ? algorithm_->Generation() : points[0].generation;
+  commit.evaluations.resize(points.size());
+  for (size_t i = 0; i < points.size(); ++i) {
+    storage::EvaluationRecord& rec = commit.evaluations[i];
+    rec.eval_id = points[i].id;
+    rec.generation = points[i].generation;
+    rec.island = points[i].island;
+    rec.params = candidates[i].parameters;
+    rec.worker = outcomes[i].worker;
+    results[i] = Score(plan, scaling_, outcomes[i].result, rec);
+    results[i].id = points[i].id;
+    if (!results[i].ok) ++generation_failed;
+  }
+  SPRUNG_RETURN_IF_ERROR(algorithm_->Tell(results));
+  RunCounters& counters = run.counters();
+  counters.generation = algorithm_->Generation() - 1;
+  if (m >= 2 && envelope_.reference_point.empty()) {
+    envelope_.reference_point = DeriveReference(results, m);
+  }
+
+  std::vector<FrontMember> front = algorithm_->Front();
+  storage::FrontRecord fr;
+  fr.generation = commit.generation;
+  std::vector<std::vector<double>> pts;
+  for (const auto& f : front) {
+    fr.eval_ids.push_back(f.id);
+    pts.push_back(f.objectives);
+  }
+  counters.front_size = static_cast<int>(front.size());
+  if (m >= 2 && !envelope_.reference_point.empty()) {
+    auto hv = Hypervolume(pts, envelope_.reference_point);
+    if (hv.ok()) counters.hypervolume = *hv;
+  }
+  if (front.size() == 1) {  // single-objective algorithms report their best point
+    double best = 0;
+    for (int j = 0; j < m; ++j) {
+      best += plan.objectives[j].weight * scaling_.ToRaw(j, front[0].objectives[j]);
+    }
+    counters.best = best;
+  }
+  fr.hypervolume = counters.hypervolume;
+  commit.front = fr;
+  envelope_.algorithm_state = algorithm_->Checkpoint();
+  commit.checkpoint.generation = commit.generation;
+  commit.checkpoint.state = EncodeCheckpoint(envelope_);
+
+  SPRUNG_RETURN_IF_ERROR(run.Commit(std::move(commit)));
+  counters.done += static_cast<int64_t>(points.size());
+  counters.failed += generation_failed;
+  run.Publish(StudyState::kRunning, absl::StrCat("generation ", fr.generation));
+  return absl::OkStatus();
+}
+
+}  // namespace sprung::coordinator
