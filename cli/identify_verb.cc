@@ -17,7 +17,7 @@
 #include "cli/study_follow.h"
 #include "cli/study_output.h"
 #include "cli/verbs.h"
-#include "coordinator/dispatch/in_process_evaluator.h"
+#include "coordinator/dispatch/in_process/in_process_evaluator.h"
 #include "coordinator/identification/identify.h"
 #include "coordinator/identification/report_html.h"
 #include "coordinator/identification/result_json.h"

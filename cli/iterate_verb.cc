@@ -13,7 +13,7 @@
 #include "cli/client/proto_file.h"
 #include "cli/progress.h"
 #include "cli/verbs.h"
-#include "coordinator/dispatch/in_process_evaluator.h"
+#include "coordinator/dispatch/in_process/in_process_evaluator.h"
 #include "coordinator/identification/virtual_iteration.h"
 #include "coordinator/identification/virtual_iteration_spec.h"
 #include "nlohmann/json.hpp"

@@ -8,4 +8,5 @@ add_subdirectory(metrics)
 add_subdirectory(http)
 
 add_executable(sprung-coordinator main.cc)
-target_link_libraries(sprung-coordinator PRIVATE sprung_coordinator_service sprung_http sprung_version)
+target_link_libraries(sprung-coordinator PRIVATE sprung_coordinator_service sprung_http
+  sprung_grpc_evaluator sprung_version)

@@ -28,7 +28,7 @@
 #include "CLI/CLI.hpp"
 #include "common/security/security_flags.h"
 #include "common/version/version.h"
-#include "coordinator/dispatch/grpc_evaluator.h"
+#include "coordinator/dispatch/grpc/grpc_evaluator.h"
 #include "coordinator/http/coordinator_metrics.h"
 #include "coordinator/http/dashboard_routes.h"
 #include "coordinator/http/http_server.h"

@@ -95,7 +95,7 @@ add_dependencies(sprung_security_process_test sprung sprung-coordinator sprung-w
 
 # Identification studies through the coordinator (docs/identification.md) on one cluster.
 sprung_test(sprung_identification_study_test SOURCES identification_study_test.cc
-  LIBS sprung_reliability_support sprung_identification sprung_dispatch nlohmann_json::nlohmann_json)
+  LIBS sprung_reliability_support sprung_identification sprung_in_process_evaluator nlohmann_json::nlohmann_json)
 add_dependencies(sprung_identification_study_test sprung sprung-coordinator sprung-worker)
 # The two tests that compare the study with the in-process loop, once more as on a CPU without
 # FMA and AVX2: glibc's libm then takes other code paths, and the last bits of every simulation

@@ -1,6 +1,7 @@
 // Evaluator: the seam between a study and whatever simulates its candidates. InProcessEvaluator
-// runs worker/sim in this process (tests, overhead measurements); GrpcEvaluator sends batches to
-// a pool of sprung-worker processes. Implementations are thread-safe: several studies call
+// (in_process/) runs worker/sim in this process (tests, overhead measurements); GrpcEvaluator
+// (grpc/) sends batches to a pool of sprung-worker processes. This header is its own target,
+// sprung_evaluator, so a library that only calls an Evaluator links neither implementation. Implementations are thread-safe: several studies call
 // Evaluate concurrently and share the evaluator fairly.
 #ifndef SPRUNG_COORDINATOR_DISPATCH_EVALUATOR_H_
 #define SPRUNG_COORDINATOR_DISPATCH_EVALUATOR_H_

@@ -17,7 +17,7 @@
 
 #include <functional>
 
-#include "coordinator/dispatch/grpc_evaluator.h"
+#include "coordinator/dispatch/grpc/grpc_evaluator.h"
 #include "coordinator/metrics/registry.h"
 #include "storage/study_store.h"
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 
 #include "common/version/version.h"
-#include "coordinator/dispatch/grpc_evaluator.h"
+#include "coordinator/dispatch/grpc/grpc_evaluator.h"
 #include "sprung/v1/simulator.grpc.pb.h"
 
 namespace sprung::http {

@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "coordinator/dispatch/in_process_evaluator.h"
+#include "coordinator/dispatch/in_process/in_process_evaluator.h"
 #include "coordinator/identification/identify.h"
 #include "coordinator/identification/simulation.h"
 #include "coordinator/identification/testing_quarter_car.h"

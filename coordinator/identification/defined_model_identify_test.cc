@@ -5,7 +5,7 @@
 // 5 % and keep the definition in every step's model and in the result JSON.
 #include <memory>
 
-#include "coordinator/dispatch/in_process_evaluator.h"
+#include "coordinator/dispatch/in_process/in_process_evaluator.h"
 #include "coordinator/identification/identify.h"
 #include "coordinator/identification/result_json.h"
 #include "coordinator/identification/synthetic.h"

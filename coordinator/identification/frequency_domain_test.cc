@@ -4,7 +4,7 @@
 // the 1 % noise): the truth must come back within 5 %, from a start 30 % off.
 #include <cmath>
 
-#include "coordinator/dispatch/in_process_evaluator.h"
+#include "coordinator/dispatch/in_process/in_process_evaluator.h"
 #include "coordinator/identification/identify.h"
 #include "coordinator/identification/testing_quarter_car.h"
 #include "gtest/gtest.h"

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "coordinator/dispatch/in_process_evaluator.h"
+#include "coordinator/dispatch/in_process/in_process_evaluator.h"
 #include "coordinator/identification/identify.h"
 #include "coordinator/identification/testing_quarter_car.h"
 #include "gtest/gtest.h"

@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "coordinator/dispatch/in_process_evaluator.h"
+#include "coordinator/dispatch/in_process/in_process_evaluator.h"
 #include "coordinator/identification/result_json.h"
 #include "coordinator/identification/synthetic.h"
 #include "coordinator/identification/testing_quarter_car.h"

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "coordinator/dispatch/in_process_evaluator.h"
+#include "coordinator/dispatch/in_process/in_process_evaluator.h"
 #include "coordinator/identification/identify.h"
 #include "coordinator/identification/synthetic.h"
 #include "gtest/gtest.h"

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <string>
 
-#include "coordinator/dispatch/in_process_evaluator.h"
+#include "coordinator/dispatch/in_process/in_process_evaluator.h"
 #include "coordinator/identification/identify.h"
 #include "gtest/gtest.h"
 

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "coordinator/dispatch/in_process_evaluator.h"
+#include "coordinator/dispatch/in_process/in_process_evaluator.h"
 #include "coordinator/identification/effects.h"
 #include "coordinator/identification/elimination.h"
 #include "coordinator/identification/fit.h"

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "coordinator/dispatch/in_process_evaluator.h"
+#include "coordinator/dispatch/in_process/in_process_evaluator.h"
 #include "coordinator/identification/result_json.h"
 #include "coordinator/identification/testing_quarter_car.h"
 #include "gmock/gmock.h"

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <memory>
 
-#include "coordinator/dispatch/in_process_evaluator.h"
+#include "coordinator/dispatch/in_process/in_process_evaluator.h"
 #include "coordinator/identification/effects.h"
 #include "coordinator/identification/simulation.h"
 #include "coordinator/identification/testing_quarter_car.h"

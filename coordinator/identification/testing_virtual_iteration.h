@@ -7,7 +7,7 @@
 
 #include <string>
 
-#include "coordinator/dispatch/in_process_evaluator.h"
+#include "coordinator/dispatch/in_process/in_process_evaluator.h"
 #include "coordinator/identification/synthetic.h"
 #include "coordinator/identification/virtual_iteration.h"
 #include "gtest/gtest.h"

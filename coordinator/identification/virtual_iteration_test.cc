@@ -1,6 +1,6 @@
 #include "coordinator/identification/virtual_iteration.h"
 
-#include "coordinator/dispatch/in_process_evaluator.h"
+#include "coordinator/dispatch/in_process/in_process_evaluator.h"
 #include "coordinator/identification/testing_virtual_iteration.h"
 #include "gtest/gtest.h"
 

@@ -1,1 +1,1 @@
-sprung_folder_library(sprung_coordinator_service LIBS sprung_security sprung_study sprung_identification sprung_dispatch sprung_storage_postgres sprung_worker_service sprung_proto gRPC::grpc++ gRPC::grpc++_reflection TEST_LIBS sprung_storage_memory)
+sprung_folder_library(sprung_coordinator_service LIBS sprung_security sprung_study sprung_identification sprung_evaluator sprung_storage_postgres sprung_worker_service sprung_proto gRPC::grpc++ gRPC::grpc++_reflection TEST_LIBS sprung_storage_memory sprung_in_process_evaluator)

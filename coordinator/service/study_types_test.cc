@@ -11,7 +11,7 @@
 #include <string>
 
 #include "absl/strings/str_cat.h"
-#include "coordinator/dispatch/in_process_evaluator.h"
+#include "coordinator/dispatch/in_process/in_process_evaluator.h"
 #include "coordinator/service/plan_builder.h"
 #include "coordinator/study/study_runner.h"
 #include "coordinator/study/weighting_algorithm.h"

@@ -8,7 +8,7 @@
 #include <memory>
 
 #include "coordinator/algorithms/nsga2.h"
-#include "coordinator/dispatch/in_process_evaluator.h"
+#include "coordinator/dispatch/in_process/in_process_evaluator.h"
 #include "storage/memory/memory_study_store.h"
 
 namespace sprung::coordinator {

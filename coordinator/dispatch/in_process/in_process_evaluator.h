@@ -1,8 +1,8 @@
 // InProcessEvaluator: evaluates candidates with worker/sim on a fixed set of threads in this
 // process. Thread-safe. Used by unit tests of the study layer and to measure what the gRPC
 // service costs on top of the simulation itself.
-#ifndef SPRUNG_COORDINATOR_DISPATCH_IN_PROCESS_EVALUATOR_H_
-#define SPRUNG_COORDINATOR_DISPATCH_IN_PROCESS_EVALUATOR_H_
+#ifndef SPRUNG_COORDINATOR_DISPATCH_IN_PROCESS_IN_PROCESS_EVALUATOR_H_
+#define SPRUNG_COORDINATOR_DISPATCH_IN_PROCESS_IN_PROCESS_EVALUATOR_H_
 
 #include <memory>
 
@@ -36,4 +36,4 @@ class InProcessEvaluator : public Evaluator {
 
 }  // namespace sprung::coordinator
 
-#endif  // SPRUNG_COORDINATOR_DISPATCH_IN_PROCESS_EVALUATOR_H_
+#endif  // SPRUNG_COORDINATOR_DISPATCH_IN_PROCESS_IN_PROCESS_EVALUATOR_H_

@@ -1,4 +1,4 @@
-#include "coordinator/dispatch/in_process_evaluator.h"
+#include "coordinator/dispatch/in_process/in_process_evaluator.h"
 
 #include <algorithm>
 #include <thread>

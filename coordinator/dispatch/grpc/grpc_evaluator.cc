@@ -1,4 +1,4 @@
-#include "coordinator/dispatch/grpc_evaluator.h"
+#include "coordinator/dispatch/grpc/grpc_evaluator.h"
 
 #include <algorithm>
 #include <cmath>

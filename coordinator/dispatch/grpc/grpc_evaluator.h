@@ -10,8 +10,8 @@
 // queued batches are served round-robin, so a large study cannot starve a small one.
 //
 // Thread-safe. Calls use the gRPC callback API; no gRPC thread ever blocks here.
-#ifndef SPRUNG_COORDINATOR_DISPATCH_GRPC_EVALUATOR_H_
-#define SPRUNG_COORDINATOR_DISPATCH_GRPC_EVALUATOR_H_
+#ifndef SPRUNG_COORDINATOR_DISPATCH_GRPC_GRPC_EVALUATOR_H_
+#define SPRUNG_COORDINATOR_DISPATCH_GRPC_GRPC_EVALUATOR_H_
 
 #include <chrono>
 #include <functional>
@@ -90,4 +90,4 @@ std::vector<std::string> ParseTargets(const std::string& list);
 
 }  // namespace sprung::coordinator
 
-#endif  // SPRUNG_COORDINATOR_DISPATCH_GRPC_EVALUATOR_H_
+#endif  // SPRUNG_COORDINATOR_DISPATCH_GRPC_GRPC_EVALUATOR_H_
