@@ -14,8 +14,8 @@
 #include "cli/progress.h"
 #include "cli/verbs.h"
 #include "coordinator/dispatch/in_process/in_process_evaluator.h"
+#include "coordinator/identification/io/virtual_iteration_spec.h"
 #include "coordinator/identification/virtual_iteration.h"
-#include "coordinator/identification/virtual_iteration_spec.h"
 #include "nlohmann/json.hpp"
 #include "sprung/v1/identification.pb.h"
 

@@ -5,7 +5,7 @@
 
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_join.h"
-#include "coordinator/identification/result_json.h"
+#include "coordinator/identification/io/result_json.h"
 
 namespace sprung::cli {
 namespace {

@@ -46,7 +46,8 @@ add_library(sprung_reliability_support STATIC
   support/reliability/study_cluster.cc support/reliability/study_checks.cc
   support/reliability/identification_specs.cc)
 target_link_libraries(sprung_reliability_support PUBLIC sprung_test_support sprung_cli_client
-  sprung_proto sprung_storage_postgres sprung_pg_testing sprung_identification)
+  sprung_proto sprung_storage_postgres sprung_pg_testing sprung_identification
+  sprung_identification_testing)
 
 sprung_test(sprung_reliability_worker_faults_test SOURCES reliability_worker_faults_test.cc
   LIBS sprung_reliability_support)
@@ -95,7 +96,8 @@ add_dependencies(sprung_security_process_test sprung sprung-coordinator sprung-w
 
 # Identification studies through the coordinator (docs/identification.md) on one cluster.
 sprung_test(sprung_identification_study_test SOURCES identification_study_test.cc
-  LIBS sprung_reliability_support sprung_identification sprung_in_process_evaluator nlohmann_json::nlohmann_json)
+  LIBS sprung_reliability_support sprung_identification sprung_identification_io
+  sprung_in_process_evaluator nlohmann_json::nlohmann_json)
 add_dependencies(sprung_identification_study_test sprung sprung-coordinator sprung-worker)
 # The two tests that compare the study with the in-process loop, once more as on a CPU without
 # FMA and AVX2: glibc's libm then takes other code paths, and the last bits of every simulation

@@ -7,9 +7,9 @@
 
 #include "coordinator/dispatch/in_process/in_process_evaluator.h"
 #include "coordinator/identification/identify.h"
-#include "coordinator/identification/result_json.h"
-#include "coordinator/identification/synthetic.h"
-#include "coordinator/identification/testing_virtual_iteration.h"
+#include "coordinator/identification/io/result_json.h"
+#include "coordinator/identification/testing/synthetic.h"
+#include "coordinator/identification/testing/virtual_iteration.h"
 #include "gtest/gtest.h"
 #include "worker/sim/model_definition.h"
 

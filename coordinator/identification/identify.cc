@@ -21,6 +21,15 @@
 namespace sprung::coordinator::identification {
 namespace {
 
+// The fitted point of a step: its parameter values in the model's parameter order.
+Eigen::VectorXd FittedPoint(const Step& step) {
+  Eigen::VectorXd x(static_cast<int>(step.fit.parameters.size()));
+  for (std::size_t i = 0; i < step.fit.parameters.size(); ++i) {
+    x[static_cast<int>(i)] = step.fit.parameters[i].value;
+  }
+  return x;
+}
+
 std::vector<double> Derivative(const std::vector<double>& x, double fs) {
   std::vector<double> v(x.size(), 0.0);
   for (std::size_t k = 0; k < x.size(); ++k) {

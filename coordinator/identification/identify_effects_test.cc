@@ -11,7 +11,7 @@
 
 #include "coordinator/dispatch/in_process/in_process_evaluator.h"
 #include "coordinator/identification/identify.h"
-#include "coordinator/identification/testing_quarter_car.h"
+#include "coordinator/identification/testing/quarter_car.h"
 #include "gtest/gtest.h"
 
 namespace sprung::coordinator::identification {

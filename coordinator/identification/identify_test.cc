@@ -6,9 +6,9 @@
 #include <cmath>
 
 #include "coordinator/dispatch/in_process/in_process_evaluator.h"
-#include "coordinator/identification/result_json.h"
-#include "coordinator/identification/synthetic.h"
-#include "coordinator/identification/testing_quarter_car.h"
+#include "coordinator/identification/io/result_json.h"
+#include "coordinator/identification/testing/quarter_car.h"
+#include "coordinator/identification/testing/synthetic.h"
 #include "gtest/gtest.h"
 
 namespace sprung::coordinator::identification {

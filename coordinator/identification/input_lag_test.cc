@@ -9,7 +9,7 @@
 
 #include "coordinator/dispatch/in_process/in_process_evaluator.h"
 #include "coordinator/identification/identify.h"
-#include "coordinator/identification/synthetic.h"
+#include "coordinator/identification/testing/synthetic.h"
 #include "gtest/gtest.h"
 
 namespace sprung::coordinator::identification {

@@ -17,8 +17,8 @@
 #include "coordinator/identification/noise_floor.h"
 #include "coordinator/identification/residual_structure.h"
 #include "coordinator/identification/simulation.h"
-#include "coordinator/identification/synthetic.h"
-#include "coordinator/identification/testing_quarter_car.h"
+#include "coordinator/identification/testing/quarter_car.h"
+#include "coordinator/identification/testing/synthetic.h"
 #include "gtest/gtest.h"
 #include "worker/sim/elements/force_map.h"
 

@@ -1,12 +1,8 @@
 // Where a restarted identification continues (docs/identification.md, "Through the
 // coordinator"): the state of Identify's loop at the start of a step's screening, taken after
-// the step's fit (and any removals) and before its candidates are tried.
-//
-//   control.on_resume_point = [&](const ResumePoint& p) { Save(ResumeToJson(p).dump()); };
-//   ...after a restart:
-//   absl::StatusOr<ResumePoint> point = ResumeFromJson(nlohmann::json::parse(saved));
-//   control.resume_from = &*point;
-//   Identify(problem, evaluator, control);  // continues with the screening of point.current
+// the step's fit (and any removals) and before its candidates are tried. Identify hands one to
+// RunControl::on_resume_point and continues from RunControl::resume_from; io/resume_json.h
+// writes and reads it.
 //
 // A run resumed from a point returns the result an uninterrupted run returns: the loop is
 // deterministic, the numbers round-trip through JSON exactly, and the series of each step are
@@ -18,12 +14,9 @@
 #include <string>
 #include <vector>
 
-#include "Eigen/Core"
-#include "absl/status/statusor.h"
 #include "coordinator/identification/effects.h"
 #include "coordinator/identification/identify.h"
 #include "coordinator/identification/simulation.h"
-#include "nlohmann/json.hpp"
 
 namespace sprung::coordinator::identification {
 
@@ -43,15 +36,6 @@ struct ResumePoint {
   int evaluations = 0;               // of the completed steps
   double initial_validation_error = 0.0;
 };
-
-// The fitted point of a step: its parameter values in the model's parameter order.
-Eigen::VectorXd FittedPoint(const Step& step);
-
-nlohmann::json ResumeToJson(const ResumePoint& point);
-
-// INVALID_ARGUMENT naming the path ("current.parameters[1].targets: missing"), also when the
-// stored parameters do not match their step's fitted values.
-absl::StatusOr<ResumePoint> ResumeFromJson(const nlohmann::json& j);
 
 }  // namespace sprung::coordinator::identification
 

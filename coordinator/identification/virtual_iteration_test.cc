@@ -1,7 +1,7 @@
 #include "coordinator/identification/virtual_iteration.h"
 
 #include "coordinator/dispatch/in_process/in_process_evaluator.h"
-#include "coordinator/identification/testing_virtual_iteration.h"
+#include "coordinator/identification/testing/virtual_iteration.h"
 #include "gtest/gtest.h"
 
 namespace sprung::coordinator::identification {

@@ -2,8 +2,8 @@
 // stored (docs/identification.md, "Running through the coordinator").
 #include "common/status_macros.h"
 #include "coordinator/identification/identify.h"
+#include "coordinator/identification/io/spec_proto.h"
 #include "coordinator/identification/simulation.h"
-#include "coordinator/identification/spec_proto.h"
 #include "coordinator/service/plan_kinds.h"
 
 namespace sprung::coordinator {

@@ -7,8 +7,8 @@
 #include "absl/strings/str_cat.h"
 #include "common/status_macros.h"
 #include "coordinator/identification/identify.h"
-#include "coordinator/identification/result_json.h"
-#include "coordinator/identification/resume.h"
+#include "coordinator/identification/io/result_json.h"
+#include "coordinator/identification/io/resume_json.h"
 
 namespace sprung::coordinator {
 namespace {

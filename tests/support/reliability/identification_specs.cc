@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "coordinator/identification/synthetic.h"
+#include "coordinator/identification/testing/synthetic.h"
 
 namespace sprung::testing {
 

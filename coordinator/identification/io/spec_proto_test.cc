@@ -1,4 +1,4 @@
-#include "coordinator/identification/spec_proto.h"
+#include "coordinator/identification/io/spec_proto.h"
 
 #include <cmath>
 

@@ -1,10 +1,10 @@
 // ResultFromJson reads back what ResultToJson(r, true) writes: the JSON and the HTML report of
 // the parsed result equal the original's, and a malformed document names the bad field.
-#include "coordinator/identification/result_json.h"
+#include "coordinator/identification/io/result_json.h"
 
 #include <cmath>
 
-#include "coordinator/identification/report_html.h"
+#include "coordinator/identification/io/report_html.h"
 #include "gtest/gtest.h"
 
 namespace sprung::coordinator::identification {

@@ -1,4 +1,4 @@
-#include "coordinator/identification/report_html.h"
+#include "coordinator/identification/io/report_html.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,8 +1,9 @@
 // Synthetic "measured" records for tests and examples: a truth model driven by band-limited
 // random inputs, its outputs recorded with white measurement noise. Deterministic (project
-// PRNG). Pure functions; thread-safe.
-#ifndef SPRUNG_COORDINATOR_IDENTIFICATION_SYNTHETIC_H_
-#define SPRUNG_COORDINATOR_IDENTIFICATION_SYNTHETIC_H_
+// PRNG). Pure functions; thread-safe. In sprung_identification_testing, which only tests (and
+// tests/support) link.
+#ifndef SPRUNG_COORDINATOR_IDENTIFICATION_TESTING_SYNTHETIC_H_
+#define SPRUNG_COORDINATOR_IDENTIFICATION_TESTING_SYNTHETIC_H_
 
 #include <cstdint>
 #include <string>
@@ -35,4 +36,4 @@ absl::StatusOr<Record> SimulateRecord(const sim::ModelSpec& truth,
 
 }  // namespace sprung::coordinator::identification
 
-#endif  // SPRUNG_COORDINATOR_IDENTIFICATION_SYNTHETIC_H_
+#endif  // SPRUNG_COORDINATOR_IDENTIFICATION_TESTING_SYNTHETIC_H_

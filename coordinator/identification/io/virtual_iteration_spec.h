@@ -3,8 +3,8 @@
 // rate from its uniform time base and applies the documented defaults for unset options
 // (docs/identification.md, "Virtual iteration"). INVALID_ARGUMENT naming the field
 // ("inputs[0]: ...", "record.time[12]: ..."); NOT_FOUND naming record.csv for an unreadable file.
-#ifndef SPRUNG_COORDINATOR_IDENTIFICATION_VIRTUAL_ITERATION_SPEC_H_
-#define SPRUNG_COORDINATOR_IDENTIFICATION_VIRTUAL_ITERATION_SPEC_H_
+#ifndef SPRUNG_COORDINATOR_IDENTIFICATION_IO_VIRTUAL_ITERATION_SPEC_H_
+#define SPRUNG_COORDINATOR_IDENTIFICATION_IO_VIRTUAL_ITERATION_SPEC_H_
 
 #include <string>
 
@@ -25,4 +25,4 @@ absl::StatusOr<VirtualIterationSetup> VirtualIterationFromSpec(const v1::Virtual
 
 }  // namespace sprung::coordinator::identification
 
-#endif  // SPRUNG_COORDINATOR_IDENTIFICATION_VIRTUAL_ITERATION_SPEC_H_
+#endif  // SPRUNG_COORDINATOR_IDENTIFICATION_IO_VIRTUAL_ITERATION_SPEC_H_

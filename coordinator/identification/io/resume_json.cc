@@ -1,10 +1,10 @@
-#include "coordinator/identification/resume.h"
+#include "coordinator/identification/io/resume_json.h"
 
 #include <utility>
 
 #include "absl/strings/str_cat.h"
-#include "coordinator/identification/json_reader.h"
-#include "coordinator/identification/result_json.h"
+#include "coordinator/identification/io/json_reader.h"
+#include "coordinator/identification/io/result_json.h"
 
 namespace sprung::coordinator::identification {
 namespace {
@@ -77,14 +77,6 @@ void ReadStepModel(JsonReader& in, const nlohmann::json& j, const std::string& p
 }
 
 }  // namespace
-
-Eigen::VectorXd FittedPoint(const Step& step) {
-  Eigen::VectorXd x(static_cast<int>(step.fit.parameters.size()));
-  for (std::size_t i = 0; i < step.fit.parameters.size(); ++i) {
-    x[static_cast<int>(i)] = step.fit.parameters[i].value;
-  }
-  return x;
-}
 
 nlohmann::json ResumeToJson(const ResumePoint& p) {
   nlohmann::json steps = nlohmann::json::array();

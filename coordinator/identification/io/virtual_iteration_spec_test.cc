@@ -1,4 +1,4 @@
-#include "coordinator/identification/virtual_iteration_spec.h"
+#include "coordinator/identification/io/virtual_iteration_spec.h"
 
 #include <unistd.h>
 

@@ -1,4 +1,4 @@
-// For this folder's tests: the quarter car (seed 004 corner, ks 29300 N/m, cs 3000 N s/m) on a
+// For the identification tests (engine and io/): the quarter car (seed 004 corner, ks 29300 N/m, cs 3000 N s/m) on a
 // random road (0.5-15 Hz, 15 mm RMS), 5 s at 100 Hz with 1 % measurement noise, its truth
 // carrying `hidden` elements in the suspension connection; and the identification of ks and
 // cs from its body acceleration and suspension travel (fit 0-3 s, validation 3-5 s, effects
@@ -13,7 +13,7 @@
 
 #include "coordinator/identification/identify.h"
 #include "coordinator/identification/problem.h"
-#include "coordinator/identification/synthetic.h"
+#include "coordinator/identification/testing/synthetic.h"
 #include "gtest/gtest.h"
 
 namespace sprung::coordinator::identification::testing {

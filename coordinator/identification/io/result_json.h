@@ -18,12 +18,12 @@
 //             "validation_simulated"}}]}
 // Series (diagnosis) are left out unless `with_series`. Non-finite numbers are null. Pure;
 // thread-safe.
-#ifndef SPRUNG_COORDINATOR_IDENTIFICATION_RESULT_JSON_H_
-#define SPRUNG_COORDINATOR_IDENTIFICATION_RESULT_JSON_H_
+#ifndef SPRUNG_COORDINATOR_IDENTIFICATION_IO_RESULT_JSON_H_
+#define SPRUNG_COORDINATOR_IDENTIFICATION_IO_RESULT_JSON_H_
 
 #include "absl/status/statusor.h"
 #include "coordinator/identification/identify.h"
-#include "coordinator/identification/json_reader.h"
+#include "coordinator/identification/io/json_reader.h"
 #include "nlohmann/json.hpp"
 
 namespace sprung::coordinator::identification {
@@ -47,4 +47,4 @@ absl::StatusOr<IdentificationResult> ResultFromJson(const nlohmann::json& j);
 
 }  // namespace sprung::coordinator::identification
 
-#endif  // SPRUNG_COORDINATOR_IDENTIFICATION_RESULT_JSON_H_
+#endif  // SPRUNG_COORDINATOR_IDENTIFICATION_IO_RESULT_JSON_H_

@@ -1,16 +1,17 @@
-// Resuming the identification loop (resume.h): from every resume point an uninterrupted run
-// emits, written to JSON text and read back, the resumed run must return the same result,
-// series included, and do only the work after the point plus one evaluation per step to
-// simulate the stored steps' series again. Bad resume points are refused naming the path.
-#include "coordinator/identification/resume.h"
+// Resuming the identification loop (resume.h, resume_json.h): from every resume point an
+// uninterrupted run emits, written to JSON text and read back, the resumed run must return the
+// same result, series included, and do only the work after the point plus one evaluation per
+// step to simulate the stored steps' series again. Bad resume points are refused naming the
+// path.
+#include "coordinator/identification/io/resume_json.h"
 
 #include <atomic>
 #include <string>
 #include <vector>
 
 #include "coordinator/dispatch/in_process/in_process_evaluator.h"
-#include "coordinator/identification/result_json.h"
-#include "coordinator/identification/testing_quarter_car.h"
+#include "coordinator/identification/io/result_json.h"
+#include "coordinator/identification/testing/quarter_car.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 

@@ -1,4 +1,4 @@
-#include "coordinator/identification/synthetic.h"
+#include "coordinator/identification/testing/synthetic.h"
 
 #include <cmath>
 

@@ -2,8 +2,8 @@
 // against `base_dir`), applies defaults for unset fields. INVALID_ARGUMENT naming the field
 // ("records[0].csv: ...", "domain: ..."); NOT_FOUND for an unreadable file. The result still
 // goes through ValidateProblem in Identify.
-#ifndef SPRUNG_COORDINATOR_IDENTIFICATION_SPEC_PROTO_H_
-#define SPRUNG_COORDINATOR_IDENTIFICATION_SPEC_PROTO_H_
+#ifndef SPRUNG_COORDINATOR_IDENTIFICATION_IO_SPEC_PROTO_H_
+#define SPRUNG_COORDINATOR_IDENTIFICATION_IO_SPEC_PROTO_H_
 
 #include <string>
 
@@ -25,4 +25,4 @@ absl::StatusOr<v1::IdentificationSpec> InlineRecords(const v1::IdentificationSpe
 
 }  // namespace sprung::coordinator::identification
 
-#endif  // SPRUNG_COORDINATOR_IDENTIFICATION_SPEC_PROTO_H_
+#endif  // SPRUNG_COORDINATOR_IDENTIFICATION_IO_SPEC_PROTO_H_

@@ -1,8 +1,8 @@
 // A self-contained HTML report of an identification run: the error table per step, each
 // step's parameters with standard errors and candidate ranking, and inline SVG plots (fit
 // overlays on the validation window, residual spectra, restoring-force views). Pure; thread-safe.
-#ifndef SPRUNG_COORDINATOR_IDENTIFICATION_REPORT_HTML_H_
-#define SPRUNG_COORDINATOR_IDENTIFICATION_REPORT_HTML_H_
+#ifndef SPRUNG_COORDINATOR_IDENTIFICATION_IO_REPORT_HTML_H_
+#define SPRUNG_COORDINATOR_IDENTIFICATION_IO_REPORT_HTML_H_
 
 #include <string>
 #include <vector>
@@ -33,4 +33,4 @@ std::string ReportHtml(const IdentificationResult& result, const std::string& ou
 
 }  // namespace sprung::coordinator::identification
 
-#endif  // SPRUNG_COORDINATOR_IDENTIFICATION_REPORT_HTML_H_
+#endif  // SPRUNG_COORDINATOR_IDENTIFICATION_IO_REPORT_HTML_H_

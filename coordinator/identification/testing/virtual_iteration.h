@@ -1,4 +1,4 @@
-// For this folder's tests: virtual iteration of one input of `model` from the `output` that
+// For the identification tests (engine and io/): virtual iteration of one input of `model` from the `output` that
 // band-limited noise on that input caused (1024 samples at 100 Hz, 1-12 Hz, 10 mm RMS, seed 5),
 // five iterations corrected over 0.8-20 Hz; and the convergence every such run must show.
 // Header-only.
@@ -8,7 +8,7 @@
 #include <string>
 
 #include "coordinator/dispatch/in_process/in_process_evaluator.h"
-#include "coordinator/identification/synthetic.h"
+#include "coordinator/identification/testing/synthetic.h"
 #include "coordinator/identification/virtual_iteration.h"
 #include "gtest/gtest.h"
 

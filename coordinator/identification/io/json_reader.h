@@ -1,9 +1,9 @@
-// Reads JSON written by this folder (result_json.h, resume.h) back into structs, keeping the
-// first error as "<path>: <what>" (paths like "steps[2].parameters[0].value"); reads after an
-// error return defaults, so a parse reads straight through and checks status() once at the end.
-// Thread-compatible.
-#ifndef SPRUNG_COORDINATOR_IDENTIFICATION_JSON_READER_H_
-#define SPRUNG_COORDINATOR_IDENTIFICATION_JSON_READER_H_
+// Reads JSON written by this folder (result_json.h, resume_json.h) back into structs, keeping
+// the first error as "<path>: <what>" (paths like "steps[2].parameters[0].value"); reads after
+// an error return defaults, so a parse reads straight through and checks status() once at the
+// end. Thread-compatible.
+#ifndef SPRUNG_COORDINATOR_IDENTIFICATION_IO_JSON_READER_H_
+#define SPRUNG_COORDINATOR_IDENTIFICATION_IO_JSON_READER_H_
 
 #include <cmath>
 #include <string>
@@ -149,4 +149,4 @@ inline nlohmann::json JsonNumber(double v) {
 
 }  // namespace sprung::coordinator::identification
 
-#endif  // SPRUNG_COORDINATOR_IDENTIFICATION_JSON_READER_H_
+#endif  // SPRUNG_COORDINATOR_IDENTIFICATION_IO_JSON_READER_H_

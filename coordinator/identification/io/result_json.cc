@@ -1,11 +1,11 @@
-#include "coordinator/identification/result_json.h"
+#include "coordinator/identification/io/result_json.h"
 
 #include <cmath>
 #include <map>
 #include <memory>
 
 #include "absl/strings/str_cat.h"
-#include "coordinator/identification/json_reader.h"
+#include "coordinator/identification/io/json_reader.h"
 #include "google/protobuf/util/json_util.h"
 #include "worker/service/convert.h"
 
