@@ -6,6 +6,7 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "coordinator/algorithms/miga.h"
+#include "coordinator/identification/levenberg_marquardt.h"
 
 namespace sprung::coordinator::identification {
 namespace {
@@ -35,12 +36,6 @@ FitSummary Summarise(const ModelUnderTest& model, const LmResult& lm, double val
 }
 
 }  // namespace
-
-std::vector<int> Range(int begin, int end) {
-  std::vector<int> v;
-  for (int i = begin; i < end; ++i) v.push_back(i);
-  return v;
-}
 
 absl::StatusOr<Eigen::VectorXd> GlobalSearch(Objective& objective, const Eigen::VectorXd& start,
                                              const FitBudget& budget) {

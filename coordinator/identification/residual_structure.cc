@@ -10,6 +10,7 @@
 #include "absl/strings/str_join.h"
 #include "coordinator/identification/effects.h"
 #include "coordinator/identification/levenberg_marquardt.h"
+#include "coordinator/identification/objective.h"
 #include "worker/sim/elements/force_map.h"
 
 namespace sprung::coordinator::identification {
