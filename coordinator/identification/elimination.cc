@@ -3,6 +3,7 @@
 #include <utility>
 
 #include "absl/strings/str_cat.h"
+#include "coordinator/identification/acceptance.h"
 
 namespace sprung::coordinator::identification {
 namespace {

@@ -134,15 +134,4 @@ Eigen::VectorXd StartValues(const ModelUnderTest& model) {
   return x;
 }
 
-std::string WorseLimit(const FitSummary& current, const FitSummary& refit) {
-  for (std::size_t c = 0; c < refit.constraints.size(); ++c) {
-    const LimitCheck& now = refit.constraints[c];
-    if (now.violation > current.constraints[c].violation * (1.0 + 1e-9)) {
-      return absl::StrFormat("violates constraint %s: %.6g %s %.6g", now.name, now.value,
-                             now.at_least ? "<" : ">", now.bound);
-    }
-  }
-  return "";
-}
-
 }  // namespace sprung::coordinator::identification

@@ -43,9 +43,6 @@ absl::StatusOr<FitOutcome> FitAll(const IdentificationProblem& problem, ModelUnd
 // The parameters' initial values (the middle of the box where none is given).
 Eigen::VectorXd StartValues(const ModelUnderTest& model);
 
-// Empty when `refit` keeps every constraint at least as well as `current`; else which not.
-std::string WorseLimit(const FitSummary& current, const FitSummary& refit);
-
 }  // namespace sprung::coordinator::identification
 
 #endif  // SPRUNG_COORDINATOR_IDENTIFICATION_FIT_H_

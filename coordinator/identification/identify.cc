@@ -9,6 +9,7 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "common/status_macros.h"
+#include "coordinator/identification/acceptance.h"
 #include "coordinator/identification/diagnosis.h"
 #include "coordinator/identification/effects.h"
 #include "coordinator/identification/elimination.h"
@@ -28,27 +29,6 @@ Eigen::VectorXd FittedPoint(const Step& step) {
     x[static_cast<int>(i)] = step.fit.parameters[i].value;
   }
   return x;
-}
-
-// Empty when the effect's strength parameters are significant; else why not.
-std::string Insignificant(const std::vector<Effect>& library, const std::string& effect,
-                          const FitSummary& fit, double min_z) {
-  for (const Effect& e : library) {
-    if (e.name != effect) continue;
-    for (const EffectRole& role : e.free) {
-      if (!role.strength) continue;
-      const std::string name = absl::StrCat(e.name, ".", role.role);
-      for (const ParameterEstimate& p : fit.parameters) {
-        if (p.name != name) continue;
-        const double z = p.std_error > 0 ? std::abs(p.value) / p.std_error : INFINITY;
-        if (!(z > min_z)) {
-          return absl::StrFormat("%s = %.4g +- %.3g is not significant (|z| = %.2f <= %.1f)",
-                                 name, p.value, p.std_error, z, min_z);
-        }
-      }
-    }
-  }
-  return "";
 }
 
 // The step a fit makes after `prev`: its figures, how the parameters both share moved, and a
