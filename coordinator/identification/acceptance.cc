@@ -38,4 +38,22 @@ std::string WorseLimit(const FitSummary& current, const FitSummary& refit) {
   return "";
 }
 
+std::string Refusal(const Acceptance& acceptance, const std::vector<Effect>& library,
+                    const std::string& effect, const FitSummary& current, const FitSummary& refit,
+                    double gain, double delta_bic) {
+  if (const std::string worse = WorseLimit(current, refit); !worse.empty()) return worse;
+  if (gain < acceptance.min_validation_gain) {
+    return absl::StrFormat("validation error gain %.2f %% below %.2f %%", 100 * gain,
+                           100 * acceptance.min_validation_gain);
+  }
+  if (const std::string weak = Insignificant(library, effect, refit, acceptance.min_z);
+      !weak.empty()) {
+    return weak;
+  }
+  if (delta_bic > -acceptance.min_bic_drop) {
+    return absl::StrFormat("BIC change %.1f not below -%.1f", delta_bic, acceptance.min_bic_drop);
+  }
+  return "";
+}
+
 }  // namespace sprung::coordinator::identification

@@ -10,6 +10,7 @@
 
 #include "coordinator/identification/effects.h"
 #include "coordinator/identification/identify.h"
+#include "coordinator/identification/problem.h"
 
 namespace sprung::coordinator::identification {
 
@@ -19,6 +20,15 @@ std::string Insignificant(const std::vector<Effect>& library, const std::string&
 
 // Empty when `refit` keeps every constraint at least as well as `current`; else which not.
 std::string WorseLimit(const FitSummary& current, const FitSummary& refit);
+
+// Why the refit of candidate `effect` of `library` does not enter the model in place of the
+// current fit; empty when it does. The rules, in the order they are checked (the first that
+// fails is the verdict): the refit keeps every constraint (WorseLimit); its validation error
+// gain `gain` (1 - refit / current) is at least min_validation_gain; its strength parameters
+// are significant (Insignificant, min_z); its BIC change `delta_bic` is below -min_bic_drop.
+std::string Refusal(const Acceptance& acceptance, const std::vector<Effect>& library,
+                    const std::string& effect, const FitSummary& current, const FitSummary& refit,
+                    double gain, double delta_bic);
 
 }  // namespace sprung::coordinator::identification
 

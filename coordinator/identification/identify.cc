@@ -233,19 +233,9 @@ absl::StatusOr<Trial> TryEffects(const IdentificationProblem& problem,
     c.validation_error = refit->summary.validation_error;
     c.delta_bic = refit->summary.bic - fit.summary.bic;
     const double gain = 1.0 - c.validation_error / fit.summary.validation_error;
-    if (const std::string worse = WorseLimit(fit.summary, refit->summary); !worse.empty()) {
-      c.verdict = worse;
-    } else if (gain < problem.acceptance.min_validation_gain) {
-      c.verdict = absl::StrFormat("validation error gain %.2f %% below %.2f %%", 100 * gain,
-                                  100 * problem.acceptance.min_validation_gain);
-    } else if (const std::string weak = Insignificant(library, c.effect, refit->summary,
-                                                      problem.acceptance.min_z);
-               !weak.empty()) {
-      c.verdict = weak;
-    } else if (c.delta_bic > -problem.acceptance.min_bic_drop) {
-      c.verdict = absl::StrFormat("BIC change %.1f not below -%.1f", c.delta_bic,
-                                  problem.acceptance.min_bic_drop);
-    } else {
+    c.verdict = Refusal(problem.acceptance, library, c.effect, fit.summary, refit->summary, gain,
+                        c.delta_bic);
+    if (c.verdict.empty()) {
       c.accepted = true;
       c.verdict = absl::StrFormat("validation error -%.1f %%, BIC %.1f", 100 * gain, c.delta_bic);
       // Of the accepted ones, the lowest information criterion wins.
