@@ -4,6 +4,12 @@
 // held-out validation error and the BIC, and repeat until none is accepted
 // (docs/identification.md). Runs through an Evaluator, so the same engine runs in-process or
 // on a worker pool; a step callback reports progress and a cancellation flag stops it.
+//
+// This header is the engine's entry; identify.cc holds the loop. Its pieces: objective.h (the
+// points a fit evaluates), fit.h (global search and least squares), diagnosis.h (residual,
+// spectra, motion scales), screening.h (candidates tried), acceptance.h (the rules an effect
+// must pass), elimination.h (effects taken out again), residual_structure.h (what remains) and
+// loop_state.h (the state between steps, to and from a resume point).
 #ifndef SPRUNG_COORDINATOR_IDENTIFICATION_IDENTIFY_H_
 #define SPRUNG_COORDINATOR_IDENTIFICATION_IDENTIFY_H_
 
