@@ -6,6 +6,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
+#include "common/field_error.h"
 #include "common/status_macros.h"
 #include "common/text/suggest.h"
 #include "coordinator/identification/effects.h"
@@ -15,10 +16,6 @@
 
 namespace sprung::coordinator::identification {
 namespace {
-
-absl::Status FieldError(const std::string& field, const std::string& message) {
-  return absl::InvalidArgumentError(absl::StrCat(field, ": ", message));
-}
 
 const Record* FindRecord(const IdentificationProblem& p, const std::string& name) {
   for (const Record& r : p.records) {

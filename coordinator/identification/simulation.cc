@@ -211,7 +211,7 @@ absl::StatusOr<std::vector<Outcome>> Simulation::Evaluate(
   for (std::thread& t : threads) t.join();
   std::vector<Outcome> outcomes(points.size());
   for (std::size_t g = 0; g < lags.size(); ++g) {
-    if (!results[g].ok()) return results[g].status();
+    SPRUNG_RETURN_IF_ERROR(results[g].status());
     for (std::size_t m = 0; m < members[g].size(); ++m) {
       outcomes[members[g][m]] = std::move((*results[g])[m]);
     }

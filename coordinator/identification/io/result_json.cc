@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "absl/strings/str_cat.h"
+#include "common/status_macros.h"
 #include "coordinator/identification/io/json_reader.h"
 #include "google/protobuf/util/json_util.h"
 #include "worker/service/convert.h"
@@ -324,7 +325,7 @@ absl::StatusOr<IdentificationResult> ResultFromJson(const nlohmann::json& j) {
   in.Array(j, "", "steps", [&](const nlohmann::json& s, const std::string& at) {
     r.steps.push_back(StepFromJson(in, s, at));
   });
-  if (!in.status().ok()) return in.status();
+  SPRUNG_RETURN_IF_ERROR(in.status());
   return r;
 }
 

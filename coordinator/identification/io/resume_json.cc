@@ -3,6 +3,7 @@
 #include <utility>
 
 #include "absl/strings/str_cat.h"
+#include "common/status_macros.h"
 #include "coordinator/identification/io/json_reader.h"
 #include "coordinator/identification/io/result_json.h"
 
@@ -129,7 +130,7 @@ absl::StatusOr<ResumePoint> ResumeFromJson(const nlohmann::json& j) {
   p.adds = in.Int(j, "", "adds");
   p.evaluations = in.Int(j, "", "evaluations");
   p.initial_validation_error = in.Double(j, "", "initial_validation_error");
-  if (!in.status().ok()) return in.status();
+  SPRUNG_RETURN_IF_ERROR(in.status());
   return p;
 }
 

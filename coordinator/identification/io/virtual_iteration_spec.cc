@@ -9,6 +9,7 @@
 #include "absl/strings/ascii.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_split.h"
+#include "common/field_error.h"
 #include "common/status_macros.h"
 #include "common/text/suggest.h"
 #include "coordinator/identification/problem.h"
@@ -17,10 +18,6 @@
 
 namespace sprung::coordinator::identification {
 namespace {
-
-absl::Status FieldError(const std::string& field, const std::string& message) {
-  return absl::InvalidArgumentError(absl::StrCat(field, ": ", message));
-}
 
 // The column names of a CSV header (what ParseRecordCsv accepts: quotes and one trailing comma
 // dropped, fields trimmed), so a mapping to a missing column can be named by its field.

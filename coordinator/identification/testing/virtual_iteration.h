@@ -1,12 +1,13 @@
-// For the identification tests (engine and io/): virtual iteration of one input of `model` from the `output` that
-// band-limited noise on that input caused (1024 samples at 100 Hz, 1-12 Hz, 10 mm RMS, seed 5),
-// five iterations corrected over 0.8-20 Hz; and the convergence every such run must show.
-// Header-only.
+// For the identification tests (engine and io/): virtual iteration of one input of `model` from
+// the `output` that band-limited noise on that input caused (1024 samples at 100 Hz, 1-12 Hz,
+// 10 mm RMS, seed 5), five iterations corrected over 0.8-20 Hz; and the convergence every such
+// run must show. Header-only.
 #ifndef SPRUNG_COORDINATOR_IDENTIFICATION_TESTING_VIRTUAL_ITERATION_H_
 #define SPRUNG_COORDINATOR_IDENTIFICATION_TESTING_VIRTUAL_ITERATION_H_
 
 #include <string>
 
+#include "common/status_macros.h"
 #include "coordinator/dispatch/in_process/in_process_evaluator.h"
 #include "coordinator/identification/testing/synthetic.h"
 #include "coordinator/identification/virtual_iteration.h"
@@ -21,16 +22,16 @@ inline absl::StatusOr<VirtualIterationResult> IterateOnNoise(const sim::ModelSpe
   SyntheticOptions options;
   options.sample_rate = kRate;
   options.noise = 0.0;
-  absl::StatusOr<Record> target =
+  SPRUNG_ASSIGN_OR_RETURN(
+      const Record target,
       SimulateRecord(model, {{input, BandLimitedNoise(1024, kRate, 1.0, 12.0, 0.01, 5)}},
-                     {output}, options, "t");
-  if (!target.ok()) return target.status();
+                     {output}, options, "t"));
   VirtualIterationProblem p;
   p.model = model;
   p.sample_rate = kRate;
   p.inputs = {input};
   p.outputs = {output};
-  p.targets = {target->columns.at(output)};
+  p.targets = {target.columns.at(output)};
   p.iterations = 5;
   p.f_low = 0.8;
   p.f_high = 20.0;
