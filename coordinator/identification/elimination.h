@@ -1,6 +1,7 @@
-// Backward elimination for the identification loop (issue 16, item 1): after an effect is
-// accepted, the model is refitted without each earlier one; an earlier effect that no longer
-// earns its place goes (identify.h's loop reports the removal as a step of its own).
+// Backward elimination for the identification loop, so that an effect accepted early as an
+// imitation of one found later does not stay in the model: after an effect is accepted, the
+// model is refitted without each earlier one; an earlier effect that no longer earns its place
+// goes (identify.h's loop reports the removal as a step of its own).
 #ifndef SPRUNG_COORDINATOR_IDENTIFICATION_ELIMINATION_H_
 #define SPRUNG_COORDINATOR_IDENTIFICATION_ELIMINATION_H_
 

@@ -1,5 +1,6 @@
-// The frequency-domain fit (seed 001's log-PSD least squares): the linear quarter car's ks and
-// cs from the PSDs of body acceleration and suspension travel in 0.5-15 Hz, without phase.
+// The frequency-domain fit (the log-PSD least squares of Zhao et al.'s cab suspension
+// identification, docs/references.md, 001): the linear quarter car's ks and cs from the PSDs of
+// body acceleration and suspension travel in 0.5-15 Hz, without phase.
 // The measured and simulated runs share the road, so the PSDs differ by the model only (and
 // the 1 % noise): the truth must come back within 5 %, from a start 30 % off.
 #include <cmath>

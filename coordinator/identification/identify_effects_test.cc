@@ -1,5 +1,6 @@
-// The loop across the library on a quarter car (seed 004 corner, ks 29300 N/m, cs 3000 N s/m)
-// whose truth carries one effect the nominal model lacks, 1 % measurement noise: each must be
+// The loop across the library on a quarter car (a corner of the sports car of
+// docs/references.md, 004, sweeps and TOPSIS: ks 29300 N/m, cs 3000 N s/m) whose truth carries
+// one effect the nominal model lacks, 1 % measurement noise: each must be
 // named, the validation error at least halved and the truth recovered within 5 %. The truths
 // use other element types than the library where one exists (a digressive damper for the
 // asymmetry, Berg friction), so the library's parametrisation is checked, not echoed.

@@ -91,8 +91,9 @@ TEST(IdentifyTest, AddsNothingToAControlRecordWithoutAHiddenEffect) {
   EXPECT_EQ(j["steps"][0]["model"]["topology"], "quarter_car");
 }
 
-// Seed 001's cab on four mounts driven by the frame; the truth mounts carry dry friction the
-// linear model lacks, which biases the identified damping high (as the seed's bench fit did).
+// The cab of Zhao et al.'s cab suspension identification (docs/references.md, 001) on four
+// mounts driven by the frame; the truth mounts carry dry friction the linear model lacks, which
+// biases the identified damping high (as the paper's bench fit did).
 TEST(IdentifyTest, FindsDryFrictionInTheCabMountsAndTheDampingDropsBack) {
   const char* mounts[4] = {"fl", "fr", "rl", "rr"};
   sim::ModelSpec truth{"cab_3dof", {}, {}};

@@ -1,5 +1,6 @@
 // The measurement noise a record carries, estimated from a fitted model's residual, and the
-// error that noise alone gives: the floor below which no model can fit (issue 16).
+// error that noise alone gives: the floor below which no model can fit, against which the
+// identification says whether its final model still misses structure (residual_structure.h).
 //
 // The estimate assumes white noise and a record whose signal and model error lie below 40 %
 // of the Nyquist frequency: per mapped output it takes the median of the fit residual's Welch

@@ -1,4 +1,5 @@
-// What the identified model still misses (issue 16, item 4). After the loop ends, the final
+// What the identified model still misses, so that a run says whether its last model explains
+// the records down to their noise or what is left and where. After the loop ends, the final
 // fit's residual is compared with the records' noise floor (noise_floor.h), and a
 // non-parametric force F(x, v) at the site connections (the force_map element: the
 // Masri-Caughey restoring-force surface on a 9 x 7 grid over the fit window's deflection and

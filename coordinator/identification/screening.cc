@@ -36,11 +36,11 @@ absl::StatusOr<LmResult> Screen(const IdentificationProblem& problem, const Simu
   return lm;
 }
 
-// Starts of a candidate's refit other than its screened point (issue 16, item 2): a short
-// global search over the effect's own parameters with the rest held at the screened point,
-// and again with the earlier effects' strengths released to zero (an earlier imitation may
-// sit where the new effect belongs). Returns the one of these and the screened point with the
-// lowest cost.
+// Starts of a candidate's refit other than its screened point, which a short fit may have left
+// in the wrong basin of the effect's own parameters: a short global search over the effect's
+// own parameters with the rest held at the screened point, and again with the earlier
+// effects' strengths released to zero (an earlier imitation may sit where the new effect
+// belongs). Returns the one of these and the screened point with the lowest cost.
 absl::StatusOr<Eigen::VectorXd> BestStart(const IdentificationProblem& problem,
                                           const Simulation& sim, const Effect& effect,
                                           const std::vector<Effect>& applied,

@@ -8,8 +8,9 @@
 //
 // Time domain: error^2 = sum_o w_o MSE_o / var_o / sum_o w_o over the window (the normalised
 // RMS error: 0 perfect, 1 no better than the measured mean). Frequency domain: the RMS over
-// outputs and band bins of log10 PSD_sim - log10 PSD_measured (seed 001's log-PSD least
-// squares), Welch with Hann segments. Thread-compatible (const methods are thread-safe).
+// outputs and band bins of log10 PSD_sim - log10 PSD_measured (the log-PSD least squares of
+// Zhao et al.'s cab suspension identification, docs/references.md, 001), Welch with Hann
+// segments. Thread-compatible (const methods are thread-safe).
 #ifndef SPRUNG_COORDINATOR_IDENTIFICATION_SIMULATION_H_
 #define SPRUNG_COORDINATOR_IDENTIFICATION_SIMULATION_H_
 

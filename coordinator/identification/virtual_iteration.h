@@ -1,8 +1,9 @@
-// Virtual iteration (seed 002, docs/references.md): reconstruct a model's input channels from
-// measured responses by X_{n+1} = X_n + gain F^+ (Y_target - Y_n), with F the FRF matrix
-// (outputs x inputs) estimated from one simulated run with independent white-noise inputs
-// (H1 = S_yu S_uu^-1, Welch averaging with Hann segments) and F^+ its regularised
-// pseudo-inverse per frequency. Corrections are applied in [f_low, f_high] only (a displacement
+// Virtual iteration (docs/references.md, 002, cab suspension matching by multi-island GA, whose
+// cab inputs are rebuilt this way): reconstruct a model's input channels from measured
+// responses by X_{n+1} = X_n + gain F^+ (Y_target - Y_n), with F the FRF matrix (outputs x
+// inputs) estimated from one simulated run with independent white-noise inputs (H1 = S_yu
+// S_uu^-1, Welch averaging with Hann segments) and F^+ its regularised pseudo-inverse per
+// frequency. Corrections are applied in [f_low, f_high] only (a displacement
 // input to an acceleration output has no gain at DC). Runs through the Evaluator.
 #ifndef SPRUNG_COORDINATOR_IDENTIFICATION_VIRTUAL_ITERATION_H_
 #define SPRUNG_COORDINATOR_IDENTIFICATION_VIRTUAL_ITERATION_H_

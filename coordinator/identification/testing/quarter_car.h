@@ -1,9 +1,10 @@
-// For the identification tests (engine and io/): the quarter car (seed 004 corner, ks 29300 N/m, cs 3000 N s/m) on a
-// random road (0.5-15 Hz, 15 mm RMS), 5 s at 100 Hz with 1 % measurement noise, its truth
-// carrying `hidden` elements in the suspension connection; and the identification of ks and
-// cs from its body acceleration and suspension travel (fit 0-3 s, validation 3-5 s, effects
-// into the suspension). Header-only; tests change the problem as they need. Value() reads a
-// fitted parameter of a step.
+// For the identification tests (engine and io/): the quarter car (a corner of the sports car of
+// docs/references.md, 004, sweeps and TOPSIS: ks 29300 N/m, cs 3000 N s/m) on a random road
+// (0.5-15 Hz, 15 mm RMS), 5 s at 100 Hz with 1 % measurement noise, its truth carrying
+// `hidden` elements in the suspension connection; and the identification of ks and cs from its
+// body acceleration and suspension travel (fit 0-3 s, validation 3-5 s, effects into the
+// suspension). Header-only; tests change the problem as they need. Value() reads a fitted
+// parameter of a step.
 #ifndef SPRUNG_COORDINATOR_IDENTIFICATION_TESTING_QUARTER_CAR_H_
 #define SPRUNG_COORDINATOR_IDENTIFICATION_TESTING_QUARTER_CAR_H_
 
