@@ -6,6 +6,7 @@
 #include <set>
 
 #include "absl/strings/str_cat.h"
+#include "common/field_error.h"
 #include "common/status_macros.h"
 #include "coordinator/algorithms/batch.h"
 #include "coordinator/algorithms/state_codec.h"
@@ -19,22 +20,19 @@ using nlohmann::json;
 constexpr char kFormat[] = "sprung.miga.v1";
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-absl::Status Invalid(const std::string& field, const std::string& why) {
-  return absl::InvalidArgumentError(absl::StrCat("MigaOptions.", field, " ", why));
-}
-
 bool InUnit(double v) { return v >= 0.0 && v <= 1.0; }
 
 absl::Status CheckVector(const std::vector<double>& v, const std::string& field, int expected,
                          bool positive) {
   if (!v.empty() && static_cast<int>(v.size()) != expected) {
-    return Invalid(field, absl::StrCat("has ", v.size(), " values, the problem needs ", expected,
-                                       " (or none for all 1)"));
+    return FieldError(absl::StrCat("MigaOptions.", field),
+                      absl::StrCat("has ", v.size(), " values, the problem needs ", expected,
+                                   " (or none for all 1)"));
   }
   for (size_t i = 0; i < v.size(); ++i) {
     if (!std::isfinite(v[i]) || (positive && !(v[i] > 0.0))) {
-      return Invalid(absl::StrCat(field, "[", i, "]"),
-                     positive ? "must be finite and > 0" : "must be finite");
+      return FieldError(absl::StrCat("MigaOptions.", field, "[", i, "]"),
+                        positive ? "must be finite and > 0" : "must be finite");
     }
   }
   return absl::OkStatus();
@@ -45,28 +43,30 @@ double At(const std::vector<double>& v, size_t i) { return v.empty() ? 1.0 : v[i
 }  // namespace
 
 absl::Status MigaOptions::Validate() const {
-  if (num_islands < 1) return Invalid("num_islands", "must be >= 1");
-  if (subpopulation_size < 2) return Invalid("subpopulation_size", "must be >= 2");
-  if (generations < 1) return Invalid("generations", "must be >= 1");
-  if (!InUnit(crossover_rate)) return Invalid("crossover_rate", "must be in [0, 1]");
-  if (!InUnit(mutation_rate)) return Invalid("mutation_rate", "must be in [0, 1]");
-  if (!InUnit(migration_rate)) return Invalid("migration_rate", "must be in [0, 1]");
-  if (migration_interval < 1) return Invalid("migration_interval", "must be >= 1");
+  if (num_islands < 1) return FieldError("MigaOptions.num_islands", "must be >= 1");
+  if (subpopulation_size < 2) return FieldError("MigaOptions.subpopulation_size", "must be >= 2");
+  if (generations < 1) return FieldError("MigaOptions.generations", "must be >= 1");
+  if (!InUnit(crossover_rate)) return FieldError("MigaOptions.crossover_rate", "must be in [0, 1]");
+  if (!InUnit(mutation_rate)) return FieldError("MigaOptions.mutation_rate", "must be in [0, 1]");
+  if (!InUnit(migration_rate)) return FieldError("MigaOptions.migration_rate", "must be in [0, 1]");
+  if (migration_interval < 1) return FieldError("MigaOptions.migration_interval", "must be >= 1");
   if (elite_size < 0 || elite_size > subpopulation_size) {
-    return Invalid("elite_size", "must be in [0, subpopulation_size]");
+    return FieldError("MigaOptions.elite_size", "must be in [0, subpopulation_size]");
   }
   if (!(relative_tournament_size > 0.0 && relative_tournament_size <= 1.0)) {
-    return Invalid("relative_tournament_size", "must be in (0, 1]");
+    return FieldError("MigaOptions.relative_tournament_size", "must be in (0, 1]");
   }
-  if (gene_size < 1 || gene_size > 52) return Invalid("gene_size", "must be in [1, 52]");
+  if (gene_size < 1 || gene_size > 52) {
+    return FieldError("MigaOptions.gene_size", "must be in [1, 52]");
+  }
   if (!std::isfinite(penalty_base) || penalty_base < 0.0) {
-    return Invalid("penalty_base", "must be finite and >= 0");
+    return FieldError("MigaOptions.penalty_base", "must be finite and >= 0");
   }
   if (!std::isfinite(penalty_multiplier) || penalty_multiplier < 0.0) {
-    return Invalid("penalty_multiplier", "must be finite and >= 0");
+    return FieldError("MigaOptions.penalty_multiplier", "must be finite and >= 0");
   }
   if (!std::isfinite(penalty_exponent) || !(penalty_exponent > 0.0)) {
-    return Invalid("penalty_exponent", "must be finite and > 0");
+    return FieldError("MigaOptions.penalty_exponent", "must be finite and > 0");
   }
   return absl::OkStatus();
 }

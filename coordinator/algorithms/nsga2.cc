@@ -6,6 +6,7 @@
 #include <set>
 
 #include "absl/strings/str_cat.h"
+#include "common/field_error.h"
 #include "common/status_macros.h"
 #include "coordinator/algorithms/batch.h"
 #include "coordinator/algorithms/real_operators.h"
@@ -18,10 +19,6 @@ namespace {
 using nlohmann::json;
 
 constexpr char kFormat[] = "sprung.nsga2.v1";
-
-absl::Status Invalid(const std::string& field, const std::string& why) {
-  return absl::InvalidArgumentError(absl::StrCat("Nsga2Options.", field, " ", why));
-}
 
 // Indices of `pop` from best to worst under the crowded comparison (rank ascending, then
 // crowding descending), ties by index so the order is unique.
@@ -39,25 +36,25 @@ std::vector<int> CrowdedOrder(const RankAndCrowding& rc) {
 }  // namespace
 
 absl::Status Nsga2Options::Validate() const {
-  if (population_size < 4) return Invalid("population_size", "must be >= 4");
-  if (generations < 1) return Invalid("generations", "must be >= 1");
+  if (population_size < 4) return FieldError("Nsga2Options.population_size", "must be >= 4");
+  if (generations < 1) return FieldError("Nsga2Options.generations", "must be >= 1");
   if (!(crossover_probability >= 0.0 && crossover_probability <= 1.0)) {
-    return Invalid("crossover_probability", "must be in [0, 1]");
+    return FieldError("Nsga2Options.crossover_probability", "must be in [0, 1]");
   }
   if (!(crossover_eta >= 0.0) || !std::isfinite(crossover_eta)) {
-    return Invalid("crossover_eta", "must be finite and >= 0");
+    return FieldError("Nsga2Options.crossover_eta", "must be finite and >= 0");
   }
   if (mutation_probability.has_value() &&
       !(*mutation_probability >= 0.0 && *mutation_probability <= 1.0)) {
-    return Invalid("mutation_probability", "must be in [0, 1]");
+    return FieldError("Nsga2Options.mutation_probability", "must be in [0, 1]");
   }
   if (!(mutation_eta >= 0.0) || !std::isfinite(mutation_eta)) {
-    return Invalid("mutation_eta", "must be finite and >= 0");
+    return FieldError("Nsga2Options.mutation_eta", "must be finite and >= 0");
   }
-  if (num_islands < 1) return Invalid("num_islands", "must be >= 1");
-  if (migration_interval < 1) return Invalid("migration_interval", "must be >= 1");
+  if (num_islands < 1) return FieldError("Nsga2Options.num_islands", "must be >= 1");
+  if (migration_interval < 1) return FieldError("Nsga2Options.migration_interval", "must be >= 1");
   if (migrants < 0 || migrants >= population_size) {
-    return Invalid("migrants", "must be in [0, population_size)");
+    return FieldError("Nsga2Options.migrants", "must be in [0, population_size)");
   }
   return absl::OkStatus();
 }

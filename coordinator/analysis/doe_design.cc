@@ -7,8 +7,9 @@
 #include <utility>
 
 #include "absl/strings/str_cat.h"
-#include "common/status_macros.h"
+#include "common/field_error.h"
 #include "common/random.h"
+#include "common/status_macros.h"
 
 namespace sprung::analysis {
 namespace {
@@ -19,9 +20,9 @@ absl::Status ValidateFactors(const std::vector<DoeFactor>& factors, bool check_l
   for (std::size_t i = 0; i < factors.size(); ++i) {
     const DoeFactor& f = factors[i];
     const std::string field = absl::StrCat("factors[", i, "]");
-    if (f.name.empty()) return absl::InvalidArgumentError(absl::StrCat(field, ".name: empty"));
+    if (f.name.empty()) return FieldError(absl::StrCat(field, ".name"), "empty");
     if (!names.insert(f.name).second) {
-      return absl::InvalidArgumentError(absl::StrCat(field, ".name: ", f.name, " repeated"));
+      return FieldError(absl::StrCat(field, ".name"), absl::StrCat(f.name, " repeated"));
     }
     if (!std::isfinite(f.low) || !std::isfinite(f.high) || !(f.low < f.high)) {
       return absl::InvalidArgumentError(

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "absl/strings/str_cat.h"
+#include "common/field_error.h"
 #include "common/status_macros.h"
 
 namespace sprung::analysis {
@@ -38,18 +39,18 @@ double Desirability(const Resolved& g, double y) {
 
 absl::StatusOr<Resolved> Resolve(const ResponseGoal& goal, std::size_t index, const DoeFit& first) {
   const std::string field = absl::StrCat("goals[", index, "] (", goal.name, ")");
-  if (goal.fit == nullptr) return absl::InvalidArgumentError(absl::StrCat(field, ": no fit"));
+  if (goal.fit == nullptr) return FieldError(field, "no fit");
   const DoeFit& fit = *goal.fit;
   if (fit.coding.size() != first.coding.size()) {
-    return absl::InvalidArgumentError(absl::StrCat(field, ": fitted on other factors"));
+    return FieldError(field, "fitted on other factors");
   }
   for (std::size_t f = 0; f < fit.coding.size(); ++f) {
     if (fit.coding[f].name != first.coding[f].name) {
-      return absl::InvalidArgumentError(absl::StrCat(field, ": fitted on other factors"));
+      return FieldError(field, "fitted on other factors");
     }
   }
   if (!(goal.shape > 0) || !(goal.importance > 0)) {
-    return absl::InvalidArgumentError(absl::StrCat(field, ": shape and importance must be > 0"));
+    return FieldError(field, "shape and importance must be > 0");
   }
   const auto [lo, hi] = std::minmax_element(fit.fits.begin(), fit.fits.end());
   Resolved r{goal.goal,  goal.lower.value_or(*lo), 0,   goal.upper.value_or(*hi),
@@ -58,21 +59,20 @@ absl::StatusOr<Resolved> Resolve(const ResponseGoal& goal, std::size_t index, co
     case DesirabilityGoal::kMinimize:
       r.target = goal.target.value_or(r.lower);
       if (!(r.target < r.upper)) {
-        return absl::InvalidArgumentError(absl::StrCat(field, ": needs target < upper"));
+        return FieldError(field, "needs target < upper");
       }
       break;
     case DesirabilityGoal::kMaximize:
       r.target = goal.target.value_or(r.upper);
       if (!(r.lower < r.target)) {
-        return absl::InvalidArgumentError(absl::StrCat(field, ": needs lower < target"));
+        return FieldError(field, "needs lower < target");
       }
       break;
     case DesirabilityGoal::kTarget:
-      if (!goal.target) return absl::InvalidArgumentError(absl::StrCat(field, ": no target"));
+      if (!goal.target) return FieldError(field, "no target");
       r.target = *goal.target;
       if (!(r.lower <= r.target && r.target <= r.upper && r.lower < r.upper)) {
-        return absl::InvalidArgumentError(
-            absl::StrCat(field, ": needs lower <= target <= upper, lower < upper"));
+        return FieldError(field, "needs lower <= target <= upper, lower < upper");
       }
       break;
   }

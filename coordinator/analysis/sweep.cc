@@ -5,6 +5,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
+#include "common/field_error.h"
 #include "common/status_macros.h"
 
 namespace sprung::analysis {
@@ -38,13 +39,13 @@ absl::Status SweepPlanOptions::Validate() const {
     const SweepAxis& axis = axes[i];
     const std::string field = absl::StrCat("axes[", i, "]");
     if (axis.parameter.empty()) {
-      return absl::InvalidArgumentError(absl::StrCat(field, ".parameter: empty"));
+      return FieldError(absl::StrCat(field, ".parameter"), "empty");
     }
     SPRUNG_RETURN_IF_ERROR(CheckAssignments(axis.hold, absl::StrCat(field, ".hold")));
     for (const auto& [name, value] : axis.hold) {
       if (name == axis.parameter) {
-        return absl::InvalidArgumentError(
-            absl::StrCat(field, ".hold: holds the swept parameter ", name));
+        return FieldError(absl::StrCat(field, ".hold"),
+                          absl::StrCat("holds the swept parameter ", name));
       }
     }
     if (!std::isfinite(axis.start) || !std::isfinite(axis.stop)) {

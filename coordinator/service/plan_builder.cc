@@ -7,9 +7,10 @@
 #include "absl/strings/match.h"
 #include "absl/strings/numbers.h"
 #include "absl/strings/str_cat.h"
+#include "common/field_error.h"
+#include "common/status_macros.h"
 #include "coordinator/algorithms/factory.h"
 #include "coordinator/service/plan_kinds.h"
-#include "common/status_macros.h"
 #include "worker/service/convert.h"
 #include "worker/sim/evaluate.h"
 #include "worker/sim/models/compiled_model.h"
@@ -42,10 +43,13 @@ absl::Status RenameMetricField(const absl::Status& s, const v1::StudySpec& spec)
 
 absl::Status CheckVariables(const v1::StudySpec& spec, const sim::CompiledModel& model,
                             const SpecLimits& limits, std::vector<Variable>* out) {
-  if (spec.variables_size() == 0) return Invalid("variables", "at least one design variable is required");
+  if (spec.variables_size() == 0) {
+    return FieldError("variables", "at least one design variable is required");
+  }
   if (spec.variables_size() > limits.max_variables) {
-    return Invalid("variables", absl::StrCat(spec.variables_size(), " variables exceed the limit of ",
-                                             limits.max_variables));
+    return FieldError("variables",
+                      absl::StrCat(spec.variables_size(), " variables exceed the limit of ",
+                                   limits.max_variables));
   }
   std::set<std::string> seen;
   for (int i = 0; i < spec.variables_size(); ++i) {
@@ -56,43 +60,48 @@ absl::Status CheckVariables(const v1::StudySpec& spec, const sim::CompiledModel&
       if (p.name == v.name()) info = &p;
     }
     if (info == nullptr) {
-      return Invalid(f + ".name", NotAParameterMessage(v.name(), model));
+      return FieldError(f + ".name", NotAParameterMessage(v.name(), model));
     }
-    if (!seen.insert(v.name()).second) return Invalid(f + ".name", "'" + v.name() + "' repeated");
+    if (!seen.insert(v.name()).second) {
+      return FieldError(f + ".name", "'" + v.name() + "' repeated");
+    }
     Variable var;
     var.name = v.name();
     var.integer = v.integer();
     var.lower = v.lower();
     var.upper = v.upper();
     for (int l = 0; l < v.levels_size(); ++l) {
-      if (!Finite(v.levels(l))) return Invalid(absl::StrCat(f, ".levels[", l, "]"), "must be finite");
+      if (!Finite(v.levels(l))) {
+        return FieldError(absl::StrCat(f, ".levels[", l, "]"), "must be finite");
+      }
       var.levels.push_back(v.levels(l));
     }
     if (!var.levels.empty() && var.lower == 0.0 && var.upper == 0.0) {
       var.lower = *std::min_element(var.levels.begin(), var.levels.end());
       var.upper = *std::max_element(var.levels.begin(), var.levels.end());
     }
-    if (!Finite(var.lower)) return Invalid(f + ".lower", "must be finite");
-    if (!Finite(var.upper)) return Invalid(f + ".upper", "must be finite");
+    if (!Finite(var.lower)) return FieldError(f + ".lower", "must be finite");
+    if (!Finite(var.upper)) return FieldError(f + ".upper", "must be finite");
     if (var.lower > var.upper) {
-      return Invalid(f + ".lower", absl::StrCat(var.lower, " is greater than upper ", var.upper));
+      return FieldError(f + ".lower",
+                        absl::StrCat(var.lower, " is greater than upper ", var.upper));
     }
     if (var.levels.empty() && var.lower == var.upper) {
-      return Invalid(f + ".upper", "equals lower: a fixed value belongs in model.parameters");
+      return FieldError(f + ".upper", "equals lower: a fixed value belongs in model.parameters");
     }
     if (var.lower < info->min || var.upper > info->max) {
-      return Invalid(f, absl::StrCat("[", var.lower, ", ", var.upper, "] leaves the valid range [",
-                                     info->min, ", ", info->max, "] ", info->unit, " of ",
-                                     info->name));
+      return FieldError(
+          f, absl::StrCat("[", var.lower, ", ", var.upper, "] leaves the valid range [", info->min,
+                          ", ", info->max, "] ", info->unit, " of ", info->name));
     }
     for (double level : var.levels) {
       if (level < var.lower || level > var.upper) {
-        return Invalid(f + ".levels", absl::StrCat(level, " is outside [", var.lower, ", ",
-                                                   var.upper, "]"));
+        return FieldError(f + ".levels",
+                          absl::StrCat(level, " is outside [", var.lower, ", ", var.upper, "]"));
       }
     }
     if (var.integer && std::ceil(var.lower) > std::floor(var.upper)) {
-      return Invalid(f, "integer variable has no whole number between lower and upper");
+      return FieldError(f, "integer variable has no whole number between lower and upper");
     }
     out->push_back(std::move(var));
   }
@@ -103,20 +112,23 @@ absl::Status CheckVariables(const v1::StudySpec& spec, const sim::CompiledModel&
 // plan's definitions.
 absl::Status CheckGoals(const v1::StudySpec& spec, const SpecLimits& limits, StudyPlan* plan,
                         sim::EvaluateInput* input) {
-  if (spec.objectives_size() == 0) return Invalid("objectives", "at least one objective is required");
+  if (spec.objectives_size() == 0) {
+    return FieldError("objectives", "at least one objective is required");
+  }
   if (spec.objectives_size() > limits.max_objectives) {
-    return Invalid("objectives", absl::StrCat("more than ", limits.max_objectives));
+    return FieldError("objectives", absl::StrCat("more than ", limits.max_objectives));
   }
   if (spec.constraints_size() > limits.max_constraints) {
-    return Invalid("constraints", absl::StrCat("more than ", limits.max_constraints));
+    return FieldError("constraints", absl::StrCat("more than ", limits.max_constraints));
   }
   std::set<std::string> names;
   auto claim = [&](const std::string& field, const std::string& name) -> absl::Status {
-    if (name.empty()) return Invalid(field, "a name is required");
-    if (name.size() > limits.max_name_length) return Invalid(field, "name too long");
+    if (name.empty()) return FieldError(field, "a name is required");
+    if (name.size() > limits.max_name_length) return FieldError(field, "name too long");
     if (!names.insert(name).second) {
-      return Invalid(field, "'" + name + "' is already the name of another objective, "
-                            "constraint or metric");
+      return FieldError(field, "'" + name +
+                                   "' is already the name of another objective, "
+                                   "constraint or metric");
     }
     return absl::OkStatus();
   };
@@ -128,7 +140,7 @@ absl::Status CheckGoals(const v1::StudySpec& spec, const SpecLimits& limits, Stu
     d.name = o.name();
     d.maximize = o.sense() == v1::Objective::MAXIMIZE;
     d.weight = o.has_weight() ? o.weight() : 1.0;
-    if (!Finite(d.weight)) return Invalid(f + ".weight", "must be finite");
+    if (!Finite(d.weight)) return FieldError(f + ".weight", "must be finite");
     d.normalize_by_nominal = o.normalize_by_nominal();
     plan->objectives.push_back(d);
     sim::MetricSpec m = worker::ToSim(o.metric());
@@ -139,12 +151,12 @@ absl::Status CheckGoals(const v1::StudySpec& spec, const SpecLimits& limits, Stu
     const v1::Constraint& c = spec.constraints(i);
     const std::string f = absl::StrCat("constraints[", i, "]");
     SPRUNG_RETURN_IF_ERROR(claim(f + ".name", c.name()));
-    if (!Finite(c.bound())) return Invalid(f + ".bound", "must be finite");
+    if (!Finite(c.bound())) return FieldError(f + ".bound", "must be finite");
     if (c.has_weight() && !(Finite(c.weight()) && c.weight() > 0)) {
-      return Invalid(f + ".weight", "must be a positive number");
+      return FieldError(f + ".weight", "must be a positive number");
     }
     if (c.has_scale() && !(Finite(c.scale()) && c.scale() > 0)) {
-      return Invalid(f + ".scale", "must be a positive number");
+      return FieldError(f + ".scale", "must be a positive number");
     }
     ConstraintDef d;
     d.name = c.name();
@@ -230,7 +242,7 @@ absl::Status BuildAlgorithm(const v1::StudySpec& spec, const SpecLimits& limits,
     absl::Status s = opt.Validate();
     if (!s.ok()) return WithPrefix(s, "algorithm.nsga2.");
     if (opt.population_size > limits.max_population) {
-      return Invalid("algorithm.nsga2.population_size", "over the limit");
+      return FieldError("algorithm.nsga2.population_size", "over the limit");
     }
     const int64_t per_gen = int64_t{opt.population_size} * opt.num_islands;
     plan->evaluations_total =
@@ -242,7 +254,7 @@ absl::Status BuildAlgorithm(const v1::StudySpec& spec, const SpecLimits& limits,
                             MigaFromSpec(spec.algorithm().miga(), "algorithm.miga.", spec, *plan));
     const int64_t per_gen = int64_t{opt.subpopulation_size} * opt.num_islands;
     if (per_gen > limits.max_population) {
-      return Invalid("algorithm.miga", "islands * subpopulation_size over the limit");
+      return FieldError("algorithm.miga", "islands * subpopulation_size over the limit");
     }
     plan->evaluations_total =
         WholeGenerations(per_gen * opt.generations, per_gen, spec.max_evaluations());
@@ -253,15 +265,15 @@ absl::Status BuildAlgorithm(const v1::StudySpec& spec, const SpecLimits& limits,
     return CreateAlgorithm(problem, options);
   };
   if (plan->evaluations_total <= 0) {
-    return Invalid("max_evaluations", absl::StrCat(spec.max_evaluations(),
-                                                   " is less than one generation"));
+    return FieldError("max_evaluations",
+                      absl::StrCat(spec.max_evaluations(), " is less than one generation"));
   }
   // The budget limit holds whether it is given or implied by the generations.
   if (plan->evaluations_total > limits.max_evaluations) {
-    return Invalid(absl::StrCat("algorithm.", options.name, ".generations"),
-                   absl::StrCat("imply ", plan->evaluations_total,
-                                " evaluations, over the limit of ", limits.max_evaluations,
-                                " (lower them or set max_evaluations)"));
+    return FieldError(
+        absl::StrCat("algorithm.", options.name, ".generations"),
+        absl::StrCat("imply ", plan->evaluations_total, " evaluations, over the limit of ",
+                     limits.max_evaluations, " (lower them or set max_evaluations)"));
   }
   // Build one now so problems the options cannot see (population vs. variables) show here.
   auto probe = plan->make_algorithm();
@@ -275,18 +287,18 @@ absl::StatusOr<std::unique_ptr<StudyPlan>> BuildStudyPlan(const v1::StudySpec& s
                                                           const std::string& study_id,
                                                           const SpecLimits& limits) {
   if (spec.name().size() > limits.max_name_length) {
-    return Invalid("name", absl::StrCat("longer than ", limits.max_name_length, " characters"));
+    return FieldError("name", absl::StrCat("longer than ", limits.max_name_length, " characters"));
   }
   if (spec.algorithm().has_identification()) {
     return BuildIdentificationPlan(spec, study_id, limits);
   }
   if (spec.max_evaluations() < 0 || spec.max_evaluations() > limits.max_evaluations) {
-    return Invalid("max_evaluations", absl::StrCat(spec.max_evaluations(), " is outside [0, ",
-                                                   limits.max_evaluations, "]"));
+    return FieldError("max_evaluations", absl::StrCat(spec.max_evaluations(), " is outside [0, ",
+                                                      limits.max_evaluations, "]"));
   }
   if (spec.batch_size() < 0 || spec.batch_size() > limits.max_batch_size) {
-    return Invalid("batch_size", absl::StrCat(spec.batch_size(), " is outside [0, ",
-                                              limits.max_batch_size, "]"));
+    return FieldError("batch_size", absl::StrCat(spec.batch_size(), " is outside [0, ",
+                                                 limits.max_batch_size, "]"));
   }
   auto plan = std::make_unique<StudyPlan>();
   plan->study_id = study_id;
@@ -304,8 +316,9 @@ absl::StatusOr<std::unique_ptr<StudyPlan>> BuildStudyPlan(const v1::StudySpec& s
   if (spec.algorithm().has_sweep()) {
     // A sweep's variables are its axes' and held parameters (BuildSweep).
     if (spec.variables_size() > 0) {
-      return Invalid("variables", "a sweep study takes its variables from algorithm.sweep.axes; "
-                                  "leave variables empty");
+      return FieldError("variables",
+                        "a sweep study takes its variables from algorithm.sweep.axes; "
+                        "leave variables empty");
     }
   } else {
     SPRUNG_RETURN_IF_ERROR(CheckVariables(spec, **compiled, limits, &plan->problem.variables));
@@ -315,20 +328,20 @@ absl::StatusOr<std::unique_ptr<StudyPlan>> BuildStudyPlan(const v1::StudySpec& s
   // model.parameters, a duration over the limits) fails here, not in every evaluation.
   sim::CandidateResult nominal = (*prepared)->Evaluate(sim::Candidate{"nominal", {}});
   if (nominal.status == sim::EvaluationStatus::kInvalid) {
-    return Invalid("model", nominal.message);
+    return FieldError("model", nominal.message);
   }
 
   plan->problem.num_objectives = spec.objectives_size();
   plan->problem.num_constraints = spec.constraints_size();
   if (spec.hypervolume_reference_size() > 0) {
     if (spec.hypervolume_reference_size() != spec.objectives_size()) {
-      return Invalid("hypervolume_reference",
-                     absl::StrCat("has ", spec.hypervolume_reference_size(),
-                                  " values for ", spec.objectives_size(), " objectives"));
+      return FieldError("hypervolume_reference",
+                        absl::StrCat("has ", spec.hypervolume_reference_size(), " values for ",
+                                     spec.objectives_size(), " objectives"));
     }
     for (int i = 0; i < spec.hypervolume_reference_size(); ++i) {
       if (!Finite(spec.hypervolume_reference(i))) {
-        return Invalid(absl::StrCat("hypervolume_reference[", i, "]"), "must be finite");
+        return FieldError(absl::StrCat("hypervolume_reference[", i, "]"), "must be finite");
       }
       plan->reference_point.push_back(spec.hypervolume_reference(i));
     }

@@ -1,5 +1,6 @@
 // BuildIdentificationPlan: an identification study's spec, validated whole before anything is
 // stored (docs/identification.md, "Running through the coordinator").
+#include "common/field_error.h"
 #include "common/status_macros.h"
 #include "coordinator/identification/identify.h"
 #include "coordinator/identification/io/spec_proto.h"
@@ -27,17 +28,18 @@ absl::StatusOr<std::unique_ptr<StudyPlan>> BuildIdentificationPlan(const v1::Stu
   };
   for (const auto& [field, set] : unused) {
     if (set) {
-      return Invalid(field, "an identification study takes it from algorithm.identification "
-                            "(model, records, parameters, budget); leave it empty");
+      return FieldError(field,
+                        "an identification study takes it from algorithm.identification "
+                        "(model, records, parameters, budget); leave it empty");
     }
   }
   const v1::IdentificationSpec& is = spec.algorithm().identification();
   const std::string prefix = "algorithm.identification.";
   for (int i = 0; i < is.records_size(); ++i) {
     if (!is.records(i).csv().empty()) {
-      return Invalid(absl::StrCat(prefix, "records[", i, "].csv"),
-                     "the coordinator reads no client files; send the record's time and columns "
-                     "inline (sprung identify --coordinator does)");
+      return FieldError(absl::StrCat(prefix, "records[", i, "].csv"),
+                        "the coordinator reads no client files; send the record's time and columns "
+                        "inline (sprung identify --coordinator does)");
     }
   }
   absl::StatusOr<identification::IdentificationProblem> problem =
@@ -56,9 +58,9 @@ absl::StatusOr<std::unique_ptr<StudyPlan>> BuildIdentificationPlan(const v1::Stu
   plan->batch_size = problem->budget.batch_size;
   plan->evaluations_total = identification::EstimatedEvaluations(*problem);
   if (plan->evaluations_total > limits.max_evaluations) {
-    return Invalid(prefix + "budget",
-                   absl::StrCat("implies up to ", plan->evaluations_total,
-                                " evaluations, over the limit of ", limits.max_evaluations));
+    return FieldError(prefix + "budget",
+                      absl::StrCat("implies up to ", plan->evaluations_total,
+                                   " evaluations, over the limit of ", limits.max_evaluations));
   }
   plan->kind = IdentificationDef{
       std::make_shared<const identification::IdentificationProblem>(*std::move(problem))};

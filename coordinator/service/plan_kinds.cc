@@ -7,6 +7,7 @@
 #include "absl/strings/match.h"
 #include "absl/strings/str_join.h"
 #include "absl/strings/str_split.h"
+#include "common/field_error.h"
 #include "common/status_macros.h"
 #include "common/text/suggest.h"
 #include "coordinator/study/fixed_design_algorithm.h"
@@ -27,16 +28,17 @@ bool Finite(double v) { return std::isfinite(v); }
 absl::Status CheckWeights(const google::protobuf::RepeatedField<double>& values, int m,
                           const std::string& field, std::vector<double>* out) {
   if (values.size() != m) {
-    return Invalid(field, absl::StrCat("has ", values.size(), " weights for ", m, " objectives"));
+    return FieldError(field,
+                      absl::StrCat("has ", values.size(), " weights for ", m, " objectives"));
   }
   bool any = false;
   for (int i = 0; i < values.size(); ++i) {
     if (!Finite(values[i]) || values[i] < 0) {
-      return Invalid(absl::StrCat(field, "[", i, "]"), "must be a finite number >= 0");
+      return FieldError(absl::StrCat(field, "[", i, "]"), "must be a finite number >= 0");
     }
     any = any || values[i] > 0;
   }
-  if (!any) return Invalid(field, "every weight is zero");
+  if (!any) return FieldError(field, "every weight is zero");
   out->assign(values.begin(), values.end());
   return absl::OkStatus();
 }
@@ -52,11 +54,11 @@ absl::Status FixedPlan(const v1::StudySpec& spec, const SpecLimits& limits,
                        StudyPlan* plan) {
   const int64_t n = static_cast<int64_t>(points.size());
   if (n > limits.max_evaluations) {
-    return Invalid(field, absl::StrCat(n, " runs exceed the limit of ", limits.max_evaluations));
+    return FieldError(field, absl::StrCat(n, " runs exceed the limit of ", limits.max_evaluations));
   }
   if (spec.max_evaluations() > 0 && spec.max_evaluations() < n) {
-    return Invalid("max_evaluations", absl::StrCat(spec.max_evaluations(), " is fewer than the ",
-                                                   n, " runs of ", field));
+    return FieldError("max_evaluations", absl::StrCat(spec.max_evaluations(), " is fewer than the ",
+                                                      n, " runs of ", field));
   }
   plan->evaluations_total = n;
   plan->make_algorithm = [problem = plan->problem, points = std::move(points)]()
@@ -110,17 +112,17 @@ absl::Status BuildWeighting(const v1::StudySpec& spec, const SpecLimits& limits,
   }
   if (w.grid_size() > 0) {
     if (w.grid_size() != m) {
-      return Invalid(f + ".grid", absl::StrCat("has ", w.grid_size(), " entries for ", m,
-                                               " objectives (one value list per objective)"));
+      return FieldError(f + ".grid", absl::StrCat("has ", w.grid_size(), " entries for ", m,
+                                                  " objectives (one value list per objective)"));
     }
     int64_t combos = 1;
     for (int i = 0; i < m; ++i) {
       const auto& values = w.grid(i).values();
-      if (values.empty()) return Invalid(absl::StrCat(f, ".grid[", i, "].values"), "is empty");
+      if (values.empty()) return FieldError(absl::StrCat(f, ".grid[", i, "].values"), "is empty");
       for (int j = 0; j < values.size(); ++j) {
         if (!Finite(values[j]) || values[j] < 0) {
-          return Invalid(absl::StrCat(f, ".grid[", i, "].values[", j, "]"),
-                         "must be a finite number >= 0");
+          return FieldError(absl::StrCat(f, ".grid[", i, "].values[", j, "]"),
+                            "must be a finite number >= 0");
         }
       }
       combos *= values.size();
@@ -136,40 +138,41 @@ absl::Status BuildWeighting(const v1::StudySpec& spec, const SpecLimits& limits,
         rest /= values.size();
       }
       if (std::all_of(vec.begin(), vec.end(), [](double v) { return v == 0; })) {
-        return Invalid(f + ".grid", "includes the all-zero weight vector");
+        return FieldError(f + ".grid", "includes the all-zero weight vector");
       }
       def.names.push_back(absl::StrCat("grid ", absl::StrJoin(vec, ",")));
       def.weights.push_back(std::move(vec));
     }
   }
-  if (def.weights.empty()) return Invalid(f, "give weights or a grid of weight vectors");
+  if (def.weights.empty()) return FieldError(f, "give weights or a grid of weight vectors");
   if (def.weights.size() > static_cast<size_t>(kMaxWeightVectors)) {
-    return Invalid(f, absl::StrCat("more than ", kMaxWeightVectors, " weight vectors"));
+    return FieldError(f, absl::StrCat("more than ", kMaxWeightVectors, " weight vectors"));
   }
   SPRUNG_ASSIGN_OR_RETURN(MigaOptions miga, MigaFromSpec(w.miga(), f + ".miga.", spec, *plan));
   const int64_t k_count = static_cast<int64_t>(def.weights.size());
   const int64_t per_generation = k_count * miga.subpopulation_size * miga.num_islands;
   if (per_generation > limits.max_population) {
-    return Invalid(f, absl::StrCat(k_count, " weight vectors x islands x subpopulation_size = ",
-                                   per_generation, " candidates a generation, over the limit of ",
-                                   limits.max_population));
+    return FieldError(
+        f,
+        absl::StrCat(k_count, " weight vectors x islands x subpopulation_size = ", per_generation,
+                     " candidates a generation, over the limit of ", limits.max_population));
   }
   plan->evaluations_total =
       Budgeted(per_generation * miga.generations, per_generation, spec.max_evaluations());
   if (plan->evaluations_total <= 0) {
-    return Invalid("max_evaluations", "less than one generation of every weight vector");
+    return FieldError("max_evaluations", "less than one generation of every weight vector");
   }
 
   const bool top_mount = model.name() == "quarter_car_top_mount";
   for (int i = 0; i < w.stiffness_frequencies_hz_size(); ++i) {
     if (!top_mount) {
-      return Invalid(f + ".stiffness_frequencies_hz",
-                     absl::StrCat("model ", model.name(), " has no top mount"));
+      return FieldError(f + ".stiffness_frequencies_hz",
+                        absl::StrCat("model ", model.name(), " has no top mount"));
     }
     const double hz = w.stiffness_frequencies_hz(i);
     if (!Finite(hz) || hz <= 0 || hz > 1e4) {
-      return Invalid(absl::StrCat(f, ".stiffness_frequencies_hz[", i, "]"),
-                     "must be in (0, 10000] Hz");
+      return FieldError(absl::StrCat(f, ".stiffness_frequencies_hz[", i, "]"),
+                        "must be in (0, 10000] Hz");
     }
     def.stiffness_frequencies_hz.push_back(hz);
   }
@@ -179,7 +182,7 @@ absl::Status BuildWeighting(const v1::StudySpec& spec, const SpecLimits& limits,
   if (w.has_stiffness_amplitude()) {
     if (!Finite(w.stiffness_amplitude()) || w.stiffness_amplitude() <= 0 ||
         w.stiffness_amplitude() > 0.1) {
-      return Invalid(f + ".stiffness_amplitude", "must be in (0, 0.1] m");
+      return FieldError(f + ".stiffness_amplitude", "must be in (0, 0.1] m");
     }
     def.stiffness_amplitude = w.stiffness_amplitude();
   }
@@ -204,12 +207,14 @@ absl::Status BuildDoe(const v1::StudySpec& spec, const SpecLimits& limits, Study
   int blocks = 1;
   if (d.design() == v1::DoeOptions::FULL_FACTORIAL) {
     if (d.has_points() || d.centered()) {
-      return Invalid(f + (d.has_points() ? ".points" : ".centered"),
-                     "only for the LATIN_HYPERCUBE design");
+      return FieldError(f + (d.has_points() ? ".points" : ".centered"),
+                        "only for the LATIN_HYPERCUBE design");
     }
     analysis::FullFactorialOptions o;
     if (d.has_levels()) {
-      if (d.levels() < 2 || d.levels() > 100) return Invalid(f + ".levels", "must be in [2, 100]");
+      if (d.levels() < 2 || d.levels() > 100) {
+        return FieldError(f + ".levels", "must be in [2, 100]");
+      }
       for (auto& fa : factors) fa.levels = d.levels();
     }
     o.factors = factors;
@@ -221,7 +226,8 @@ absl::Status BuildDoe(const v1::StudySpec& spec, const SpecLimits& limits, Study
     double runs = o.replicates;
     for (const auto& fa : factors) runs *= fa.levels;
     if (runs > static_cast<double>(limits.max_evaluations)) {
-      return Invalid(f, absl::StrCat(runs, " runs exceed the limit of ", limits.max_evaluations));
+      return FieldError(f,
+                        absl::StrCat(runs, " runs exceed the limit of ", limits.max_evaluations));
     }
     auto design = analysis::FullFactorial(o);
     if (!design.ok()) return WithPrefix(design.status(), f + ": ");
@@ -233,7 +239,7 @@ absl::Status BuildDoe(const v1::StudySpec& spec, const SpecLimits& limits, Study
                        (std::string(only) == "replicates" && d.has_replicates()) ||
                        (std::string(only) == "blocks" && d.has_blocks()) ||
                        (std::string(only) == "randomize" && d.has_randomize());
-      if (set) return Invalid(absl::StrCat(f, ".", only), "only for the FULL_FACTORIAL design");
+      if (set) return FieldError(absl::StrCat(f, ".", only), "only for the FULL_FACTORIAL design");
     }
     analysis::LatinHypercubeOptions o;
     o.factors = factors;
@@ -241,7 +247,8 @@ absl::Status BuildDoe(const v1::StudySpec& spec, const SpecLimits& limits, Study
     o.centered = d.centered();
     o.seed = spec.seed();
     if (o.points < 1 || o.points > limits.max_evaluations) {
-      return Invalid(f + ".points", absl::StrCat("must be in [1, ", limits.max_evaluations, "]"));
+      return FieldError(f + ".points",
+                        absl::StrCat("must be in [1, ", limits.max_evaluations, "]"));
     }
     SPRUNG_RETURN_IF_ERROR(WithPrefix(o.Validate(), f + ": "));
     auto design = analysis::LatinHypercube(o);
@@ -255,8 +262,8 @@ absl::Status BuildDoe(const v1::StudySpec& spec, const SpecLimits& limits, Study
     std::vector<std::string> term = absl::StrSplit(d.terms(i), '*');
     for (const auto& name : term) {
       if (!factor_names.count(name)) {
-        return Invalid(absl::StrCat(f, ".terms[", i, "]"),
-                       absl::StrCat("'", name, "' is not a variable of the study"));
+        return FieldError(absl::StrCat(f, ".terms[", i, "]"),
+                          absl::StrCat("'", name, "' is not a variable of the study"));
       }
     }
     def.analysis.terms.push_back(std::move(term));
@@ -270,8 +277,8 @@ absl::Status BuildDoe(const v1::StudySpec& spec, const SpecLimits& limits, Study
                           : DefaultTermCount(static_cast<int>(factors.size()), d.max_order()));
   const int64_t runs = static_cast<int64_t>(def.design.runs.size());
   if (runs < columns) {
-    return Invalid(f, absl::StrCat(runs, " runs cannot estimate the model's ", columns,
-                                   " columns: add replicates or levels, or fewer terms"));
+    return FieldError(f, absl::StrCat(runs, " runs cannot estimate the model's ", columns,
+                                      " columns: add replicates or levels, or fewer terms"));
   }
 
   for (int i = 0; i < d.optimize_size(); ++i) {
@@ -283,7 +290,7 @@ absl::Status BuildDoe(const v1::StudySpec& spec, const SpecLimits& limits, Study
       if (plan->objectives[j].name == g.response()) goal.objective = static_cast<int>(j);
     }
     if (goal.objective < 0) {
-      return Invalid(gf + ".response", absl::StrCat("'", g.response(), "' is not an objective"));
+      return FieldError(gf + ".response", absl::StrCat("'", g.response(), "' is not an objective"));
     }
     goal.goal = g.goal() == v1::ResponseGoalSpec::MAXIMIZE ? analysis::DesirabilityGoal::kMaximize
                 : g.goal() == v1::ResponseGoalSpec::TARGET ? analysis::DesirabilityGoal::kTarget
@@ -293,17 +300,17 @@ absl::Status BuildDoe(const v1::StudySpec& spec, const SpecLimits& limits, Study
     if (g.has_upper()) goal.upper = g.upper();
     for (const auto& [name, v] : {std::pair{"lower", goal.lower}, std::pair{"target", goal.target},
                                   std::pair{"upper", goal.upper}}) {
-      if (v && !Finite(*v)) return Invalid(absl::StrCat(gf, ".", name), "must be finite");
+      if (v && !Finite(*v)) return FieldError(absl::StrCat(gf, ".", name), "must be finite");
     }
     if (goal.goal == analysis::DesirabilityGoal::kTarget && !goal.target) {
-      return Invalid(gf + ".target", "a TARGET goal needs a target");
+      return FieldError(gf + ".target", "a TARGET goal needs a target");
     }
     if (goal.lower && goal.upper && *goal.lower >= *goal.upper) {
-      return Invalid(gf + ".lower", "must be below upper");
+      return FieldError(gf + ".lower", "must be below upper");
     }
     goal.importance = g.has_importance() ? g.importance() : 1.0;
     if (!Finite(goal.importance) || goal.importance <= 0) {
-      return Invalid(gf + ".importance", "must be a positive number");
+      return FieldError(gf + ".importance", "must be a positive number");
     }
     def.goals.push_back(goal);
   }
@@ -319,12 +326,12 @@ absl::Status BuildSweep(const v1::StudySpec& spec, const SpecLimits& limits,
                         const sim::CompiledModel& model, StudyPlan* plan) {
   const v1::SweepOptions& s = spec.algorithm().sweep();
   const std::string f = "algorithm.sweep";
-  if (s.axes_size() == 0) return Invalid(f + ".axes", "at least one axis");
+  if (s.axes_size() == 0) return FieldError(f + ".axes", "at least one axis");
   SweepDef def;
   std::vector<std::string> involved;
   auto involve = [&](const std::string& name, const std::string& field) -> absl::Status {
     if (FindParameter(model, name) == nullptr) {
-      return Invalid(field, NotAParameterMessage(name, model));
+      return FieldError(field, NotAParameterMessage(name, model));
     }
     if (std::find(involved.begin(), involved.end(), name) == involved.end()) {
       involved.push_back(name);
@@ -372,9 +379,9 @@ absl::Status BuildSweep(const v1::StudySpec& spec, const SpecLimits& limits,
     for (const auto& c : def.candidates) {
       const double x = c.parameters.at(name);
       if (x < info->min || x > info->max) {
-        return Invalid(absl::StrCat(f, ".axes[", c.axis, "]"),
-                       absl::StrCat(name, " = ", x, " leaves the valid range [", info->min, ", ",
-                                    info->max, "] ", info->unit));
+        return FieldError(absl::StrCat(f, ".axes[", c.axis, "]"),
+                          absl::StrCat(name, " = ", x, " leaves the valid range [", info->min, ", ",
+                                       info->max, "] ", info->unit));
       }
       v.lower = std::min(v.lower, x);
       v.upper = std::max(v.upper, x);
@@ -401,7 +408,7 @@ absl::Status BuildSweep(const v1::StudySpec& spec, const SpecLimits& limits,
 absl::StatusOr<DecisionDef> BuildDecision(const v1::DecisionSpec& d, const std::string& field,
                                           const v1::StudySpec& spec, const StudyPlan& plan) {
   DecisionDef def;
-  if (d.criteria_size() == 0) return Invalid(field + ".criteria", "at least one criterion");
+  if (d.criteria_size() == 0) return FieldError(field + ".criteria", "at least one criterion");
   std::set<std::string> known, seen;
   for (const auto& m : plan.input->metrics) known.insert(m.name);
   for (const auto& v : plan.problem.variables) known.insert(v.name);
@@ -409,17 +416,20 @@ absl::StatusOr<DecisionDef> BuildDecision(const v1::DecisionSpec& d, const std::
     const v1::Criterion& c = d.criteria(j);
     const std::string cf = absl::StrCat(field, ".criteria[", j, "]");
     if (!known.count(c.name())) {
-      return Invalid(cf + ".name", absl::StrCat("'", c.name(), "' is not an objective, "
-                                                "constraint, metric or variable of the study"));
+      return FieldError(cf + ".name", absl::StrCat("'", c.name(),
+                                                   "' is not an objective, "
+                                                   "constraint, metric or variable of the study"));
     }
-    if (!seen.insert(c.name()).second) return Invalid(cf + ".name", "'" + c.name() + "' repeated");
+    if (!seen.insert(c.name()).second) {
+      return FieldError(cf + ".name", "'" + c.name() + "' repeated");
+    }
     analysis::TopsisCriterion t;
     t.name = c.name();
     t.sense = c.sense() == v1::Criterion::BENEFIT ? analysis::CriterionSense::kBenefit
                                                   : analysis::CriterionSense::kCost;
     if (c.has_weight()) {
       if (!Finite(c.weight()) || c.weight() < 0) {
-        return Invalid(cf + ".weight", "must be a finite number >= 0");
+        return FieldError(cf + ".weight", "must be a finite number >= 0");
       }
       t.weight = c.weight();
     }
@@ -434,24 +444,26 @@ absl::StatusOr<DecisionDef> BuildDecision(const v1::DecisionSpec& d, const std::
   const int n = d.criteria_size();
   if (d.weighting() == v1::DecisionSpec::AHP) {
     if (d.ahp_pairwise_size() != n * n) {
-      return Invalid(field + ".ahp_pairwise", absl::StrCat("has ", d.ahp_pairwise_size(),
-                                                           " entries; ", n, " criteria need ", n * n));
+      return FieldError(
+          field + ".ahp_pairwise",
+          absl::StrCat("has ", d.ahp_pairwise_size(), " entries; ", n, " criteria need ", n * n));
     }
     def.options.ahp_pairwise.assign(n, std::vector<double>(n));
     for (int k = 0; k < n * n; ++k) {
       if (!Finite(d.ahp_pairwise(k)) || d.ahp_pairwise(k) <= 0) {
-        return Invalid(absl::StrCat(field, ".ahp_pairwise[", k, "]"), "must be a positive number");
+        return FieldError(absl::StrCat(field, ".ahp_pairwise[", k, "]"),
+                          "must be a positive number");
       }
       def.options.ahp_pairwise[k / n][k % n] = d.ahp_pairwise(k);
     }
   } else if (d.ahp_pairwise_size() > 0) {
-    return Invalid(field + ".ahp_pairwise", "only with weighting AHP");
+    return FieldError(field + ".ahp_pairwise", "only with weighting AHP");
   }
   SPRUNG_RETURN_IF_ERROR(WithPrefix(def.options.Validate(n), field + "."));
   def.from_front = d.source() == v1::DecisionSpec::FRONT;
   if (!d.sweep_parameter().empty()) {
     if (!spec.algorithm().has_sweep()) {
-      return Invalid(field + ".sweep_parameter", "only for sweep studies");
+      return FieldError(field + ".sweep_parameter", "only for sweep studies");
     }
     for (int a = 0; a < spec.algorithm().sweep().axes_size(); ++a) {
       if (spec.algorithm().sweep().axes(a).parameter() == d.sweep_parameter()) {
@@ -460,8 +472,8 @@ absl::StatusOr<DecisionDef> BuildDecision(const v1::DecisionSpec& d, const std::
       }
     }
     if (def.sweep_axis < 0) {
-      return Invalid(field + ".sweep_parameter",
-                     absl::StrCat("'", d.sweep_parameter(), "' is not swept by the study"));
+      return FieldError(field + ".sweep_parameter",
+                        absl::StrCat("'", d.sweep_parameter(), "' is not swept by the study"));
     }
     def.sweep_parameter = d.sweep_parameter();
   }
@@ -479,7 +491,7 @@ absl::Status BuildValidation(const v1::StudySpec& spec, StudyPlan* plan) {
   if (v.scenarios_size() == 0) {
     if (v.metrics_size() > 0 || v.checks_size() > 0 || v.has_decision() ||
         v.designs() != v1::ValidationSpec::BEST) {
-      return Invalid(f + ".scenarios", "at least one validation scenario is required");
+      return FieldError(f + ".scenarios", "at least one validation scenario is required");
     }
     return absl::OkStatus();
   }
@@ -487,14 +499,16 @@ absl::Status BuildValidation(const v1::StudySpec& spec, StudyPlan* plan) {
   std::set<std::string> names;
   for (int i = 0; i < v.scenarios_size(); ++i) {
     const std::string& name = v.scenarios(i).name();
-    if (name.empty()) return Invalid(absl::StrCat(f, ".scenarios[", i, "].name"), "a name is required");
+    if (name.empty()) {
+      return FieldError(absl::StrCat(f, ".scenarios[", i, "].name"), "a name is required");
+    }
     if (!names.insert(name).second) {
-      return Invalid(absl::StrCat(f, ".scenarios[", i, "].name"), "'" + name + "' repeated");
+      return FieldError(absl::StrCat(f, ".scenarios[", i, "].name"), "'" + name + "' repeated");
     }
     def.scenario_names.push_back(name);
   }
   if (v.metrics_size() == 0 && v.checks_size() == 0) {
-    return Invalid(f + ".metrics", "at least one metric or check to report");
+    return FieldError(f + ".metrics", "at least one metric or check to report");
   }
   std::vector<sim::MetricSpec> metrics;
   std::set<std::string> metric_names;
@@ -505,19 +519,19 @@ absl::Status BuildValidation(const v1::StudySpec& spec, StudyPlan* plan) {
     const std::string mf = is_check ? absl::StrCat(f, ".checks[", k, "]")
                                     : absl::StrCat(f, ".metrics[", k, "]");
     if (!m.scenario().empty()) {
-      return Invalid(mf + (is_check ? ".metric.scenario" : ".scenario"),
-                     "leave empty: it is computed on every validation scenario");
+      return FieldError(mf + (is_check ? ".metric.scenario" : ".scenario"),
+                        "leave empty: it is computed on every validation scenario");
     }
     sim::MetricSpec ms = worker::ToSim(m);
     if (is_check) ms.name = v.checks(k).name();
     if (ms.name.empty()) ms.name = is_check ? "" : absl::StrCat(ms.output, "/", ms.kind);
-    if (ms.name.empty()) return Invalid(mf + ".name", "a name is required");
+    if (ms.name.empty()) return FieldError(mf + ".name", "a name is required");
     if (!metric_names.insert(ms.name).second) {
-      return Invalid(mf + ".name", "'" + ms.name + "' is already the name of another metric");
+      return FieldError(mf + ".name", "'" + ms.name + "' is already the name of another metric");
     }
     if (is_check) {
       const v1::Constraint& c = v.checks(k);
-      if (!Finite(c.bound())) return Invalid(mf + ".bound", "must be finite");
+      if (!Finite(c.bound())) return FieldError(mf + ".bound", "must be finite");
       def.checks.push_back({c.name(), c.op() == v1::Constraint::LESS_EQUAL, c.bound()});
     } else {
       def.metric_names.push_back(ms.name);
@@ -557,7 +571,7 @@ absl::Status BuildValidation(const v1::StudySpec& spec, StudyPlan* plan) {
                             BuildDecision(v.decision(), f + ".decision", spec, *plan));
     def.decision = std::move(decision);
   } else if (v.has_decision()) {
-    return Invalid(f + ".decision", "only with designs: TOPSIS");
+    return FieldError(f + ".decision", "only with designs: TOPSIS");
   }
   plan->validation = std::move(def);
   return absl::OkStatus();

@@ -19,10 +19,6 @@
 
 namespace sprung::coordinator {
 
-inline absl::Status Invalid(const std::string& field, const std::string& what) {
-  return absl::InvalidArgumentError(absl::StrCat(field, ": ", what));
-}
-
 // The same status with `prefix` before its message.
 inline absl::Status WithPrefix(const absl::Status& s, const std::string& prefix) {
   return absl::Status(s.code(), absl::StrCat(prefix, s.message()));

@@ -8,6 +8,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
+#include "common/field_error.h"
 #include "common/status_macros.h"
 #include "common/text/suggest.h"
 #include "worker/sim/metrics/metric.h"
@@ -21,10 +22,6 @@ using evaluate_internal::Plan;
 using evaluate_internal::PreparedMetric;
 using evaluate_internal::PreparedScenario;
 using evaluate_internal::PreparedSeries;
-
-absl::Status FieldError(const std::string& field, const std::string& message) {
-  return absl::InvalidArgumentError(absl::StrCat(field, ": ", message));
-}
 
 bool PositiveFinite(double x) { return std::isfinite(x) && x > 0.0; }
 

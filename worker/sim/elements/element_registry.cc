@@ -5,6 +5,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
+#include "common/field_error.h"
 #include "common/text/suggest.h"
 #include "worker/sim/elements/air_spring_damper_types.h"
 #include "worker/sim/elements/force_map.h"
@@ -91,21 +92,20 @@ absl::StatusOr<std::unique_ptr<ForceElement>> MakeElement(const ElementSpec& spe
                                                           std::string_view field) {
   const ElementType* type = FindElementType(spec.type);
   if (type == nullptr) {
-    return absl::InvalidArgumentError(
-        absl::StrCat(std::string(field), ".type: ", UnknownElementTypeMessage(spec.type)));
+    return FieldError(absl::StrCat(std::string(field), ".type"),
+                      UnknownElementTypeMessage(spec.type));
   }
   std::vector<double> values;
   for (const ParameterInfo& p : type->info.parameters) values.push_back(p.default_value);
   for (const auto& [role, value] : spec.parameters) {
     int i = RoleIndex(*type, role);
     if (i < 0) {
-      return absl::InvalidArgumentError(absl::StrCat(std::string(field), ".parameters.", role,
-                                                     ": ", UnknownRoleMessage(*type, role)));
+      return FieldError(absl::StrCat(std::string(field), ".parameters.", role),
+                        UnknownRoleMessage(*type, role));
     }
     absl::Status s =
         CheckParameterValue(type->info.parameters[i], absl::StrCat(spec.name, ".", role), value);
-    if (!s.ok())
-      return absl::InvalidArgumentError(absl::StrCat(std::string(field), ": ", s.message()));
+    if (!s.ok()) return FieldError(std::string(field), s.message());
     values[i] = value;
   }
   return type->make(values);

@@ -13,6 +13,7 @@
 #include <cmath>
 
 #include "absl/strings/str_cat.h"
+#include "common/field_error.h"
 #include "common/status_macros.h"
 #include "worker/sim/excitation/parameters.h"
 #include "worker/sim/excitation/shapes.h"

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "absl/strings/str_cat.h"
+#include "common/field_error.h"
 #include "common/text/suggest.h"
 #include "worker/sim/excitation/parameters.h"
 #include "worker/sim/excitation/shapes.h"

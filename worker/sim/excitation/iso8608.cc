@@ -16,6 +16,7 @@
 #include <utility>
 
 #include "absl/strings/str_cat.h"
+#include "common/field_error.h"
 #include "common/status_macros.h"
 #include "worker/sim/excitation/parameters.h"
 #include "worker/sim/excitation/random_road.h"

@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "absl/strings/str_cat.h"
+#include "common/field_error.h"
 #include "common/status_macros.h"
 #include "common/text/suggest.h"
 
@@ -62,10 +63,6 @@ ParameterInfo Param(std::string name, std::string unit, std::string description,
   p.min = min;
   p.max = max;
   return p;
-}
-
-absl::Status FieldError(absl::string_view path, absl::string_view what) {
-  return absl::InvalidArgumentError(absl::StrCat(path, ": ", what));
 }
 
 }  // namespace sprung::sim

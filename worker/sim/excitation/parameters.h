@@ -10,7 +10,6 @@
 
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
-#include "absl/strings/string_view.h"
 #include "worker/sim/spec.h"
 
 namespace sprung::sim {
@@ -39,9 +38,6 @@ class Parameters {
 // Shorthand for a ParameterInfo.
 ParameterInfo Param(std::string name, std::string unit, std::string description,
                     double default_value, double min, double max);
-
-// A message "<path>: <what>" as INVALID_ARGUMENT.
-absl::Status FieldError(absl::string_view path, absl::string_view what);
 
 }  // namespace sprung::sim
 

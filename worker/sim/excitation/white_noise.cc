@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "absl/strings/str_cat.h"
+#include "common/field_error.h"
 #include "common/random.h"
 #include "common/status_macros.h"
 #include "worker/sim/excitation/parameters.h"

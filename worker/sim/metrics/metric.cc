@@ -10,6 +10,7 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
 #include "absl/strings/str_split.h"
+#include "common/field_error.h"
 #include "common/status_macros.h"
 #include "common/text/suggest.h"
 #include "worker/sim/metrics/iso2631.h"
@@ -22,11 +23,6 @@ namespace sprung::sim {
 namespace {
 
 constexpr std::size_t kMinWelchSamples = 16;
-
-absl::Status FieldError(const std::string& field, absl::string_view setting,
-                        absl::string_view what) {
-  return absl::InvalidArgumentError(absl::StrCat(field, ".", setting, ": ", what));
-}
 
 bool KnownKind(const std::string& kind, std::vector<std::string>* known) {
   bool found = false;
@@ -71,42 +67,44 @@ absl::Status ValidateIsoSettings(const MetricSpec& spec, double sample_rate,
                                  const std::string& field) {
   if (!IsIsoKind(spec.kind)) {
     if (spec.weighting.empty()) return absl::OkStatus();
-    return FieldError(field, "weighting",
+    return FieldError(absl::StrCat(field, ".weighting"),
                       "applies only to kinds weighted_rms, mtvv, vdv, crest_factor, "
                       "total_value and isolation_rate");
   }
   if (!std::isfinite(sample_rate) || !(sample_rate > 0.0)) {
-    return FieldError(field, "kind",
+    return FieldError(absl::StrCat(field, ".kind"),
                       absl::StrCat(spec.kind, " needs a sampled output (sample rate > 0)"));
   }
   if (IsWeightedKind(spec.kind)) {
     if (spec.weighting.empty()) {
-      return FieldError(field, "weighting",
-                        absl::StrCat("required for kind ", spec.kind,
-                                     " (", absl::StrJoin(KnownWeightingNames(), ", "), ")"));
+      return FieldError(absl::StrCat(field, ".weighting"),
+                        absl::StrCat("required for kind ", spec.kind, " (",
+                                     absl::StrJoin(KnownWeightingNames(), ", "), ")"));
     }
     absl::StatusOr<Weighting> w = ParseWeighting(spec.weighting);
-    if (!w.ok()) return FieldError(field, "weighting", w.status().message());
+    if (!w.ok()) return FieldError(absl::StrCat(field, ".weighting"), w.status().message());
     return absl::OkStatus();
   }
   if (spec.kind == "isolation_rate") {
     // Optional: both records are weighted alike; unset means unweighted, as in seed 002.
     if (!spec.weighting.empty()) {
       absl::StatusOr<Weighting> w = ParseWeighting(spec.weighting);
-      if (!w.ok()) return FieldError(field, "weighting", w.status().message());
+      if (!w.ok()) return FieldError(absl::StrCat(field, ".weighting"), w.status().message());
     }
     if (!OutputsComplete(spec)) {
-      return FieldError(field, "output",
-                        absl::StrCat("isolation_rate needs two outputs 'upper,lower' (got '",
-                                     spec.output, "')"));
+      return FieldError(
+          absl::StrCat(field, ".output"),
+          absl::StrCat("isolation_rate needs two outputs 'upper,lower' (got '", spec.output, "')"));
     }
     return absl::OkStatus();
   }
   absl::StatusOr<TotalValueFactors> factors = ParseTotalValueFactors(spec.weighting);
-  if (!factors.ok()) return FieldError(field, "weighting", factors.status().message());
+  if (!factors.ok()) {
+    return FieldError(absl::StrCat(field, ".weighting"), factors.status().message());
+  }
   if (!OutputsComplete(spec)) {
     return FieldError(
-        field, "output",
+        absl::StrCat(field, ".output"),
         absl::StrCat("total_value needs three outputs 'x,y,z' (got '", spec.output, "')"));
   }
   return absl::OkStatus();
@@ -191,57 +189,63 @@ absl::Status ValidateMetric(const MetricSpec& spec, double sample_rate, double d
   const std::string field(field_view);  // this Abseil's StrCat wants absl::string_view
   std::vector<std::string> known;
   if (!KnownKind(spec.kind, &known)) {
-    return FieldError(field, "kind", text::UnknownNameMessage("metric kind", spec.kind, known));
+    return FieldError(absl::StrCat(field, ".kind"),
+                      text::UnknownNameMessage("metric kind", spec.kind, known));
   }
   if (!std::isfinite(spec.t_start) || spec.t_start < 0.0) {
-    return FieldError(field, "t_start", "must be finite and >= 0");
+    return FieldError(absl::StrCat(field, ".t_start"), "must be finite and >= 0");
   }
   if (!std::isfinite(spec.t_end) || spec.t_end < 0.0) {
-    return FieldError(field, "t_end", "must be finite and >= 0 (0: end of record)");
+    return FieldError(absl::StrCat(field, ".t_end"), "must be finite and >= 0 (0: end of record)");
   }
   if (spec.t_end != 0.0 && spec.t_end <= spec.t_start) {
     return FieldError(
-        field, "t_end",
+        absl::StrCat(field, ".t_end"),
         absl::StrCat("must exceed t_start (", spec.t_start, " s), got ", spec.t_end, " s"));
   }
   const bool windowed = HasWindow(spec.t_start, spec.t_end);
   if (windowed && !(sample_rate > 0.0)) {
-    return FieldError(field, spec.t_end != 0.0 ? "t_end" : "t_start",
+    return FieldError(absl::StrCat(field, spec.t_end != 0.0 ? ".t_end" : ".t_start"),
                       "a time window needs a sampled (dynamic) output");
   }
   if (duration > 0.0) {
     if (spec.t_start >= duration) {
-      return FieldError(field, "t_start",
+      return FieldError(absl::StrCat(field, ".t_start"),
                         absl::StrCat("must be before the end of the scenario (", duration,
                                      " s), got ", spec.t_start, " s"));
     }
     if (spec.t_end > duration * (1.0 + 1e-12)) {
       return FieldError(
-          field, "t_end",
+          absl::StrCat(field, ".t_end"),
           absl::StrCat("exceeds the scenario duration (", duration, " s): ", spec.t_end, " s"));
     }
   }
   SPRUNG_RETURN_IF_ERROR(ValidateIsoSettings(spec, sample_rate, field));
   if (spec.kind != "psd_band") {
-    if (spec.f_low != 0.0) return FieldError(field, "f_low", "applies only to kind psd_band");
-    if (spec.f_high != 0.0) return FieldError(field, "f_high", "applies only to kind psd_band");
+    if (spec.f_low != 0.0) {
+      return FieldError(absl::StrCat(field, ".f_low"), "applies only to kind psd_band");
+    }
+    if (spec.f_high != 0.0) {
+      return FieldError(absl::StrCat(field, ".f_high"), "applies only to kind psd_band");
+    }
     return absl::OkStatus();
   }
   if (!std::isfinite(sample_rate) || !(sample_rate > 0.0)) {
-    return FieldError(field, "kind", "psd_band needs a sampled output (sample rate > 0)");
+    return FieldError(absl::StrCat(field, ".kind"),
+                      "psd_band needs a sampled output (sample rate > 0)");
   }
   const double nyquist = 0.5 * sample_rate;
   if (!std::isfinite(spec.f_low) || !(spec.f_low > 0.0)) {
-    return FieldError(field, "f_low", "must be finite and > 0");
+    return FieldError(absl::StrCat(field, ".f_low"), "must be finite and > 0");
   }
   if (!std::isfinite(spec.f_high) || spec.f_high > nyquist) {
-    return FieldError(field, "f_high",
+    return FieldError(absl::StrCat(field, ".f_high"),
                       absl::StrCat("must not exceed the Nyquist frequency ", nyquist, " Hz, got ",
                                    spec.f_high, " Hz"));
   }
   if (spec.f_low >= spec.f_high) {
     return FieldError(
-        field, "f_low",
+        absl::StrCat(field, ".f_low"),
         absl::StrCat("must be below f_high (", spec.f_high, " Hz), got ", spec.f_low, " Hz"));
   }
   if (duration > 0.0) {
@@ -250,7 +254,7 @@ absl::Status ValidateMetric(const MetricSpec& spec, double sample_rate, double d
     const auto n = static_cast<std::size_t>(std::floor(duration * sample_rate * (1.0 + 1e-12)));
     const SampleRange range = WindowSamples(n, sample_rate, spec.t_start, spec.t_end);
     if (range.size() < kMinWelchSamples) {
-      return FieldError(field, windowed ? "t_end" : "kind",
+      return FieldError(absl::StrCat(field, windowed ? ".t_end" : ".kind"),
                         absl::StrCat("psd_band needs at least ", kMinWelchSamples,
                                      " samples in its window, has ", range.size()));
     }

@@ -6,6 +6,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
+#include "common/field_error.h"
 #include "common/status_macros.h"
 #include "common/text/suggest.h"
 #include "worker/sim/models/benchmark_model.h"
@@ -13,10 +14,6 @@
 
 namespace sprung::sim {
 namespace {
-
-absl::Status FieldError(const std::string& field, const std::string& message) {
-  return absl::InvalidArgumentError(absl::StrCat(field, ": ", message));
-}
 
 std::vector<std::string> TopologyNames() {
   std::vector<std::string> names;

@@ -15,6 +15,7 @@
 
 #include "absl/status/statusor.h"
 #include "absl/strings/str_cat.h"
+#include "common/field_error.h"
 #include "worker/sim/model_definition.h"
 #include "worker/sim/models/defined_topology.h"
 #include "worker/sim/models/expression.h"
@@ -31,10 +32,6 @@ constexpr const char* kGround = "ground";
 constexpr double kOpenRange = 1e12;
 constexpr double kMinMass = 1e-6;
 constexpr double kMaxMass = 1e9;
-
-inline absl::Status FieldError(const std::string& field, const std::string& message) {
-  return absl::InvalidArgumentError(absl::StrCat(field, ": ", message));
-}
 
 // "model.definition.<list>: N <list> exceed the limit of L" when count > limit.
 inline absl::Status CheckCount(const char* list, std::size_t count, int limit) {

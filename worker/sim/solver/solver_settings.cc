@@ -3,15 +3,9 @@
 #include <cmath>
 
 #include "absl/strings/str_cat.h"
+#include "common/field_error.h"
 
 namespace sprung::sim {
-namespace {
-
-absl::Status FieldError(const std::string& field, const std::string& message) {
-  return absl::InvalidArgumentError(absl::StrCat(field, ": ", message));
-}
-
-}  // namespace
 
 absl::StatusOr<SolverOptions> ResolveSolver(const SolverSpec& spec, const SolverOptions& base,
                                             const std::string& field) {
