@@ -215,11 +215,6 @@ absl::StatusOr<MigaOptions> MigaFromSpec(const v1::MigaOptions& o, const std::st
 
 namespace {
 
-int64_t WholeGenerations(int64_t total, int64_t per_generation, int64_t budget) {
-  if (budget <= 0) return total;
-  return std::min(total, budget / per_generation * per_generation);
-}
-
 absl::Status BuildAlgorithm(const v1::StudySpec& spec, const SpecLimits& limits,
                             StudyPlan* plan) {
   const uint64_t seed = spec.seed();

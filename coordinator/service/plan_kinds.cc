@@ -1,5 +1,6 @@
 #include "coordinator/service/plan_kinds.h"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <utility>
@@ -43,11 +44,6 @@ absl::Status CheckWeights(const google::protobuf::RepeatedField<double>& values,
   return absl::OkStatus();
 }
 
-int64_t Budgeted(int64_t total, int64_t per_generation, int64_t budget) {
-  if (budget <= 0) return total;
-  return std::min(total, budget / per_generation * per_generation);
-}
-
 // The fixed-design plans (DOE, sweep) run every point: a budget below them is refused.
 absl::Status FixedPlan(const v1::StudySpec& spec, const SpecLimits& limits,
                        std::vector<FixedPoint> points, const std::string& field,
@@ -69,6 +65,11 @@ absl::Status FixedPlan(const v1::StudySpec& spec, const SpecLimits& limits,
 }
 
 }  // namespace
+
+int64_t WholeGenerations(int64_t total, int64_t per_generation, int64_t budget) {
+  if (budget <= 0) return total;
+  return std::min(total, budget / per_generation * per_generation);
+}
 
 std::string NotAParameterMessage(const std::string& name, const sim::CompiledModel& model) {
   return absl::StrCat("'", name, "' is not a parameter of model ", model.name(), " ",
@@ -158,7 +159,7 @@ absl::Status BuildWeighting(const v1::StudySpec& spec, const SpecLimits& limits,
                      " candidates a generation, over the limit of ", limits.max_population));
   }
   plan->evaluations_total =
-      Budgeted(per_generation * miga.generations, per_generation, spec.max_evaluations());
+      WholeGenerations(per_generation * miga.generations, per_generation, spec.max_evaluations());
   if (plan->evaluations_total <= 0) {
     return FieldError("max_evaluations", "less than one generation of every weight vector");
   }

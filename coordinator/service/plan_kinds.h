@@ -6,6 +6,7 @@
 #ifndef SPRUNG_COORDINATOR_SERVICE_PLAN_KINDS_H_
 #define SPRUNG_COORDINATOR_SERVICE_PLAN_KINDS_H_
 
+#include <cstdint>
 #include <memory>
 #include <string>
 
@@ -18,6 +19,11 @@
 #include "worker/sim/models/compiled_model.h"
 
 namespace sprung::coordinator {
+
+// The evaluations an iterative optimiser spends: all `total` when `budget` (max_evaluations)
+// is 0, else the fewer of `total` and the whole generations of `per_generation` that fit in
+// `budget` (a generation is never cut short).
+int64_t WholeGenerations(int64_t total, int64_t per_generation, int64_t budget);
 
 // The same status with `prefix` before its message.
 inline absl::Status WithPrefix(const absl::Status& s, const std::string& prefix) {
