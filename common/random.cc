@@ -1,9 +1,10 @@
 #include "common/random.h"
 
 #include <cmath>
-#include <cstdio>
+#include <optional>
 
 #include "absl/strings/str_cat.h"
+#include "common/hex.h"
 
 namespace sprung {
 namespace {
@@ -67,36 +68,25 @@ double Random::Normal() {
 
 std::string Random::StateToHex() const {
   std::string out;
-  char buf[17];
-  for (uint64_t word : state_) {
-    std::snprintf(buf, sizeof(buf), "%016llx", static_cast<unsigned long long>(word));
-    out += buf;
-  }
+  for (uint64_t word : state_) out += WordToHex(word);
   return out;
 }
 
 absl::StatusOr<Random::State> Random::StateFromHex(const std::string& hex) {
-  if (hex.size() != 64) {
+  State state{};
+  if (hex.size() != state.size() * kHexDigitsPerWord) {
     return absl::InvalidArgumentError(
         absl::StrCat("PRNG state must be 64 hex digits, got ", hex.size()));
   }
-  State state{};
-  for (int w = 0; w < 4; ++w) {
-    uint64_t word = 0;
-    for (int i = 0; i < 16; ++i) {
-      const char c = hex[w * 16 + i];
-      int digit;
-      if (c >= '0' && c <= '9') {
-        digit = c - '0';
-      } else if (c >= 'a' && c <= 'f') {
-        digit = c - 'a' + 10;
-      } else {
-        return absl::InvalidArgumentError(
-            absl::StrCat("PRNG state has a non-hex digit '", std::string(1, c), "'"));
-      }
-      word = (word << 4) | static_cast<uint64_t>(digit);
+  for (std::size_t w = 0; w < state.size(); ++w) {
+    const std::optional<uint64_t> word =
+        WordFromHex(absl::string_view(hex).substr(w * kHexDigitsPerWord, kHexDigitsPerWord));
+    if (!word.has_value()) {
+      const char c = hex[hex.find_first_not_of("0123456789abcdef")];
+      return absl::InvalidArgumentError(
+          absl::StrCat("PRNG state has a non-hex digit '", std::string(1, c), "'"));
     }
-    state[w] = word;
+    state[w] = *word;
   }
   if (state[0] == 0 && state[1] == 0 && state[2] == 0 && state[3] == 0) {
     return absl::InvalidArgumentError("PRNG state is all zero (xoshiro would emit only zeros)");

@@ -2,39 +2,25 @@
 
 #include <bit>
 #include <cstdint>
-#include <cstdio>
+#include <optional>
 #include <stdexcept>
 
 #include "absl/strings/str_cat.h"
+#include "common/hex.h"
 
 namespace sprung::coordinator {
 
 using nlohmann::json;
 
-std::string DoubleToHex(double value) {
-  char buf[17];
-  std::snprintf(buf, sizeof(buf), "%016llx",
-                static_cast<unsigned long long>(std::bit_cast<uint64_t>(value)));
-  return buf;
-}
+std::string DoubleToHex(double value) { return WordToHex(std::bit_cast<uint64_t>(value)); }
 
 double DoubleFromHex(const std::string& hex) {
-  if (hex.size() != 16) {
+  if (hex.size() != kHexDigitsPerWord) {
     throw std::invalid_argument("double must be 16 hex digits: \"" + hex + "\"");
   }
-  uint64_t bits = 0;
-  for (char c : hex) {
-    int digit;
-    if (c >= '0' && c <= '9') {
-      digit = c - '0';
-    } else if (c >= 'a' && c <= 'f') {
-      digit = c - 'a' + 10;
-    } else {
-      throw std::invalid_argument("bad hex digit in double \"" + hex + "\"");
-    }
-    bits = (bits << 4) | static_cast<uint64_t>(digit);
-  }
-  return std::bit_cast<double>(bits);
+  const std::optional<uint64_t> bits = WordFromHex(hex);
+  if (!bits.has_value()) throw std::invalid_argument("bad hex digit in double \"" + hex + "\"");
+  return std::bit_cast<double>(*bits);
 }
 
 json DoublesToJson(const std::vector<double>& values) {
