@@ -5,6 +5,7 @@
 
 #include "common/status_macros.h"
 #include "unsupported/Eigen/FFT"
+#include "worker/sim/excitation/periodic_hermite.h"
 
 namespace sprung::sim {
 
@@ -31,34 +32,12 @@ PeriodicSignal::PeriodicSignal(double spacing, std::span<const std::complex<doub
   }
 }
 
-void PeriodicSignal::Locate(double t, std::size_t* j, double* s) const {
-  const double u = t / h_;
-  const double cell = std::floor(u);
-  *s = u - cell;
-  const auto m = static_cast<long long>(y_.size());
-  long long i = static_cast<long long>(cell) % m;
-  if (i < 0) i += m;
-  *j = static_cast<std::size_t>(i);
-}
-
 double PeriodicSignal::Value(double t) const {
-  std::size_t j;
-  double s;
-  Locate(t, &j, &s);
-  const std::size_t k = (j + 1) % y_.size();
-  const double s2 = s * s, s3 = s2 * s;
-  return (2 * s3 - 3 * s2 + 1) * y_[j] + (s3 - 2 * s2 + s) * h_ * dy_[j] +
-         (-2 * s3 + 3 * s2) * y_[k] + (s3 - s2) * h_ * dy_[k];
+  return HermiteValue(y_, dy_, h_, LocatePeriodic(t, h_, y_.size()));
 }
 
 double PeriodicSignal::Derivative(double t) const {
-  std::size_t j;
-  double s;
-  Locate(t, &j, &s);
-  const std::size_t k = (j + 1) % y_.size();
-  const double s2 = s * s;
-  return (6 * s2 - 6 * s) * (y_[j] - y_[k]) / h_ + (3 * s2 - 4 * s + 1) * dy_[j] +
-         (3 * s2 - 2 * s) * dy_[k];
+  return HermiteDerivative(y_, dy_, h_, LocatePeriodic(t, h_, y_.size()));
 }
 
 }  // namespace sprung::sim

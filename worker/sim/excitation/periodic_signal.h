@@ -26,9 +26,6 @@ class PeriodicSignal {
   double Spacing() const { return h_; }
 
  private:
-  // Grid index j and fraction s in [0, 1) with t = (j + s) h modulo the period.
-  void Locate(double t, std::size_t* j, double* s) const;
-
   double h_;
   std::vector<double> y_, dy_;
 };

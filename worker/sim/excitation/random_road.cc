@@ -9,6 +9,7 @@
 #include "common/random.h"
 #include "common/status_macros.h"
 #include "unsupported/Eigen/FFT"
+#include "worker/sim/excitation/periodic_hermite.h"
 
 namespace sprung::sim {
 namespace {
@@ -69,48 +70,18 @@ absl::StatusOr<RandomRoad> RandomRoad::Synthesise(const RoadSpectrum& spectrum, 
   return RandomRoad(dx, std::move(z), std::move(dz));
 }
 
-void RandomRoad::Locate(double x, std::size_t* j, double* s) const {
-  const double u = x / dx_;
-  const double cell = std::floor(u);
-  *s = u - cell;
-  // The grid has a power-of-two size, so the wrap is a mask (two's complement for cells < 0).
-  *j = static_cast<std::size_t>(static_cast<long long>(cell)) & (z_.size() - 1);
-}
-
-double RandomRoad::HermiteHeight(std::size_t j, double s) const {
-  const std::size_t k = (j + 1) & (z_.size() - 1);
-  const double s2 = s * s, s3 = s2 * s;
-  return (2 * s3 - 3 * s2 + 1) * z_[j] + (s3 - 2 * s2 + s) * dx_ * dz_[j] +
-         (-2 * s3 + 3 * s2) * z_[k] + (s3 - s2) * dx_ * dz_[k];
-}
-
-double RandomRoad::HermiteSlope(std::size_t j, double s) const {
-  const std::size_t k = (j + 1) & (z_.size() - 1);
-  const double s2 = s * s;
-  return (6 * s2 - 6 * s) * (z_[j] - z_[k]) / dx_ + (3 * s2 - 4 * s + 1) * dz_[j] +
-         (3 * s2 - 2 * s) * dz_[k];
-}
-
 double RandomRoad::Height(double x) const {
-  std::size_t j;
-  double s;
-  Locate(x, &j, &s);
-  return HermiteHeight(j, s);
+  return HermiteValue(z_, dz_, dx_, LocatePeriodic(x, dx_, z_.size()));
 }
 
 double RandomRoad::Slope(double x) const {
-  std::size_t j;
-  double s;
-  Locate(x, &j, &s);
-  return HermiteSlope(j, s);
+  return HermiteDerivative(z_, dz_, dx_, LocatePeriodic(x, dx_, z_.size()));
 }
 
 void RandomRoad::HeightAndSlope(double x, double* height, double* slope) const {
-  std::size_t j;
-  double s;
-  Locate(x, &j, &s);
-  *height = HermiteHeight(j, s);
-  *slope = HermiteSlope(j, s);
+  const HermiteCell cell = LocatePeriodic(x, dx_, z_.size());
+  *height = HermiteValue(z_, dz_, dx_, cell);
+  *slope = HermiteDerivative(z_, dz_, dx_, cell);
 }
 
 }  // namespace sprung::sim

@@ -61,11 +61,6 @@ class RandomRoad {
  private:
   RandomRoad(double dx, std::vector<double> z, std::vector<double> dz)
       : dx_(dx), z_(std::move(z)), dz_(std::move(dz)) {}
-  // Grid index j and fraction s in [0, 1) with x = (j + s) dx modulo the period.
-  void Locate(double x, std::size_t* j, double* s) const;
-  // The Hermite interpolants on cell j at fraction s.
-  double HermiteHeight(std::size_t j, double s) const;
-  double HermiteSlope(std::size_t j, double s) const;
 
   double dx_;
   std::vector<double> z_;   // m
