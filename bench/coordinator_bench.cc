@@ -8,6 +8,7 @@
 #include "absl/strings/str_format.h"
 #include "bench/bench_util.h"
 #include "bench/sections.h"
+#include "common/status_macros.h"
 #include "coordinator/algorithms/nsga2.h"
 #include "coordinator/dispatch/grpc/grpc_evaluator.h"
 #include "coordinator/dispatch/in_process/in_process_evaluator.h"
@@ -52,10 +53,10 @@ std::unique_ptr<StudyPlan> Zdt1Plan(const std::string& id, int population, int g
   opt.generations = generations;
   opt.seed = 7;
   const coordinator::Problem problem = plan->problem;
-  plan->make_algorithm = [problem, opt]() -> absl::StatusOr<std::unique_ptr<coordinator::Algorithm>> {
-    auto a = coordinator::Nsga2::Create(problem, opt);
-    if (!a.ok()) return a.status();
-    return std::unique_ptr<coordinator::Algorithm>(std::move(*a));
+  plan->make_algorithm = [problem,
+                          opt]() -> absl::StatusOr<std::unique_ptr<coordinator::Algorithm>> {
+    SPRUNG_ASSIGN_OR_RETURN(auto a, coordinator::Nsga2::Create(problem, opt));
+    return std::unique_ptr<coordinator::Algorithm>(std::move(a));
   };
   plan->evaluations_total = static_cast<int64_t>(population) * generations;
   plan->batch_size = batch;

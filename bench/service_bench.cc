@@ -7,13 +7,14 @@
 #include <fstream>
 #include <iostream>
 #include <iterator>
-#include <sstream>
 #include <memory>
+#include <sstream>
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "bench/bench_util.h"
 #include "bench/sections.h"
+#include "common/status_macros.h"
 #include "coordinator/dispatch/grpc/grpc_evaluator.h"
 #include "coordinator/dispatch/in_process/in_process_evaluator.h"
 #include "grpcpp/grpcpp.h"
@@ -42,14 +43,12 @@ absl::StatusOr<Workers> StartWorkers(int count, const std::vector<std::string>& 
     testing::WorkerProcessOptions o;
     o.threads = 1;
     o.extra_args = extra;
-    auto started = testing::WorkerProcess::Start(o);
-    if (!started.ok()) return started.status();
-    options.targets.push_back((*started)->address());
-    w.processes.push_back(*std::move(started));
+    SPRUNG_ASSIGN_OR_RETURN(auto started, testing::WorkerProcess::Start(o));
+    options.targets.push_back(started->address());
+    w.processes.push_back(std::move(started));
   }
-  auto evaluator = coordinator::GrpcEvaluator::Create(options);
-  if (!evaluator.ok()) return evaluator.status();
-  w.evaluator = *std::move(evaluator);
+  SPRUNG_ASSIGN_OR_RETURN(auto evaluator, coordinator::GrpcEvaluator::Create(options));
+  w.evaluator = std::move(evaluator);
   return w;
 }
 

@@ -10,6 +10,7 @@
 #include "cli/study_results_output.h"
 #include "cli/topsis_flags.h"
 #include "cli/verbs.h"
+#include "common/status_macros.h"
 
 namespace sprung::cli {
 namespace {
@@ -32,27 +33,24 @@ absl::StatusOr<v1::DecisionSpec> BuildSpec(const DecideFlags& f) {
   bool weighted = false;
   v1::DecisionSpec spec;
   for (const auto& text : f.criteria) {
-    auto c = ParseCriterion(text, &weighted);
-    if (!c.ok()) return c.status();
+    SPRUNG_ASSIGN_OR_RETURN(auto c, ParseCriterion(text, &weighted));
     v1::Criterion* out = spec.add_criteria();
-    out->set_name(c->name);
-    out->set_sense(c->sense == analysis::CriterionSense::kBenefit ? v1::Criterion::BENEFIT
-                                                                  : v1::Criterion::COST);
-    if (text.find(':') != text.rfind(':')) out->set_weight(c->weight);
-    criteria.push_back(*c);
+    out->set_name(c.name);
+    out->set_sense(c.sense == analysis::CriterionSense::kBenefit ? v1::Criterion::BENEFIT
+                                                                 : v1::Criterion::COST);
+    if (text.find(':') != text.rfind(':')) out->set_weight(c.weight);
+    criteria.push_back(c);
   }
-  auto weights = ParseWeightsFlag(f.weights, weighted);
-  if (!weights.ok()) return weights.status();
-  switch (weights->weighting) {
+  SPRUNG_ASSIGN_OR_RETURN(auto weights, ParseWeightsFlag(f.weights, weighted));
+  switch (weights.weighting) {
     case analysis::TopsisWeighting::kGiven: spec.set_weighting(v1::DecisionSpec::GIVEN); break;
     case analysis::TopsisWeighting::kEntropy: spec.set_weighting(v1::DecisionSpec::ENTROPY); break;
     case analysis::TopsisWeighting::kAhp: spec.set_weighting(v1::DecisionSpec::AHP); break;
     case analysis::TopsisWeighting::kEqual: spec.set_weighting(v1::DecisionSpec::EQUAL); break;
   }
-  if (!weights->ahp_path.empty()) {
-    auto pairwise = LoadPairwise(weights->ahp_path, criteria);
-    if (!pairwise.ok()) return pairwise.status();
-    for (const auto& row : *pairwise) {
+  if (!weights.ahp_path.empty()) {
+    SPRUNG_ASSIGN_OR_RETURN(auto pairwise, LoadPairwise(weights.ahp_path, criteria));
+    for (const auto& row : pairwise) {
       for (double v : row) spec.add_ahp_pairwise(v);
     }
   }

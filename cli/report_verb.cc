@@ -19,6 +19,7 @@
 #include "cli/progress.h"
 #include "cli/verbs.h"
 #include "common/security/bearer_tokens.h"
+#include "common/status_macros.h"
 #include "coordinator/http/view/http_fetch.h"
 #include "coordinator/http/view/study_bundle.h"
 #include "coordinator/http/view/web_assets.h"
@@ -44,19 +45,16 @@ struct ReportFlags {
 absl::StatusOr<nlohmann::json> BundleFromStudiesApi(const ReportFlags& f, Progress& progress) {
   StudiesClient client(f.coordinator);
   view::StudyData data;
-  auto study = client.Get(f.id);
-  if (!study.ok()) return study.status();
-  data.study = *std::move(study);
-  auto front = client.Front(f.id);
-  if (!front.ok()) return front.status();
-  data.front = *std::move(front);
+  SPRUNG_ASSIGN_OR_RETURN(auto study, client.Get(f.id));
+  data.study = std::move(study);
+  SPRUNG_ASSIGN_OR_RETURN(auto front, client.Front(f.id));
+  data.front = std::move(front);
   const int64_t stored = data.study.evaluations_done();
-  auto evaluations = client.Evaluations(f.id, -1, "", [&](int64_t read) {
+  SPRUNG_ASSIGN_OR_RETURN(auto evaluations, client.Evaluations(f.id, -1, "", [&](int64_t read) {
     progress.Update("reading evaluations", read, stored, "rows");
-  });
-  if (!evaluations.ok()) return evaluations.status();
+  }));
   view::ConvergenceAccumulator convergence(data.study.spec());
-  for (const auto& e : *evaluations) convergence.Add(e);
+  for (const auto& e : evaluations) convergence.Add(e);
   std::map<int, double> hypervolumes;
   const std::vector<int> generations =
       view::HypervolumeSampleGenerations(data.study.generation(), kMaxHypervolumeFronts);
@@ -67,14 +65,15 @@ absl::StatusOr<nlohmann::json> BundleFromStudiesApi(const ReportFlags& f, Progre
     if (front_g.ok()) hypervolumes[generations[i]] = front_g->hypervolume();
   }
   data.convergence = convergence.ToJson(hypervolumes);
-  data.evaluations_total = static_cast<int64_t>(evaluations->size());
-  const size_t shown = std::min(evaluations->size(), static_cast<size_t>(f.evaluation_rows));
-  data.newest_evaluations.assign(evaluations->end() - static_cast<std::ptrdiff_t>(shown),
-                                 evaluations->end());
-  auto results = client.Results(f.id);
-  if (!results.ok()) return results.status();
-  for (const v1::StoredAnalysis& a : results->analyses()) data.analyses.emplace_back(a.kind(), a.json());
-  for (const v1::StoredDecision& d : results->decisions()) {
+  data.evaluations_total = static_cast<int64_t>(evaluations.size());
+  const size_t shown = std::min(evaluations.size(), static_cast<size_t>(f.evaluation_rows));
+  data.newest_evaluations.assign(evaluations.end() - static_cast<std::ptrdiff_t>(shown),
+                                 evaluations.end());
+  SPRUNG_ASSIGN_OR_RETURN(auto results, client.Results(f.id));
+  for (const v1::StoredAnalysis& a : results.analyses()) {
+    data.analyses.emplace_back(a.kind(), a.json());
+  }
+  for (const v1::StoredDecision& d : results.decisions()) {
     data.decisions.push_back({d.method(), d.spec_json(), d.ranking_json()});
   }
   return view::StudyBundle(data);
@@ -83,20 +82,19 @@ absl::StatusOr<nlohmann::json> BundleFromStudiesApi(const ReportFlags& f, Progre
 absl::StatusOr<nlohmann::json> BundleFromHttp(const ReportFlags& f) {
   // The same token the gRPC verbs send (SPRUNG_TOKEN_FILE or SPRUNG_TOKEN), for a coordinator
   // that checks them; its HTTP port then listens on loopback only (docs/security.md).
-  auto token = security::ClientTokenFromEnvironment();
-  if (!token.ok()) return token.status();
-  auto reply = view::HttpGet(f.http, absl::StrCat("/api/studies/", f.id, "/bundle"),
-                             absl::Seconds(60), *token);
-  if (!reply.ok()) return reply.status();
-  nlohmann::json body = nlohmann::json::parse(reply->body, nullptr, false);
+  SPRUNG_ASSIGN_OR_RETURN(auto token, security::ClientTokenFromEnvironment());
+  SPRUNG_ASSIGN_OR_RETURN(auto reply,
+                          view::HttpGet(f.http, absl::StrCat("/api/studies/", f.id, "/bundle"),
+                                        absl::Seconds(60), token));
+  nlohmann::json body = nlohmann::json::parse(reply.body, nullptr, false);
   if (body.is_discarded()) {
     return absl::InternalError(absl::StrCat("--http ", f.http, ": the answer is not JSON"));
   }
-  if (reply->status != 200) {
+  if (reply.status != 200) {
     const std::string why = body.contains("error") ? body["error"].get<std::string>() : "";
-    return reply->status == 404 ? absl::NotFoundError(why)
-                                : absl::UnavailableError(absl::StrCat("HTTP ", reply->status,
-                                                                      ": ", why));
+    return reply.status == 404
+               ? absl::NotFoundError(why)
+               : absl::UnavailableError(absl::StrCat("HTTP ", reply.status, ": ", why));
   }
   return body;
 }

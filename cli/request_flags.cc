@@ -8,6 +8,7 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_split.h"
 #include "cli/client/proto_file.h"
+#include "common/status_macros.h"
 #include "worker/service/convert.h"
 #include "worker/sim/models/compiled_model.h"
 
@@ -32,11 +33,10 @@ bool IsWholeRequest(const nlohmann::json& json) {
 }
 
 absl::Status ReadScenarioFile(const std::string& path, v1::EvaluateRequest* request) {
-  absl::StatusOr<nlohmann::json> json = ReadYamlOrJsonFile(path);
-  if (!json.ok()) return json.status();
-  if (IsWholeRequest(*json)) return JsonToMessage(*json, path, request);
+  SPRUNG_ASSIGN_OR_RETURN(nlohmann::json json, ReadYamlOrJsonFile(path));
+  if (IsWholeRequest(json)) return JsonToMessage(json, path, request);
   v1::Scenario scenario;
-  if (absl::Status s = JsonToMessage(*json, path, &scenario); !s.ok()) return s;
+  if (absl::Status s = JsonToMessage(json, path, &scenario); !s.ok()) return s;
   *request->add_scenarios() = std::move(scenario);
   return absl::OkStatus();
 }
@@ -51,9 +51,8 @@ absl::StatusOr<v1::Scenario> ScenarioFromFlags(const RequestFlags& flags) {
   excitation->set_type(flags.excitation);
   excitation->set_road_class(flags.road_class);
   for (const std::string& param : flags.params) {
-    absl::StatusOr<std::pair<std::string, double>> kv = ParseAssignment("--param", param);
-    if (!kv.ok()) return kv.status();
-    (*excitation->mutable_parameters())[kv->first] = kv->second;
+    SPRUNG_ASSIGN_OR_RETURN(auto kv, ParseAssignment("--param", param));
+    (*excitation->mutable_parameters())[kv.first] = kv.second;
   }
   return scenario;
 }
@@ -208,10 +207,9 @@ absl::StatusOr<const sim::ModelInfo*> FindModelInfo(const v1::ModelSpec& model,
                                                     const sim::Catalogue& catalogue,
                                                     sim::ModelInfo* storage) {
   if (!model.has_definition()) return FindModel(catalogue, model.topology());
-  absl::StatusOr<std::unique_ptr<sim::CompiledModel>> compiled =
-      sim::CompiledModel::Compile(worker::ToSim(model));
-  if (!compiled.ok()) return compiled.status();
-  *storage = (*compiled)->info();
+  SPRUNG_ASSIGN_OR_RETURN(std::unique_ptr<sim::CompiledModel> compiled,
+                          sim::CompiledModel::Compile(worker::ToSim(model)));
+  *storage = compiled->info();
   return storage;
 }
 
@@ -229,15 +227,14 @@ absl::StatusOr<v1::EvaluateRequest> BuildRequest(const RequestFlags& flags,
         "--model: required (see `sprung models` for the names, or give a definition file)");
   }
   sim::ModelInfo defined;
-  absl::StatusOr<const sim::ModelInfo*> found = FindModelInfo(request.model(), catalogue, &defined);
-  if (!found.ok()) return found.status();
-  const sim::ModelInfo* model = *found;
+  SPRUNG_ASSIGN_OR_RETURN(const sim::ModelInfo* found,
+                          FindModelInfo(request.model(), catalogue, &defined));
+  const sim::ModelInfo* model = found;
 
   if (flags.scenario_file.empty()) {
     if (!flags.excitation.empty()) {
-      absl::StatusOr<v1::Scenario> scenario = ScenarioFromFlags(flags);
-      if (!scenario.ok()) return scenario.status();
-      *request.add_scenarios() = *std::move(scenario);
+      SPRUNG_ASSIGN_OR_RETURN(v1::Scenario scenario, ScenarioFromFlags(flags));
+      *request.add_scenarios() = std::move(scenario);
     } else if (model != nullptr && model->dynamic) {
       return absl::InvalidArgumentError(
           absl::StrCat("--excitation: required for the dynamic model '", model->name,
@@ -246,13 +243,12 @@ absl::StatusOr<v1::EvaluateRequest> BuildRequest(const RequestFlags& flags,
   }
 
   for (const std::string& text : flags.metrics) {
-    absl::StatusOr<v1::Metric> metric = ParseMetricFlag(text);
-    if (!metric.ok()) return metric.status();
+    SPRUNG_ASSIGN_OR_RETURN(v1::Metric metric, ParseMetricFlag(text));
     // Band names follow the sim's "<scenario>/<output>/..." pattern when there is one scenario.
-    if (!metric->name().empty() && request.scenarios_size() == 1) {
-      metric->set_name(absl::StrCat(request.scenarios(0).name(), "/", metric->name()));
+    if (!metric.name().empty() && request.scenarios_size() == 1) {
+      metric.set_name(absl::StrCat(request.scenarios(0).name(), "/", metric.name()));
     }
-    *request.add_metrics() = *std::move(metric);
+    *request.add_metrics() = std::move(metric);
   }
   if (request.metrics_size() == 0 && model != nullptr) AddDefaultMetrics(*model, &request);
   if (absl::Status s = AddSeries(flags, model, &request); !s.ok()) return s;
@@ -263,10 +259,9 @@ absl::StatusOr<v1::EvaluateRequest> BuildRequest(const RequestFlags& flags,
     if (candidate->id().empty()) candidate->set_id(absl::StrCat("c", i));
   }
   for (const std::string& text : flags.sets) {
-    absl::StatusOr<std::pair<std::string, double>> kv = ParseAssignment("--set", text);
-    if (!kv.ok()) return kv.status();
+    SPRUNG_ASSIGN_OR_RETURN(auto kv, ParseAssignment("--set", text));
     for (v1::Candidate& candidate : *request.mutable_candidates()) {
-      (*candidate.mutable_parameters())[kv->first] = kv->second;
+      (*candidate.mutable_parameters())[kv.first] = kv.second;
     }
   }
   return request;

@@ -17,10 +17,11 @@
 #include "cli/evaluation_output.h"
 #include "cli/request_flags.h"
 #include "cli/verbs.h"
+#include "common/status_macros.h"
 #include "coordinator/analysis/sweep.h"
 #include "nlohmann/json.hpp"
-#include "worker/sim/catalogue.h"
 #include "worker/service/convert.h"
+#include "worker/sim/catalogue.h"
 
 namespace sprung::cli {
 namespace {
@@ -58,9 +59,8 @@ absl::StatusOr<analysis::SweepAxis> ParseVary(const std::string& text) {
     axis.step = step;
   }
   for (std::size_t i = 1; i < pieces.size(); ++i) {
-    absl::StatusOr<std::pair<std::string, double>> hold = ParseAssignment("--vary", pieces[i]);
-    if (!hold.ok()) return hold.status();
-    axis.hold.push_back(*hold);
+    SPRUNG_ASSIGN_OR_RETURN(auto hold, ParseAssignment("--vary", pieces[i]));
+    axis.hold.push_back(hold);
   }
   return axis;
 }

@@ -4,6 +4,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "common/security/client_credentials.h"
+#include "common/status_macros.h"
 #include "grpcpp/grpcpp.h"
 #include "worker/service/grpc_status.h"
 
@@ -32,7 +33,7 @@ void WorkerClient::SetDeadline(grpc::ClientContext* context, absl::Duration dead
 }
 
 absl::StatusOr<v1::ListModelsResponse> WorkerClient::ListModels(absl::Duration deadline) {
-  if (!setup_.ok()) return setup_;
+  SPRUNG_RETURN_IF_ERROR(setup_);
   grpc::ClientContext context;
   SetDeadline(&context, deadline);
   v1::ListModelsResponse response;
@@ -43,7 +44,7 @@ absl::StatusOr<v1::ListModelsResponse> WorkerClient::ListModels(absl::Duration d
 
 absl::StatusOr<v1::EvaluateResponse> WorkerClient::Evaluate(const v1::EvaluateRequest& request,
                                                             absl::Duration deadline) {
-  if (!setup_.ok()) return setup_;
+  SPRUNG_RETURN_IF_ERROR(setup_);
   grpc::ClientContext context;
   SetDeadline(&context, deadline);
   v1::EvaluateResponse response;

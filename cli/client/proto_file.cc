@@ -9,6 +9,7 @@
 
 #include "absl/strings/numbers.h"
 #include "absl/strings/str_cat.h"
+#include "common/status_macros.h"
 #include "google/protobuf/util/json_util.h"
 #include "yaml-cpp/yaml.h"
 
@@ -46,9 +47,8 @@ absl::StatusOr<nlohmann::json> NodeToJson(const YAML::Node& node, const std::str
     case YAML::NodeType::Sequence: {
       nlohmann::json array = nlohmann::json::array();
       for (const YAML::Node& item : node) {
-        absl::StatusOr<nlohmann::json> value = NodeToJson(item, source);
-        if (!value.ok()) return value.status();
-        array.push_back(*std::move(value));
+        SPRUNG_ASSIGN_OR_RETURN(nlohmann::json value, NodeToJson(item, source));
+        array.push_back(std::move(value));
       }
       return array;
     }
@@ -59,9 +59,8 @@ absl::StatusOr<nlohmann::json> NodeToJson(const YAML::Node& node, const std::str
           return absl::InvalidArgumentError(absl::StrCat(source, ":", entry.first.Mark().line + 1,
                                                          ": mapping keys must be scalars"));
         }
-        absl::StatusOr<nlohmann::json> value = NodeToJson(entry.second, source);
-        if (!value.ok()) return value.status();
-        object[entry.first.Scalar()] = *std::move(value);
+        SPRUNG_ASSIGN_OR_RETURN(nlohmann::json value, NodeToJson(entry.second, source));
+        object[entry.first.Scalar()] = std::move(value);
       }
       return object;
     }
@@ -108,9 +107,8 @@ absl::Status JsonToMessage(const nlohmann::json& json, const std::string& source
 
 absl::Status ParseYamlOrJson(const std::string& text, const std::string& source,
                              google::protobuf::Message* message) {
-  absl::StatusOr<nlohmann::json> json = YamlToJson(text, source);
-  if (!json.ok()) return json.status();
-  return JsonToMessage(*json, source, message);
+  SPRUNG_ASSIGN_OR_RETURN(nlohmann::json json, YamlToJson(text, source));
+  return JsonToMessage(json, source, message);
 }
 
 absl::StatusOr<std::string> ReadTextFile(const std::string& path) {
@@ -159,18 +157,15 @@ absl::Status InlineDefinitionFiles(nlohmann::json* node, const std::string& path
 }
 
 absl::StatusOr<nlohmann::json> ReadYamlOrJsonFile(const std::string& path) {
-  absl::StatusOr<std::string> text = ReadTextFile(path);
-  if (!text.ok()) return text.status();
-  absl::StatusOr<nlohmann::json> json = YamlToJson(*text, path);
-  if (!json.ok()) return json;
-  if (absl::Status s = InlineDefinitionFiles(&*json, path); !s.ok()) return s;
+  SPRUNG_ASSIGN_OR_RETURN(std::string text, ReadTextFile(path));
+  SPRUNG_ASSIGN_OR_RETURN(nlohmann::json json, YamlToJson(text, path));
+  if (absl::Status s = InlineDefinitionFiles(&json, path); !s.ok()) return s;
   return json;
 }
 
 absl::Status ReadMessageFile(const std::string& path, google::protobuf::Message* message) {
-  absl::StatusOr<nlohmann::json> json = ReadYamlOrJsonFile(path);
-  if (!json.ok()) return json.status();
-  return JsonToMessage(*json, path, message);
+  SPRUNG_ASSIGN_OR_RETURN(nlohmann::json json, ReadYamlOrJsonFile(path));
+  return JsonToMessage(json, path, message);
 }
 
 std::string MessageToJson(const google::protobuf::Message& message) {

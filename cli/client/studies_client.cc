@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "common/security/client_credentials.h"
+#include "common/status_macros.h"
 #include "grpcpp/grpcpp.h"
 
 namespace sprung::cli {
@@ -35,80 +36,74 @@ void StudiesClient::SetDeadline(grpc::ClientContext& ctx, absl::Duration d) cons
 }
 
 absl::StatusOr<v1::Study> StudiesClient::Create(const v1::StudySpec& spec) {
-  if (!setup_.ok()) return setup_;
+  SPRUNG_RETURN_IF_ERROR(setup_);
   grpc::ClientContext ctx;
   SetDeadline(ctx, kUnaryDeadline);
   v1::CreateStudyRequest req;
   *req.mutable_spec() = spec;
   v1::Study out;
-  absl::Status s = FromGrpc(stub_->CreateStudy(&ctx, req, &out));
-  if (!s.ok()) return s;
+  SPRUNG_RETURN_IF_ERROR(FromGrpc(stub_->CreateStudy(&ctx, req, &out)));
   return out;
 }
 
 absl::StatusOr<v1::Study> StudiesClient::Get(const std::string& id) {
-  if (!setup_.ok()) return setup_;
+  SPRUNG_RETURN_IF_ERROR(setup_);
   grpc::ClientContext ctx;
   SetDeadline(ctx, kUnaryDeadline);
   v1::GetStudyRequest req;
   req.set_id(id);
   v1::Study out;
-  absl::Status s = FromGrpc(stub_->GetStudy(&ctx, req, &out));
-  if (!s.ok()) return s;
+  SPRUNG_RETURN_IF_ERROR(FromGrpc(stub_->GetStudy(&ctx, req, &out)));
   return out;
 }
 
 absl::StatusOr<v1::Decision> StudiesClient::Decide(const std::string& id,
                                                    const v1::DecisionSpec& decision) {
-  if (!setup_.ok()) return setup_;
+  SPRUNG_RETURN_IF_ERROR(setup_);
   grpc::ClientContext ctx;
   SetDeadline(ctx, kUnaryDeadline);
   v1::DecideRequest req;
   req.set_id(id);
   *req.mutable_decision() = decision;
   v1::Decision out;
-  absl::Status s = FromGrpc(stub_->Decide(&ctx, req, &out));
-  if (!s.ok()) return s;
+  SPRUNG_RETURN_IF_ERROR(FromGrpc(stub_->Decide(&ctx, req, &out)));
   return out;
 }
 
 absl::StatusOr<v1::StudyResults> StudiesClient::Results(const std::string& id) {
-  if (!setup_.ok()) return setup_;
+  SPRUNG_RETURN_IF_ERROR(setup_);
   grpc::ClientContext ctx;
   SetDeadline(ctx, kUnaryDeadline);
   v1::GetStudyResultsRequest req;
   req.set_id(id);
   v1::StudyResults out;
-  absl::Status s = FromGrpc(stub_->GetStudyResults(&ctx, req, &out));
-  if (!s.ok()) return s;
+  SPRUNG_RETURN_IF_ERROR(FromGrpc(stub_->GetStudyResults(&ctx, req, &out)));
   return out;
 }
 
 absl::StatusOr<std::vector<v1::Study>> StudiesClient::List() {
-  if (!setup_.ok()) return setup_;
+  SPRUNG_RETURN_IF_ERROR(setup_);
   grpc::ClientContext ctx;
   SetDeadline(ctx, kUnaryDeadline);
   v1::ListStudiesResponse out;
-  absl::Status s = FromGrpc(stub_->ListStudies(&ctx, v1::ListStudiesRequest(), &out));
-  if (!s.ok()) return s;
+  SPRUNG_RETURN_IF_ERROR(FromGrpc(stub_->ListStudies(&ctx, v1::ListStudiesRequest(), &out)));
   return std::vector<v1::Study>(out.studies().begin(), out.studies().end());
 }
 
 absl::StatusOr<v1::Study> StudiesClient::Cancel(const std::string& id) {
-  if (!setup_.ok()) return setup_;
+  SPRUNG_RETURN_IF_ERROR(setup_);
   grpc::ClientContext ctx;
   SetDeadline(ctx, kUnaryDeadline);
   v1::CancelStudyRequest req;
   req.set_id(id);
   v1::Study out;
-  absl::Status s = FromGrpc(stub_->CancelStudy(&ctx, req, &out));
-  if (!s.ok()) return s;
+  SPRUNG_RETURN_IF_ERROR(FromGrpc(stub_->CancelStudy(&ctx, req, &out)));
   return out;
 }
 
 absl::Status StudiesClient::Watch(const std::string& id, absl::Duration timeout,
                                   const std::function<void(const v1::ProgressEvent&)>& on_event) {
-  if (!setup_.ok()) return setup_;
+  SPRUNG_RETURN_IF_ERROR(setup_);
   grpc::ClientContext ctx;
   SetDeadline(ctx, timeout);
   v1::WatchStudyRequest req;
@@ -122,28 +117,27 @@ absl::Status StudiesClient::Watch(const std::string& id, absl::Duration timeout,
 absl::StatusOr<std::vector<v1::ProgressEvent>> StudiesClient::Watch(const std::string& id,
                                                                     absl::Duration timeout) {
   std::vector<v1::ProgressEvent> events;
-  absl::Status s = Watch(id, timeout, [&](const v1::ProgressEvent& e) { events.push_back(e); });
-  if (!s.ok()) return s;
+  SPRUNG_RETURN_IF_ERROR(
+      Watch(id, timeout, [&](const v1::ProgressEvent& e) { events.push_back(e); }));
   return events;
 }
 
 absl::StatusOr<v1::ParetoFront> StudiesClient::Front(const std::string& id, int generation) {
-  if (!setup_.ok()) return setup_;
+  SPRUNG_RETURN_IF_ERROR(setup_);
   grpc::ClientContext ctx;
   SetDeadline(ctx, kUnaryDeadline);
   v1::GetParetoFrontRequest req;
   req.set_id(id);
   if (generation >= 0) req.set_generation(generation);
   v1::ParetoFront out;
-  absl::Status s = FromGrpc(stub_->GetParetoFront(&ctx, req, &out));
-  if (!s.ok()) return s;
+  SPRUNG_RETURN_IF_ERROR(FromGrpc(stub_->GetParetoFront(&ctx, req, &out)));
   return out;
 }
 
 absl::StatusOr<std::vector<v1::StoredEvaluation>> StudiesClient::Evaluations(
     const std::string& id, int generation, const std::string& status,
     const std::function<void(int64_t read)>& on_read) {
-  if (!setup_.ok()) return setup_;
+  SPRUNG_RETURN_IF_ERROR(setup_);
   grpc::ClientContext ctx;
   SetDeadline(ctx, absl::Minutes(5));
   v1::ListEvaluationsRequest req;
@@ -157,8 +151,7 @@ absl::StatusOr<std::vector<v1::StoredEvaluation>> StudiesClient::Evaluations(
     out.push_back(e);
     if (on_read) on_read(static_cast<int64_t>(out.size()));
   }
-  absl::Status s = FromGrpc(reader->Finish());
-  if (!s.ok()) return s;
+  SPRUNG_RETURN_IF_ERROR(FromGrpc(reader->Finish()));
   return out;
 }
 

@@ -7,6 +7,7 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_split.h"
 #include "common/security/secret_file.h"
+#include "common/status_macros.h"
 
 namespace sprung::security {
 namespace {
@@ -72,9 +73,8 @@ absl::StatusOr<TokenTable> TokenTable::Parse(const std::string& text, const std:
 }
 
 absl::StatusOr<TokenTable> TokenTable::Load(const std::string& path, const std::string& what) {
-  absl::StatusOr<std::string> text = ReadSecretFile(path, what);
-  if (!text.ok()) return text.status();
-  return Parse(*text, what);
+  SPRUNG_ASSIGN_OR_RETURN(std::string text, ReadSecretFile(path, what));
+  return Parse(text, what);
 }
 
 absl::StatusOr<std::string> TokenTable::Authenticate(

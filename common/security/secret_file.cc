@@ -5,6 +5,7 @@
 
 #include "absl/strings/ascii.h"
 #include "absl/strings/str_cat.h"
+#include "common/status_macros.h"
 
 namespace sprung::security {
 
@@ -21,9 +22,8 @@ absl::StatusOr<std::string> ReadSecretFile(const std::string& path, const std::s
 }
 
 absl::StatusOr<std::string> ReadSecretLine(const std::string& path, const std::string& what) {
-  absl::StatusOr<std::string> content = ReadSecretFile(path, what);
-  if (!content.ok()) return content.status();
-  std::string line(absl::StripAsciiWhitespace(*content));
+  SPRUNG_ASSIGN_OR_RETURN(std::string content, ReadSecretFile(path, what));
+  std::string line(absl::StripAsciiWhitespace(content));
   if (line.empty()) {
     return absl::InvalidArgumentError(absl::StrCat(what, ": '", path, "' holds only whitespace"));
   }

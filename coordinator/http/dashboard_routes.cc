@@ -127,12 +127,11 @@ std::optional<v1::ProgressEvent> DashboardRoutes::LiveProgress(const std::string
 }
 
 absl::StatusOr<nlohmann::json> DashboardRoutes::StudyJson(const std::string& id) {
-  auto study = service_->DoGet(id);
-  if (!study.ok()) return study.status();
-  nlohmann::json out = study_json::StudyToJson(*study);
-  out["spec"] = view::SpecSummaryToJson(study->spec());
+  SPRUNG_ASSIGN_OR_RETURN(auto study, service_->DoGet(id));
+  nlohmann::json out = study_json::StudyToJson(study);
+  out["spec"] = view::SpecSummaryToJson(study.spec());
   auto live = LiveProgress(id);
-  out["progress"] = study_json::ProgressToJson(live ? *live : view::ProgressFromStudy(*study));
+  out["progress"] = study_json::ProgressToJson(live ? *live : view::ProgressFromStudy(study));
   return out;
 }
 
@@ -176,9 +175,8 @@ absl::Status DashboardRoutes::RefreshFront(const v1::Study& study,
     v1::GetParetoFrontRequest request;
     request.set_id(study.id());
     request.set_generation(r.generation);
-    auto full = service_->DoFront(request);
-    if (!full.ok()) return full.status();
-    f.front = *std::move(full);
+    SPRUNG_ASSIGN_OR_RETURN(auto full, service_->DoFront(request));
+    f.front = std::move(full);
     f.front_rows.clear();
     for (const auto& p : f.front.points()) {
       v1::StoredEvaluation e;
@@ -217,17 +215,15 @@ absl::Status DashboardRoutes::Refresh(const v1::Study& study, Followed& f) {
   // The front before the rows: every row it names is then stored, so it is either a previous
   // front's or among the rows read below (read the other way round, a commit in between
   // would name rows not yet read).
-  auto front_record = store_->GetFront(id, std::nullopt);
-  if (!front_record.ok()) return front_record.status();
+  SPRUNG_ASSIGN_OR_RETURN(auto front_record, store_->GetFront(id, std::nullopt));
   // Only the rows stored since the last refresh.
   std::map<int64_t, v1::StoredEvaluation> new_rows;
   storage::EvaluationFilter filter;
   filter.limit = 5000;
   for (;;) {
     filter.after_eval_id = f.after_eval_id;
-    auto page = store_->ListEvaluations(id, filter);
-    if (!page.ok()) return page.status();
-    for (const auto& r : *page) {
+    SPRUNG_ASSIGN_OR_RETURN(auto page, store_->ListEvaluations(id, filter));
+    for (const auto& r : page) {
       v1::StoredEvaluation e = coordinator::ToProto(r);
       f.convergence->Add(e);
       ++f.evaluations_total;
@@ -236,15 +232,14 @@ absl::Status DashboardRoutes::Refresh(const v1::Study& study, Followed& f) {
       if (f.newest.size() > static_cast<size_t>(kNewestRows)) f.newest.pop_front();
       new_rows[r.eval_id] = std::move(e);
     }
-    if (static_cast<int64_t>(page->size()) < filter.limit) break;
+    if (static_cast<int64_t>(page.size()) < filter.limit) break;
   }
-  SPRUNG_RETURN_IF_ERROR(RefreshFront(study, *front_record, f, std::move(new_rows)));
+  SPRUNG_RETURN_IF_ERROR(RefreshFront(study, front_record, f, std::move(new_rows)));
   // Hypervolumes of committed generations do not change: read each sampled one once.
   for (int g : view::HypervolumeSampleGenerations(study.generation(), kMaxHypervolumeReads)) {
     if (f.hypervolumes.count(g)) continue;
-    auto front = store_->GetFront(id, g);
-    if (!front.ok()) return front.status();
-    if (front->has_value()) f.hypervolumes[g] = (*front)->hypervolume;
+    SPRUNG_ASSIGN_OR_RETURN(auto front, store_->GetFront(id, g));
+    if (front.has_value()) f.hypervolumes[g] = front->hypervolume;
   }
 
   view::StudyData data;
@@ -254,37 +249,34 @@ absl::Status DashboardRoutes::Refresh(const v1::Study& study, Followed& f) {
   data.newest_evaluations.assign(f.newest.begin(), f.newest.end());
   data.evaluations_total = f.evaluations_total;
   data.convergence = f.convergence->ToJson(f.hypervolumes);
-  auto analyses = store_->ListAnalyses(id);
-  if (!analyses.ok()) return analyses.status();
-  data.analyses = *std::move(analyses);
-  auto decisions = store_->ListDecisions(id);
-  if (!decisions.ok()) return decisions.status();
-  for (const auto& d : *decisions) data.decisions.push_back({d.method, d.spec_json, d.ranking_json});
+  SPRUNG_ASSIGN_OR_RETURN(auto analyses, store_->ListAnalyses(id));
+  data.analyses = std::move(analyses);
+  SPRUNG_ASSIGN_OR_RETURN(auto decisions, store_->ListDecisions(id));
+  for (const auto& d : decisions) data.decisions.push_back({d.method, d.spec_json, d.ranking_json});
   f.bundle = view::StudyBundle(data);
   return absl::OkStatus();
 }
 
 absl::StatusOr<nlohmann::json> DashboardRoutes::Bundle(const std::string& id) {
-  auto study = service_->DoGet(id);
-  if (!study.ok()) return study.status();
+  SPRUNG_ASSIGN_OR_RETURN(auto study, service_->DoGet(id));
   std::shared_ptr<Followed> f = FollowedStudy(id);
   absl::MutexLock lock(&f->mu);
   const auto now = std::chrono::steady_clock::now();
-  const bool unchanged = f->generation == study->generation() &&
-                         f->evaluations_done == study->evaluations_done() &&
-                         f->state == static_cast<int>(study->state());
+  const bool unchanged = f->generation == study.generation() &&
+                         f->evaluations_done == study.evaluations_done() &&
+                         f->state == static_cast<int>(study.state());
   // A study that just ended is rebuilt at once: its dashboard stops polling.
-  const bool fresh = now - f->built < kBundleRefresh && f->state == static_cast<int>(study->state());
+  const bool fresh = now - f->built < kBundleRefresh && f->state == static_cast<int>(study.state());
   if (!f->bundle.is_null() && (unchanged || fresh)) {
     nlohmann::json bundle = f->bundle;
     auto live = LiveProgress(id);
-    bundle["progress"] = study_json::ProgressToJson(live ? *live : view::ProgressFromStudy(*study));
+    bundle["progress"] = study_json::ProgressToJson(live ? *live : view::ProgressFromStudy(study));
     return bundle;
   }
-  SPRUNG_RETURN_IF_ERROR(Refresh(*study, *f));
-  f->generation = study->generation();
-  f->evaluations_done = study->evaluations_done();
-  f->state = static_cast<int>(study->state());
+  SPRUNG_RETURN_IF_ERROR(Refresh(study, *f));
+  f->generation = study.generation();
+  f->evaluations_done = study.evaluations_done();
+  f->state = static_cast<int>(study.state());
   f->built = now;
   return f->bundle;
 }
@@ -305,10 +297,9 @@ absl::StatusOr<HttpResponse> DashboardRoutes::Api(const HttpRequest& request,
     return absl::NotFoundError(absl::StrCat("no API endpoint ", request.path));
   }
   if (parts.size() == 1) {
-    auto list = store_->ListStudies(caller);
-    if (!list.ok()) return list.status();
+    SPRUNG_ASSIGN_OR_RETURN(auto list, store_->ListStudies(caller));
     nlohmann::json studies = nlohmann::json::array();
-    for (const auto& r : *list) {
+    for (const auto& r : list) {
       const v1::Study s = coordinator::ToProto(r);
       nlohmann::json j = study_json::StudyToJson(s);
       auto live = LiveProgress(r.id);
@@ -321,60 +312,51 @@ absl::StatusOr<HttpResponse> DashboardRoutes::Api(const HttpRequest& request,
   // Another owner's study reads as unknown, as on the gRPC port.
   SPRUNG_RETURN_IF_ERROR(service_->LookupStudy(id, caller).status());
   if (parts.size() == 2) {
-    auto j = StudyJson(id);
-    if (!j.ok()) return j.status();
-    return Json(200, *j);
+    SPRUNG_ASSIGN_OR_RETURN(auto j, StudyJson(id));
+    return Json(200, j);
   }
   const std::string& what = parts[2];
   if (what == "bundle") {
-    auto b = Bundle(id);
-    if (!b.ok()) return b.status();
-    return Json(200, *b);
+    SPRUNG_ASSIGN_OR_RETURN(auto b, Bundle(id));
+    return Json(200, b);
   }
   if (what == "front") {
     v1::GetParetoFrontRequest req;
     req.set_id(id);
     if (request.query.count("generation")) {
-      auto g = IntParam(request, "generation", 0, 0, 1 << 30);
-      if (!g.ok()) return g.status();
-      req.set_generation(static_cast<int>(*g));
+      SPRUNG_ASSIGN_OR_RETURN(auto g, IntParam(request, "generation", 0, 0, 1 << 30));
+      req.set_generation(static_cast<int>(g));
     }
-    auto front = service_->DoFront(req);
-    if (!front.ok()) return front.status();
-    return Json(200, study_json::FrontToJson(*front));
+    SPRUNG_ASSIGN_OR_RETURN(auto front, service_->DoFront(req));
+    return Json(200, study_json::FrontToJson(front));
   }
   if (what == "evaluations") {
     storage::EvaluationFilter filter;  // the study's existence was checked above
-    auto limit = IntParam(request, "limit", 1000, 1, kMaxEvaluationPage);
-    if (!limit.ok()) return limit.status();
-    filter.limit = *limit;
-    auto after = IntParam(request, "after", -1, -1, INT64_MAX);
-    if (!after.ok()) return after.status();
-    filter.after_eval_id = *after;
+    SPRUNG_ASSIGN_OR_RETURN(auto limit, IntParam(request, "limit", 1000, 1, kMaxEvaluationPage));
+    filter.limit = limit;
+    SPRUNG_ASSIGN_OR_RETURN(auto after, IntParam(request, "after", -1, -1, INT64_MAX));
+    filter.after_eval_id = after;
     if (request.query.count("generation")) {
-      auto g = IntParam(request, "generation", 0, 0, 1 << 30);
-      if (!g.ok()) return g.status();
-      filter.generation = static_cast<int>(*g);
+      SPRUNG_ASSIGN_OR_RETURN(auto g, IntParam(request, "generation", 0, 0, 1 << 30));
+      filter.generation = static_cast<int>(g);
     }
     if (auto it = request.query.find("status"); it != request.query.end()) {
       filter.status = it->second;
     }
     SPRUNG_RETURN_IF_ERROR(storage::ValidateEvaluationFilter(filter));
-    auto rows = store_->ListEvaluations(id, filter);
-    if (!rows.ok()) return rows.status();
+    SPRUNG_ASSIGN_OR_RETURN(auto rows, store_->ListEvaluations(id, filter));
     nlohmann::json out = nlohmann::json::array();
-    for (const auto& e : *rows) out.push_back(study_json::EvaluationToJson(coordinator::ToProto(e)));
+    for (const auto& e : rows) out.push_back(study_json::EvaluationToJson(coordinator::ToProto(e)));
     nlohmann::json body = {{"evaluations", out}};
-    if (static_cast<int64_t>(rows->size()) == filter.limit) body["next_after"] = rows->back().eval_id;
+    if (static_cast<int64_t>(rows.size()) == filter.limit) body["next_after"] = rows.back().eval_id;
     return Json(200, body);
   }
   if (what == "convergence" || what == "topsis" || what == "analyses") {
-    auto b = Bundle(id);
-    if (!b.ok()) return b.status();
+    SPRUNG_ASSIGN_OR_RETURN(auto b, Bundle(id));
     if (what == "analyses") {
-      return Json(200, {{"analyses", (*b)["analyses"]}, {"decisions", (*b)["decisions"]}});
+      return Json(200, {{"analyses", b["analyses"]}, {"decisions", b["decisions"]}});
     }
-    return Json(200, {{what, (*b)[what]}});
+    return Json(200, {{what, b[what]}});
   }
   return absl::NotFoundError(absl::StrCat("no API endpoint ", request.path));
 }

@@ -13,6 +13,7 @@
 #include "boost/asio/thread_pool.hpp"
 #include "boost/beast/core.hpp"
 #include "boost/beast/http.hpp"
+#include "common/status_macros.h"
 
 namespace sprung::http {
 
@@ -22,8 +23,7 @@ namespace bhttp = boost::beast::http;
 using tcp = asio::ip::tcp;
 
 absl::Status HttpServerOptions::Validate() const {
-  auto hp = SplitHostPort(listen, "http_listen");
-  if (!hp.ok()) return hp.status();
+  SPRUNG_RETURN_IF_ERROR(SplitHostPort(listen, "http_listen").status());
   if (handler_threads < 1) return absl::InvalidArgumentError("handler_threads: must be >= 1");
   if (max_connections < 1) return absl::InvalidArgumentError("max_connections: must be >= 1");
   if (idle_timeout.count() <= 0) return absl::InvalidArgumentError("idle_timeout: must be > 0");
@@ -101,16 +101,15 @@ class HttpServer::Impl {
         acceptor_(ioc_) {}
 
   absl::Status Bind() {
-    auto hp = SplitHostPort(options_.listen, "http_listen");
-    if (!hp.ok()) return hp.status();
-    host_ = hp->first;
+    SPRUNG_ASSIGN_OR_RETURN(auto hp, SplitHostPort(options_.listen, "http_listen"));
+    host_ = hp.first;
     beast::error_code ec;
     const auto address = asio::ip::make_address(host_ == "localhost" ? "127.0.0.1" : host_, ec);
     if (ec) {
       return absl::InvalidArgumentError(
           absl::StrCat("http_listen: '", host_, "' is not an IP address"));
     }
-    const tcp::endpoint endpoint(address, static_cast<unsigned short>(hp->second));
+    const tcp::endpoint endpoint(address, static_cast<unsigned short>(hp.second));
     acceptor_.open(endpoint.protocol(), ec);
     if (!ec) acceptor_.set_option(asio::socket_base::reuse_address(true), ec);
     if (!ec) acceptor_.bind(endpoint, ec);

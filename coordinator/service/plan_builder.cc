@@ -306,8 +306,7 @@ absl::StatusOr<std::unique_ptr<StudyPlan>> BuildStudyPlan(const v1::StudySpec& s
 
   auto prepared = sim::Prepare(*input);
   if (!prepared.ok()) return RenameMetricField(prepared.status(), spec);
-  auto compiled = sim::CompiledModel::Compile(input->model);
-  if (!compiled.ok()) return compiled.status();
+  SPRUNG_ASSIGN_OR_RETURN(auto compiled, sim::CompiledModel::Compile(input->model));
   if (spec.algorithm().has_sweep()) {
     // A sweep's variables are its axes' and held parameters (BuildSweep).
     if (spec.variables_size() > 0) {
@@ -316,7 +315,7 @@ absl::StatusOr<std::unique_ptr<StudyPlan>> BuildStudyPlan(const v1::StudySpec& s
                         "leave variables empty");
     }
   } else {
-    SPRUNG_RETURN_IF_ERROR(CheckVariables(spec, **compiled, limits, &plan->problem.variables));
+    SPRUNG_RETURN_IF_ERROR(CheckVariables(spec, *compiled, limits, &plan->problem.variables));
   }
 
   // The nominal design must be valid: a refused fixed value (a negative mass in
@@ -345,11 +344,11 @@ absl::StatusOr<std::unique_ptr<StudyPlan>> BuildStudyPlan(const v1::StudySpec& s
   plan->max_evaluations = spec.max_evaluations();
   const v1::AlgorithmSpec& algorithm = spec.algorithm();
   if (algorithm.has_weighting()) {
-    SPRUNG_RETURN_IF_ERROR(BuildWeighting(spec, limits, **compiled, plan.get()));
+    SPRUNG_RETURN_IF_ERROR(BuildWeighting(spec, limits, *compiled, plan.get()));
   } else if (algorithm.has_doe()) {
     SPRUNG_RETURN_IF_ERROR(BuildDoe(spec, limits, plan.get()));
   } else if (algorithm.has_sweep()) {
-    SPRUNG_RETURN_IF_ERROR(BuildSweep(spec, limits, **compiled, plan.get()));
+    SPRUNG_RETURN_IF_ERROR(BuildSweep(spec, limits, *compiled, plan.get()));
   } else {
     SPRUNG_RETURN_IF_ERROR(BuildAlgorithm(spec, limits, plan.get()));
   }

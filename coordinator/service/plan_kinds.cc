@@ -187,11 +187,10 @@ absl::Status BuildWeighting(const v1::StudySpec& spec, const SpecLimits& limits,
     }
     def.stiffness_amplitude = w.stiffness_amplitude();
   }
-  plan->make_algorithm = [problem = plan->problem, miga, weights = def.weights]()
-      -> absl::StatusOr<std::unique_ptr<Algorithm>> {
-    auto a = WeightingAlgorithm::Create(problem, miga, weights);
-    if (!a.ok()) return a.status();
-    return std::unique_ptr<Algorithm>(std::move(*a));
+  plan->make_algorithm = [problem = plan->problem, miga,
+                          weights = def.weights]() -> absl::StatusOr<std::unique_ptr<Algorithm>> {
+    SPRUNG_ASSIGN_OR_RETURN(auto a, WeightingAlgorithm::Create(problem, miga, weights));
+    return std::unique_ptr<Algorithm>(std::move(a));
   };
   auto probe = plan->make_algorithm();
   if (!probe.ok()) return WithPrefix(probe.status(), f + ": ");

@@ -54,8 +54,7 @@ grpc::ServerUnaryReactor* StudiesService::Offload(grpc::CallbackServerContext* c
 absl::StatusOr<v1::Study> StudiesService::DoCreate(const v1::StudySpec& spec,
                                                    const std::string& owner) {
   const std::string id = NewStudyId();
-  auto plan = BuildStudyPlan(spec, id, options_.limits);
-  if (!plan.ok()) return plan.status();
+  SPRUNG_ASSIGN_OR_RETURN(auto plan, BuildStudyPlan(spec, id, options_.limits));
 
   storage::StudyRecord record;
   record.id = id;
@@ -71,14 +70,14 @@ absl::StatusOr<v1::Study> StudiesService::DoCreate(const v1::StudySpec& spec,
   }
   record.state = storage::StudyState::kPending;
   record.message = "queued";
-  record.evaluations_total = (*plan)->evaluations_total;
+  record.evaluations_total = plan->evaluations_total;
   SPRUNG_RETURN_IF_ERROR(store_->CreateStudy(record));
 
   Progress initial;
   initial.study_id = id;
   initial.evaluations_total = record.evaluations_total;
   initial.message = "queued";
-  SPRUNG_RETURN_IF_ERROR(manager_->Launch(std::move(*plan), initial));
+  SPRUNG_RETURN_IF_ERROR(manager_->Launch(std::move(plan), initial));
   return DoGet(id);
 }
 
@@ -160,12 +159,11 @@ absl::StatusOr<v1::StudyResults> StudiesService::DoResults(const std::string& id
 
 absl::StatusOr<v1::Study> StudiesService::DoCancel(const std::string& id,
                                                    const std::string& caller) {
-  auto study = DoGet(id, caller);
-  if (!study.ok()) return study.status();
+  SPRUNG_ASSIGN_OR_RETURN(auto study, DoGet(id, caller));
   absl::Status s = manager_->Cancel(id);
   if (absl::IsNotFound(s)) {
     // Not running in this process: a stored unfinished study is cancelled in the store.
-    const auto state = study->state();
+    const auto state = study.state();
     if (state == v1::PENDING || state == v1::RUNNING || state == v1::WAITING) {
       SPRUNG_RETURN_IF_ERROR(store_->UpdateStudyState(id, storage::StudyState::kCancelled,
                                                       "cancelled by request"));
@@ -185,18 +183,16 @@ absl::StatusOr<v1::Study> StudiesService::DoCancel(const std::string& id,
 
 absl::StatusOr<v1::ParetoFront> StudiesService::DoFront(const v1::GetParetoFrontRequest& req,
                                                         const std::string& caller) {
-  auto study = DoGet(req.id(), caller);
-  if (!study.ok()) return study.status();
+  SPRUNG_ASSIGN_OR_RETURN(auto study, DoGet(req.id(), caller));
   std::optional<int> generation;
   if (req.has_generation()) generation = req.generation();
-  auto front = store_->GetFront(req.id(), generation);
-  if (!front.ok()) return front.status();
+  SPRUNG_ASSIGN_OR_RETURN(auto front, store_->GetFront(req.id(), generation));
   v1::ParetoFront out;
   out.set_study_id(req.id());
-  for (const auto& o : study->spec().objectives()) out.add_objective_names(o.name());
+  for (const auto& o : study.spec().objectives()) out.add_objective_names(o.name());
   // An identification study's front is its best-fitting evaluation (identification_run.cc).
-  if (study->spec().algorithm().has_identification()) out.add_objective_names("fit_error");
-  if (!front->has_value()) {
+  if (study.spec().algorithm().has_identification()) out.add_objective_names("fit_error");
+  if (!front.has_value()) {
     if (generation.has_value()) {
       return absl::NotFoundError(absl::StrCat("generation ", *generation, " of study ", req.id(),
                                               " has no stored front"));
@@ -204,15 +200,14 @@ absl::StatusOr<v1::ParetoFront> StudiesService::DoFront(const v1::GetParetoFront
     out.set_generation(-1);
     return out;
   }
-  out.set_generation((*front)->generation);
-  out.set_hypervolume((*front)->hypervolume);
-  const std::set<int64_t> ids((*front)->eval_ids.begin(), (*front)->eval_ids.end());
+  out.set_generation(front->generation);
+  out.set_hypervolume(front->hypervolume);
+  const std::set<int64_t> ids(front->eval_ids.begin(), front->eval_ids.end());
   storage::EvaluationFilter filter;
   filter.limit = 5000;
   for (;;) {
-    auto page = store_->ListEvaluations(req.id(), filter);
-    if (!page.ok()) return page.status();
-    for (const auto& e : *page) {
+    SPRUNG_ASSIGN_OR_RETURN(auto page, store_->ListEvaluations(req.id(), filter));
+    for (const auto& e : page) {
       if (!ids.count(e.eval_id)) continue;
       v1::FrontPoint* p = out.add_points();
       p->set_eval_id(e.eval_id);
@@ -220,17 +215,16 @@ absl::StatusOr<v1::ParetoFront> StudiesService::DoFront(const v1::GetParetoFront
       for (double v : e.objectives) p->add_objectives(v);
       for (const auto& [k, v] : e.metrics) (*p->mutable_metrics())[k] = v;
     }
-    if (static_cast<int64_t>(page->size()) < filter.limit) break;
-    filter.after_eval_id = page->back().eval_id;
+    if (static_cast<int64_t>(page.size()) < filter.limit) break;
+    filter.after_eval_id = page.back().eval_id;
   }
   return out;
 }
 
 absl::StatusOr<int> StudiesService::ResumeUnfinished() {
-  auto studies = store_->ListUnfinishedStudies();
-  if (!studies.ok()) return studies.status();
+  SPRUNG_ASSIGN_OR_RETURN(auto studies, store_->ListUnfinishedStudies());
   int resumed = 0;
-  for (const auto& r : *studies) {
+  for (const auto& r : studies) {
     v1::StudySpec spec;
     absl::StatusOr<std::unique_ptr<StudyPlan>> plan =
         spec.ParseFromString(r.spec) ? BuildStudyPlan(spec, r.id, options_.limits)
@@ -251,9 +245,8 @@ grpc::ServerUnaryReactor* StudiesService::CreateStudy(grpc::CallbackServerContex
                                                       const v1::CreateStudyRequest* request,
                                                       v1::Study* response) {
   return Offload(ctx, [this, request, response, caller = Caller(*ctx)]() -> absl::Status {
-    auto s = DoCreate(request->spec(), caller);
-    if (!s.ok()) return s.status();
-    *response = std::move(*s);
+    SPRUNG_ASSIGN_OR_RETURN(auto s, DoCreate(request->spec(), caller));
+    *response = std::move(s);
     return absl::OkStatus();
   });
 }
@@ -262,9 +255,8 @@ grpc::ServerUnaryReactor* StudiesService::GetStudy(grpc::CallbackServerContext* 
                                                    const v1::GetStudyRequest* request,
                                                    v1::Study* response) {
   return Offload(ctx, [this, request, response, caller = Caller(*ctx)]() -> absl::Status {
-    auto s = DoGet(request->id(), caller);
-    if (!s.ok()) return s.status();
-    *response = std::move(*s);
+    SPRUNG_ASSIGN_OR_RETURN(auto s, DoGet(request->id(), caller));
+    *response = std::move(s);
     return absl::OkStatus();
   });
 }
@@ -273,9 +265,9 @@ grpc::ServerUnaryReactor* StudiesService::ListStudies(grpc::CallbackServerContex
                                                       const v1::ListStudiesRequest* request,
                                                       v1::ListStudiesResponse* response) {
   return Offload(ctx, [this, response, caller = Caller(*ctx)]() -> absl::Status {
-    auto list = store_->ListStudies(caller);  // empty: everyone's (no tokens checked)
-    if (!list.ok()) return list.status();
-    for (const auto& r : *list) *response->add_studies() = ToProto(r);
+    // An empty caller lists everyone's studies (no tokens checked).
+    SPRUNG_ASSIGN_OR_RETURN(auto list, store_->ListStudies(caller));
+    for (const auto& r : list) *response->add_studies() = ToProto(r);
     return absl::OkStatus();
   });
 }
@@ -284,9 +276,8 @@ grpc::ServerUnaryReactor* StudiesService::CancelStudy(grpc::CallbackServerContex
                                                       const v1::CancelStudyRequest* request,
                                                       v1::Study* response) {
   return Offload(ctx, [this, request, response, caller = Caller(*ctx)]() -> absl::Status {
-    auto s = DoCancel(request->id(), caller);
-    if (!s.ok()) return s.status();
-    *response = std::move(*s);
+    SPRUNG_ASSIGN_OR_RETURN(auto s, DoCancel(request->id(), caller));
+    *response = std::move(s);
     return absl::OkStatus();
   });
 }
@@ -295,9 +286,8 @@ grpc::ServerUnaryReactor* StudiesService::GetParetoFront(grpc::CallbackServerCon
                                                          const v1::GetParetoFrontRequest* request,
                                                          v1::ParetoFront* response) {
   return Offload(ctx, [this, request, response, caller = Caller(*ctx)]() -> absl::Status {
-    auto s = DoFront(*request, caller);
-    if (!s.ok()) return s.status();
-    *response = std::move(*s);
+    SPRUNG_ASSIGN_OR_RETURN(auto s, DoFront(*request, caller));
+    *response = std::move(s);
     return absl::OkStatus();
   });
 }
@@ -306,9 +296,8 @@ grpc::ServerUnaryReactor* StudiesService::Decide(grpc::CallbackServerContext* ct
                                                  const v1::DecideRequest* request,
                                                  v1::Decision* response) {
   return Offload(ctx, [this, request, response, caller = Caller(*ctx)]() -> absl::Status {
-    auto s = DoDecide(*request, caller);
-    if (!s.ok()) return s.status();
-    *response = std::move(*s);
+    SPRUNG_ASSIGN_OR_RETURN(auto s, DoDecide(*request, caller));
+    *response = std::move(s);
     return absl::OkStatus();
   });
 }
@@ -317,9 +306,8 @@ grpc::ServerUnaryReactor* StudiesService::GetStudyResults(grpc::CallbackServerCo
                                                           const v1::GetStudyResultsRequest* request,
                                                           v1::StudyResults* response) {
   return Offload(ctx, [this, request, response, caller = Caller(*ctx)]() -> absl::Status {
-    auto s = DoResults(request->id(), caller);
-    if (!s.ok()) return s.status();
-    *response = std::move(*s);
+    SPRUNG_ASSIGN_OR_RETURN(auto s, DoResults(request->id(), caller));
+    *response = std::move(s);
     return absl::OkStatus();
   });
 }

@@ -7,6 +7,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_split.h"
+#include "common/status_macros.h"
 #include "nlohmann/json.hpp"
 
 namespace sprung::storage::pg {
@@ -82,11 +83,10 @@ std::string TextArrayLiteral(const std::vector<std::optional<std::string>>& valu
 }
 
 absl::StatusOr<std::vector<double>> ParseFloat8Array(std::string_view text) {
-  absl::StatusOr<std::vector<std::string_view>> elements = ArrayElements(text);
-  if (!elements.ok()) return elements.status();
+  SPRUNG_ASSIGN_OR_RETURN(std::vector<std::string_view> elements, ArrayElements(text));
   std::vector<double> out;
-  out.reserve(elements->size());
-  for (std::string_view element : *elements) {
+  out.reserve(elements.size());
+  for (std::string_view element : elements) {
     if (element == "NaN") {
       out.push_back(std::numeric_limits<double>::quiet_NaN());
     } else if (element == "Infinity") {
@@ -107,11 +107,10 @@ absl::StatusOr<std::vector<double>> ParseFloat8Array(std::string_view text) {
 }
 
 absl::StatusOr<std::vector<int64_t>> ParseInt64Array(std::string_view text) {
-  absl::StatusOr<std::vector<std::string_view>> elements = ArrayElements(text);
-  if (!elements.ok()) return elements.status();
+  SPRUNG_ASSIGN_OR_RETURN(std::vector<std::string_view> elements, ArrayElements(text));
   std::vector<int64_t> out;
-  out.reserve(elements->size());
-  for (std::string_view element : *elements) {
+  out.reserve(elements.size());
+  for (std::string_view element : elements) {
     int64_t v = 0;
     auto [end, ec] = std::from_chars(element.data(), element.data() + element.size(), v);
     if (ec != std::errc() || end != element.data() + element.size()) {

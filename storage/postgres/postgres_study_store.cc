@@ -40,10 +40,9 @@ absl::StatusOr<std::unique_ptr<PostgresStudyStore>> PostgresStudyStore::Connect(
   SPRUNG_RETURN_IF_ERROR(options.Validate());
   std::unique_ptr<PostgresStudyStore> store(new PostgresStudyStore(conninfo_or_url, options));
   SPRUNG_RETURN_IF_ERROR(store->Run("Connect", [&](PgConnection& conn) -> absl::Status {
-    absl::StatusOr<int> version =
-        options.apply_migrations ? pg::ApplyMigrations(conn) : pg::CheckSchemaIsCurrent(conn);
-    if (!version.ok()) return version.status();
-    store->schema_version_ = *version;
+    SPRUNG_ASSIGN_OR_RETURN(int version, options.apply_migrations ? pg::ApplyMigrations(conn)
+                                                                  : pg::CheckSchemaIsCurrent(conn));
+    store->schema_version_ = version;
     return absl::OkStatus();
   }));
   return store;

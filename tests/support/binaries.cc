@@ -6,6 +6,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "absl/time/time.h"
+#include "common/status_macros.h"
 #include "tests/support/child_process.h"
 
 namespace sprung::testing {
@@ -31,9 +32,8 @@ absl::StatusOr<std::string> SourceDir() {
 }
 
 absl::StatusOr<std::string> BuiltBinary(const std::string& relative) {
-  absl::StatusOr<std::string> dir = BuildDir();
-  if (!dir.ok()) return dir.status();
-  std::string path = absl::StrCat(*dir, "/", relative);
+  SPRUNG_ASSIGN_OR_RETURN(std::string dir, BuildDir());
+  std::string path = absl::StrCat(dir, "/", relative);
   if (access(path.c_str(), X_OK) != 0) {
     return absl::NotFoundError(absl::StrCat(path, ": not built (or not executable)"));
   }
@@ -44,18 +44,16 @@ absl::StatusOr<std::string> WorkerBinary() { return BuiltBinary("worker/sprung-w
 absl::StatusOr<std::string> CliBinary() { return BuiltBinary("cli/sprung"); }
 
 absl::StatusOr<std::string> VersionOutput(const std::string& relative) {
-  absl::StatusOr<std::string> path = BuiltBinary(relative);
-  if (!path.ok()) return path.status();
+  SPRUNG_ASSIGN_OR_RETURN(std::string path, BuiltBinary(relative));
   ChildProcessOptions options;
-  options.binary = *path;
+  options.binary = path;
   options.args = {"--version"};
-  absl::StatusOr<CommandResult> r = RunCommand(options, absl::Seconds(30));
-  if (!r.ok()) return r.status();
-  if (!r->exit.success()) {
-    return absl::InternalError(absl::StrCat(relative, " --version: ", r->exit.ToString(), " ",
-                                            r->stderr_text));
+  SPRUNG_ASSIGN_OR_RETURN(CommandResult r, RunCommand(options, absl::Seconds(30)));
+  if (!r.exit.success()) {
+    return absl::InternalError(
+        absl::StrCat(relative, " --version: ", r.exit.ToString(), " ", r.stderr_text));
   }
-  return r->stdout_text;
+  return r.stdout_text;
 }
 
 }  // namespace sprung::testing

@@ -1,7 +1,5 @@
 #include "tests/support/child_process.h"
 
-#include "tests/support/binaries.h"
-
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/prctl.h>
@@ -19,6 +17,8 @@
 #include <sstream>
 
 #include "absl/strings/str_cat.h"
+#include "common/status_macros.h"
+#include "tests/support/binaries.h"
 
 extern char** environ;
 
@@ -248,16 +248,15 @@ absl::StatusOr<std::vector<std::string>> ChildProcess::WaitForLine(const std::st
 
 absl::StatusOr<CommandResult> RunCommand(const ChildProcessOptions& options,
                                          absl::Duration timeout) {
-  absl::StatusOr<std::unique_ptr<ChildProcess>> child = ChildProcess::Start(options);
-  if (!child.ok()) return child.status();
-  absl::StatusOr<ExitStatus> exit = (*child)->Wait(timeout);
+  SPRUNG_ASSIGN_OR_RETURN(std::unique_ptr<ChildProcess> child, ChildProcess::Start(options));
+  absl::StatusOr<ExitStatus> exit = child->Wait(timeout);
   if (!exit.ok()) {
-    (*child)->Stop(absl::ZeroDuration()).IgnoreError();
+    child->Stop(absl::ZeroDuration()).IgnoreError();
     return absl::DeadlineExceededError(absl::StrCat(options.binary, " ran longer than ",
                                                     absl::FormatDuration(timeout), "; stderr:\n",
-                                                    (*child)->StderrTail()));
+                                                    child->StderrTail()));
   }
-  return CommandResult{*exit, (*child)->ReadStdout(), (*child)->ReadStderr()};
+  return CommandResult{*exit, child->ReadStdout(), child->ReadStderr()};
 }
 
 }  // namespace sprung::testing

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "absl/strings/str_cat.h"
+#include "common/status_macros.h"
 
 namespace sprung::testing {
 namespace {
@@ -33,9 +34,8 @@ absl::Status MakeLeaf(const std::string& dir, const std::string& stem, const std
     std::ofstream out(absl::StrCat(dir, "/", stem, ".ext"));
     out << ext;
   }
-  absl::Status s = Run(dir, absl::StrCat("openssl req ", kKey, " -subj '/CN=", name,
-                                         "' -keyout ", stem, ".key -out ", stem, ".csr"));
-  if (!s.ok()) return s;
+  SPRUNG_RETURN_IF_ERROR(Run(dir, absl::StrCat("openssl req ", kKey, " -subj '/CN=", name,
+                                               "' -keyout ", stem, ".key -out ", stem, ".csr")));
   return Run(dir, absl::StrCat("openssl x509 -req -in ", stem, ".csr -CA ", ca, ".pem -CAkey ",
                                ca, ".key -CAcreateserial -days 2 -extfile ", stem, ".ext -out ",
                                stem, ".pem"));

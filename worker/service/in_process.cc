@@ -5,6 +5,7 @@
 
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
+#include "common/status_macros.h"
 #include "worker/service/convert.h"
 
 namespace sprung::worker {
@@ -35,14 +36,14 @@ v1::Evaluation EvaluateCandidate(const sim::PreparedRequest& prepared,
 absl::StatusOr<v1::EvaluateResponse> EvaluateInProcess(
     const v1::EvaluateRequest& request, const sim::Limits& limits,
     const std::function<void(int candidates_done, int scenarios_done)>& on_progress) {
-  absl::StatusOr<std::unique_ptr<sim::PreparedRequest>> prepared = PrepareRequest(request, limits);
-  if (!prepared.ok()) return prepared.status();
+  SPRUNG_ASSIGN_OR_RETURN(std::unique_ptr<sim::PreparedRequest> prepared,
+                          PrepareRequest(request, limits));
   v1::EvaluateResponse response;
   for (const v1::Candidate& candidate : request.candidates()) {
     const int done = response.evaluations_size();
     sim::ScenarioObserver on_scenario;
     if (on_progress) on_scenario = [&](int scenarios) { on_progress(done, scenarios); };
-    *response.add_evaluations() = EvaluateCandidate(**prepared, candidate, on_scenario);
+    *response.add_evaluations() = EvaluateCandidate(*prepared, candidate, on_scenario);
     if (on_progress) on_progress(response.evaluations_size(), 0);
   }
   return response;

@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "absl/strings/str_cat.h"
+#include "common/status_macros.h"
 #include "google/protobuf/io/coded_stream.h"
 #include "google/protobuf/io/zero_copy_stream_impl_lite.h"
 #include "worker/service/in_process.h"
@@ -111,10 +112,9 @@ absl::StatusOr<SharedPrepared> GetOrPrepareRequest(PreparedCache& cache,
   const std::string key = PreparedCacheKey(request);
   return cache.GetOrPrepare(key, EstimatePreparedBytes(request, key.size()),
                             [&]() -> absl::StatusOr<SharedPrepared> {
-                              absl::StatusOr<std::unique_ptr<sim::PreparedRequest>> fresh =
-                                  PrepareRequest(request, limits);
-                              if (!fresh.ok()) return fresh.status();
-                              return SharedPrepared(*std::move(fresh));
+                              SPRUNG_ASSIGN_OR_RETURN(std::unique_ptr<sim::PreparedRequest> fresh,
+                                                      PrepareRequest(request, limits));
+                              return SharedPrepared(std::move(fresh));
                             });
 }
 

@@ -1,9 +1,9 @@
 // Evaluation entry point of the sim library: validate a request once, then evaluate any
 // number of candidates against it.
 //
-//   absl::StatusOr<std::unique_ptr<PreparedRequest>> prepared = Prepare(input);
-//   if (!prepared.ok()) return prepared.status();   // INVALID_ARGUMENT naming the field
-//   CandidateResult r = (*prepared)->Evaluate(candidate);
+//   // Fails with INVALID_ARGUMENT naming the field.
+//   SPRUNG_ASSIGN_OR_RETURN(std::unique_ptr<PreparedRequest> prepared, Prepare(input));
+//   CandidateResult r = prepared->Evaluate(candidate);
 //
 // A PreparedRequest is immutable after Prepare and may be used from several threads at once
 // (Evaluate is const and allocates its own working state). Work that does not depend on the

@@ -10,6 +10,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_replace.h"
+#include "common/status_macros.h"
 
 namespace sprung::view {
 
@@ -78,12 +79,9 @@ std::string JsonForScript(const nlohmann::json& value) {
 absl::StatusOr<std::string> ReportHtml(const std::string& web_root,
                                        const nlohmann::json& bundle) {
   if (absl::Status s = CheckWebRoot(web_root); !s.ok()) return s;
-  auto css = ReadAsset(web_root, "dashboard.css");
-  if (!css.ok()) return css.status();
-  auto chart = ReadAsset(web_root, "vendor/chart.umd.js");
-  if (!chart.ok()) return chart.status();
-  auto dashboard = ReadAsset(web_root, "dashboard.js");
-  if (!dashboard.ok()) return dashboard.status();
+  SPRUNG_ASSIGN_OR_RETURN(auto css, ReadAsset(web_root, "dashboard.css"));
+  SPRUNG_ASSIGN_OR_RETURN(auto chart, ReadAsset(web_root, "vendor/chart.umd.js"));
+  SPRUNG_ASSIGN_OR_RETURN(auto dashboard, ReadAsset(web_root, "dashboard.js"));
   std::string title = "Sprung report";
   if (bundle.contains("study") && bundle["study"].contains("name")) {
     title = absl::StrCat("Sprung report: ", bundle["study"]["name"].get<std::string>());
@@ -92,11 +90,13 @@ absl::StatusOr<std::string> ReportHtml(const std::string& web_root,
   title = absl::StrReplaceAll(title, {{"&", "&amp;"}, {"<", "&lt;"}, {">", "&gt;"}});
   return absl::StrCat(
       "<!doctype html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>", title,
-      "</title>\n<style>\n", *css, "\n</style>\n</head>\n<body>\n<header><span>Sprung report"
+      "</title>\n<style>\n", css,
+      "\n</style>\n</head>\n<body>\n<header><span>Sprung report"
       "</span> <span id=\"status-line\"></span></header>\n<main id=\"app\"></main>\n"
-      "<script>\n", ForScriptElement(*chart), "\n</script>\n<script>\nwindow.SPRUNG_REPORT = ",
-      JsonForScript(bundle), ";\n</script>\n<script>\n", ForScriptElement(*dashboard),
-      "\n</script>\n</body>\n</html>\n");
+      "<script>\n",
+      ForScriptElement(chart),
+      "\n</script>\n<script>\nwindow.SPRUNG_REPORT = ", JsonForScript(bundle),
+      ";\n</script>\n<script>\n", ForScriptElement(dashboard), "\n</script>\n</body>\n</html>\n");
 }
 
 }  // namespace sprung::view

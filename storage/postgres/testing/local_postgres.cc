@@ -19,6 +19,7 @@
 #include "absl/strings/match.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/strip.h"
+#include "common/status_macros.h"
 
 namespace sprung::pgtest {
 namespace fs = std::filesystem;
@@ -104,23 +105,21 @@ absl::StatusOr<std::unique_ptr<LocalPostgres>> LocalPostgres::Start() { return S
 
 absl::StatusOr<std::unique_ptr<LocalPostgres>> LocalPostgres::Start(const Options& options) {
   if (absl::Status valid = options.Validate(); !valid.ok()) return valid;
-  absl::StatusOr<std::string> bin_dir = FindBinDir(options.bin_dir);
-  if (!bin_dir.ok()) return bin_dir.status();
-  absl::StatusOr<RunAs> who = PostgresIdentity();
-  if (!who.ok()) return who.status();
+  SPRUNG_ASSIGN_OR_RETURN(std::string bin_dir, FindBinDir(options.bin_dir));
+  SPRUNG_ASSIGN_OR_RETURN(RunAs who, PostgresIdentity());
 
   // /tmp rather than the build tree: the postgres user must be able to reach every parent.
   std::string dir_template = (fs::temp_directory_path() / "sprung-pg-XXXXXX").string();
   if (mkdtemp(dir_template.data()) == nullptr) {
     return absl::InternalError(absl::StrCat("mkdtemp ", dir_template, ": ", strerror(errno)));
   }
-  if (who->uid.has_value() && chown(dir_template.c_str(), *who->uid, *who->gid) != 0) {
+  if (who.uid.has_value() && chown(dir_template.c_str(), *who.uid, *who.gid) != 0) {
     int err = errno;
     fs::remove_all(dir_template);
     return absl::InternalError(absl::StrCat("chown ", dir_template, ": ", strerror(err)));
   }
   // From here on the destructor removes the directory, whatever fails.
-  std::unique_ptr<LocalPostgres> pg(new LocalPostgres(options, *who, *bin_dir, dir_template));
+  std::unique_ptr<LocalPostgres> pg(new LocalPostgres(options, who, bin_dir, dir_template));
   if (absl::Status s = pg->InitDb(); !s.ok()) return s;
   if (absl::Status s = pg->StartServer(/*may_change_port=*/true); !s.ok()) return s;
   if (absl::StatusOr<std::string> db = pg->CreateDatabase(options.database); !db.ok()) {
@@ -165,20 +164,19 @@ absl::Status LocalPostgres::StartServer(bool may_change_port) {
   constexpr int kPortAttempts = 5;
   for (int attempt = 0; attempt < kPortAttempts; ++attempt) {
     if (port_ == 0 || (attempt > 0 && may_change_port)) {
-      absl::StatusOr<int> port = FreeLoopbackPort();
-      if (!port.ok()) return port.status();
-      port_ = *port;
+      SPRUNG_ASSIGN_OR_RETURN(int port, FreeLoopbackPort());
+      port_ = port;
     }
     // fsync=off and full_page_writes=off only matter if the machine itself crashes. Commits
     // stay synchronous: a committed transaction is in the kernel's page cache and survives
     // Kill(), which the fault tests rely on.
-    absl::StatusOr<pid_t> pid =
-        Spawn({bin_dir_ + "/postgres", "-D", dir_ + "/data", "-p", std::to_string(port_), "-k",
-               dir_, "-c", "listen_addresses=127.0.0.1", "-c", "fsync=off", "-c",
-               "full_page_writes=off", "-c", "max_connections=200"},
-              dir_ + "/postgres.log", dir_, who_);
-    if (!pid.ok()) return pid.status();
-    pid_ = *pid;
+    SPRUNG_ASSIGN_OR_RETURN(
+        pid_t pid,
+        (Spawn({bin_dir_ + "/postgres", "-D", dir_ + "/data", "-p", std::to_string(port_), "-k",
+                dir_, "-c", "listen_addresses=127.0.0.1", "-c", "fsync=off", "-c",
+                "full_page_writes=off", "-c", "max_connections=200"},
+               dir_ + "/postgres.log", dir_, who_)));
+    pid_ = pid;
     const std::string conninfo = ConnectionString("postgres");
     const auto deadline = std::chrono::steady_clock::now() + options_.start_timeout;
     while (std::chrono::steady_clock::now() < deadline) {

@@ -16,6 +16,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
+#include "common/status_macros.h"
 
 namespace sprung::pgtest {
 
@@ -85,12 +86,11 @@ std::optional<int> WaitFor(pid_t pid, std::chrono::milliseconds timeout) {
 absl::Status RunToCompletion(const std::vector<std::string>& argv, const std::string& log_path,
                              const std::string& cwd, const RunAs& who,
                              std::chrono::milliseconds timeout) {
-  absl::StatusOr<pid_t> pid = Spawn(argv, log_path, cwd, who);
-  if (!pid.ok()) return pid.status();
-  std::optional<int> status = WaitFor(*pid, timeout);
+  SPRUNG_ASSIGN_OR_RETURN(pid_t pid, Spawn(argv, log_path, cwd, who));
+  std::optional<int> status = WaitFor(pid, timeout);
   if (!status.has_value()) {
-    kill(-*pid, SIGKILL);
-    WaitFor(*pid, std::chrono::seconds(5));
+    kill(-pid, SIGKILL);
+    WaitFor(pid, std::chrono::seconds(5));
     return absl::DeadlineExceededError(
         absl::StrCat(absl::StrJoin(argv, " "), " did not finish; log:\n", FileTail(log_path)));
   }

@@ -6,17 +6,16 @@
 
 #include "absl/strings/str_cat.h"
 #include "cli/client/proto_file.h"
+#include "common/status_macros.h"
 #include "storage/postgres/postgres_study_store.h"
 #include "tests/support/binaries.h"
 
 namespace sprung::testing {
 
 absl::StatusOr<v1::StudySpec> QuarterCarStudy(int generations, double seconds) {
-  auto src = SourceDir();
-  if (!src.ok()) return src.status();
+  SPRUNG_ASSIGN_OR_RETURN(auto src, SourceDir());
   v1::StudySpec spec;
-  absl::Status s = cli::ReadMessageFile(*src + "/examples/quarter-car-miga.yaml", &spec);
-  if (!s.ok()) return s;
+  SPRUNG_RETURN_IF_ERROR(cli::ReadMessageFile(src + "/examples/quarter-car-miga.yaml", &spec));
   spec.mutable_algorithm()->mutable_miga()->set_generations(generations);
   for (auto& scenario : *spec.mutable_scenarios()) scenario.set_duration(seconds);
   return spec;
@@ -50,10 +49,9 @@ absl::StatusOr<v1::Study> WaitForStudy(cli::StudiesClient& client, const std::st
   const absl::Time until = absl::Now() + timeout;
   v1::Study last;
   for (;;) {
-    auto study = client.Get(id);
-    if (!study.ok()) return study.status();
-    if (done(*study)) return study;
-    last = std::move(*study);
+    SPRUNG_ASSIGN_OR_RETURN(auto study, client.Get(id));
+    if (done(study)) return study;
+    last = std::move(study);
     if (absl::Now() > until) break;
     absl::SleepFor(absl::Milliseconds(20));
   }
@@ -94,22 +92,19 @@ absl::StatusOr<std::unique_ptr<storage::PostgresStudyStore>> OwnStore(const std:
 
 absl::StatusOr<std::vector<std::pair<std::string, std::string>>> ReadStoredAnalyses(
     const std::string& db, const std::string& study_id) {
-  auto store = OwnStore(db);
-  if (!store.ok()) return store.status();
-  return (*store)->ListAnalyses(study_id);
+  SPRUNG_ASSIGN_OR_RETURN(auto store, OwnStore(db));
+  return store->ListAnalyses(study_id);
 }
 
 absl::StatusOr<StoredEvaluations> ReadStoredEvaluations(const std::string& db,
                                                         const std::string& study_id) {
-  auto store = OwnStore(db);
-  if (!store.ok()) return store.status();
+  SPRUNG_ASSIGN_OR_RETURN(auto store, OwnStore(db));
   StoredEvaluations out;
   storage::EvaluationFilter filter;
   filter.limit = 5000;
   for (;;) {
-    auto page = (*store)->ListEvaluations(study_id, filter);
-    if (!page.ok()) return page.status();
-    for (const auto& e : *page) {
+    SPRUNG_ASSIGN_OR_RETURN(auto page, store->ListEvaluations(study_id, filter));
+    for (const auto& e : page) {
       ++out.rows;
       out.ids.insert(e.eval_id);
       ++out.per_generation[e.generation];
@@ -117,17 +112,16 @@ absl::StatusOr<StoredEvaluations> ReadStoredEvaluations(const std::string& db,
       out.workers.insert(e.worker);
       if (e.status != "ok") ++out.failed;
     }
-    if (static_cast<int64_t>(page->size()) < filter.limit) break;
-    filter.after_eval_id = page->back().eval_id;
+    if (static_cast<int64_t>(page.size()) < filter.limit) break;
+    filter.after_eval_id = page.back().eval_id;
   }
   return out;
 }
 
 absl::StatusOr<Front> FinalFront(cli::StudiesClient& client, const std::string& id) {
-  auto front = client.Front(id);
-  if (!front.ok()) return front.status();
+  SPRUNG_ASSIGN_OR_RETURN(auto front, client.Front(id));
   Front out;
-  for (const auto& p : front->points()) {
+  for (const auto& p : front.points()) {
     out.emplace_back(p.eval_id(),
                      std::vector<double>(p.objectives().begin(), p.objectives().end()));
   }
@@ -137,16 +131,13 @@ absl::StatusOr<Front> FinalFront(cli::StudiesClient& client, const std::string& 
 
 absl::StatusOr<Front> UninterruptedFront(cli::StudiesClient& client, const v1::StudySpec& spec,
                                          absl::Duration timeout) {
-  auto study = client.Create(spec);
-  if (!study.ok()) return study.status();
-  auto done = WaitUntilFinished(client, study->id(), timeout);
-  if (!done.ok()) return done.status();
-  if (done->state() != v1::COMPLETED) {
-    return absl::InternalError(absl::StrCat("the reference run ended ",
-                                            v1::StudyState_Name(done->state()), ": ",
-                                            done->message()));
+  SPRUNG_ASSIGN_OR_RETURN(auto study, client.Create(spec));
+  SPRUNG_ASSIGN_OR_RETURN(auto done, WaitUntilFinished(client, study.id(), timeout));
+  if (done.state() != v1::COMPLETED) {
+    return absl::InternalError(absl::StrCat(
+        "the reference run ended ", v1::StudyState_Name(done.state()), ": ", done.message()));
   }
-  return FinalFront(client, study->id());
+  return FinalFront(client, study.id());
 }
 
 WatchRecorder::WatchRecorder(const std::string& coordinator, const std::string& id,

@@ -5,14 +5,14 @@
 #include <utility>
 
 #include "absl/strings/str_cat.h"
+#include "common/status_macros.h"
 
 namespace sprung::testing {
 namespace {
 
 // SIGKILL and reap, so the port is free and the process gone when this returns.
 absl::Status KillAndReap(ChildProcess& process) {
-  absl::Status s = process.Signal(SIGKILL);
-  if (!s.ok()) return s;
+  SPRUNG_RETURN_IF_ERROR(process.Signal(SIGKILL));
   return process.Wait(absl::Seconds(10)).status();
 }
 
@@ -22,9 +22,8 @@ absl::StatusOr<std::unique_ptr<StudyCluster>> StudyCluster::Start(
     const StudyClusterOptions& options) {
   std::unique_ptr<StudyCluster> c(new StudyCluster);
   c->options_ = options;
-  auto pg = pgtest::LocalPostgres::Start();
-  if (!pg.ok()) return pg.status();
-  c->postgres_ = std::move(*pg);
+  SPRUNG_ASSIGN_OR_RETURN(auto pg, pgtest::LocalPostgres::Start());
+  c->postgres_ = std::move(pg);
   c->db_ = c->postgres_->ConnectionString();
   for (int i = 0; i < options.workers; ++i) {
     auto w = WorkerProcess::Start({});
@@ -33,8 +32,7 @@ absl::StatusOr<std::unique_ptr<StudyCluster>> StudyCluster::Start(
     c->addresses_.push_back((*w)->address());
     c->workers_.push_back(std::move(*w));
   }
-  absl::Status s = c->StartCoordinator();
-  if (!s.ok()) return s;
+  SPRUNG_RETURN_IF_ERROR(c->StartCoordinator());
   return c;
 }
 
@@ -49,9 +47,8 @@ absl::Status StudyCluster::StartWorker(int i) {
   if (workers_[i] != nullptr) return absl::FailedPreconditionError("worker is running");
   WorkerProcessOptions options;
   options.port = std::stoi(addresses_[i].substr(addresses_[i].rfind(':') + 1));
-  auto w = WorkerProcess::Start(options);
-  if (!w.ok()) return w.status();
-  workers_[i] = std::move(*w);
+  SPRUNG_ASSIGN_OR_RETURN(auto w, WorkerProcess::Start(options));
+  workers_[i] = std::move(w);
   return absl::OkStatus();
 }
 
@@ -69,9 +66,8 @@ absl::Status StudyCluster::StartCoordinator() {
   options.db = db_;
   options.workers = addresses_;
   options.extra_args = options_.coordinator_args;
-  auto c = CoordinatorProcess::Start(options);
-  if (!c.ok()) return c.status();
-  coordinator_ = std::move(*c);
+  SPRUNG_ASSIGN_OR_RETURN(auto c, CoordinatorProcess::Start(options));
+  coordinator_ = std::move(c);
   client_ = std::make_unique<cli::StudiesClient>(coordinator_->address());
   return absl::OkStatus();
 }

@@ -7,6 +7,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
+#include "common/status_macros.h"
 #include "worker/sim/elements/element_registry.h"
 
 namespace sprung::sim {
@@ -63,12 +64,11 @@ absl::StatusOr<std::vector<DynamicStiffnessPoint>> DynamicStiffness(
           absl::StrFormat("frequencies_hz[%d]: %g Hz must be finite and > 0", i, f));
     }
   }
-  absl::StatusOr<std::unique_ptr<ForceElement>> made = MakeElement(element, "element");
-  if (!made.ok()) return made.status();
+  SPRUNG_ASSIGN_OR_RETURN(std::unique_ptr<ForceElement> made, MakeElement(element, "element"));
   std::vector<DynamicStiffnessPoint> points;
   for (size_t i = 0; i < frequencies_hz.size(); ++i) {
     absl::StatusOr<DynamicStiffnessPoint> p =
-        DynamicStiffnessAt(**made, amplitude, frequencies_hz[i], options);
+        DynamicStiffnessAt(*made, amplitude, frequencies_hz[i], options);
     if (!p.ok()) {
       return absl::InvalidArgumentError(
           absl::StrCat("frequencies_hz[", i, "]: ", p.status().message()));

@@ -9,10 +9,10 @@
 // loss angle atan2(K'', K'). For a nonlinear element these describe the fundamental only and
 // depend on the amplitude. Pure functions; thread-safe.
 //
-//   auto points = DynamicStiffness({"series_damper_mount", "strut", {{"ke1", 8e5}}}, 1e-4,
-//                                  {1, 10, 50, 100});
-//   if (!points.ok()) return points.status();
-//   for (const auto& p : *points) print(p.frequency_hz, p.magnitude / 1000.0);  // N/mm
+//   SPRUNG_ASSIGN_OR_RETURN(
+//       auto points, DynamicStiffness({"series_damper_mount", "strut", {{"ke1", 8e5}}}, 1e-4,
+//                                     {1, 10, 50, 100}));
+//   for (const auto& p : points) print(p.frequency_hz, p.magnitude / 1000.0);  // N/mm
 #ifndef SPRUNG_WORKER_SIM_ANALYSIS_DYNAMIC_STIFFNESS_H_
 #define SPRUNG_WORKER_SIM_ANALYSIS_DYNAMIC_STIFFNESS_H_
 

@@ -29,8 +29,8 @@ inline double HermiteValue(std::span<const double> y, std::span<const double> dy
                            HermiteCell c) {
   const std::size_t j = c.j, k = (j + 1) & (y.size() - 1);
   const double s = c.s, s2 = s * s, s3 = s2 * s;
-  return (2 * s3 - 3 * s2 + 1) * y[j] + (s3 - 2 * s2 + s) * h * dy[j] +
-         (-2 * s3 + 3 * s2) * y[k] + (s3 - s2) * h * dy[k];
+  return (2 * s3 - 3 * s2 + 1) * y[j] + (s3 - 2 * s2 + s) * h * dy[j] + (-2 * s3 + 3 * s2) * y[k] +
+         (s3 - s2) * h * dy[k];
 }
 
 inline double HermiteDerivative(std::span<const double> y, std::span<const double> dy, double h,
