@@ -121,7 +121,7 @@ std::string PlannedSteps(const v1::EvaluateRequest& request, const sim::SolverOp
   return absl::StrFormat("%s, %g per ms", name, plan.substeps * s.sample_rate / 1000.0);
 }
 
-// The figures issue 17 set for the default steps (docs/performance.md).
+// The speed and accuracy the default steps must reach (docs/performance.md).
 void RecordTargets(const std::string& label, double worst_error, double per_second) {
   if (label == "`quarter_car`") {
     RecordTarget("quarter car, 10 s class C, 1 kHz, RMS + 3 PSD bands: evaluations / s / core",
@@ -163,7 +163,8 @@ void RunAccuracySection(const SuiteOptions& options) {
                      AccuracyRequest(topology, seconds, OutputNames(topology))});
   }
   {
-    // The quarter car on a bump stop (seed 004's), the nonlinear variant of the linear one.
+    // The quarter car on the bump stop of the sports car paper (docs/references.md, 004), the
+    // nonlinear variant of the linear one.
     v1::EvaluateRequest r = AccuracyRequest("quarter_car", seconds, OutputNames("quarter_car"));
     v1::Connection* c = r.mutable_model()->add_connections();
     c->set_name("suspension");

@@ -84,7 +84,7 @@ sprung_test(sprung_dashboard_test SOURCES dashboard_test.cc
   LIBS sprung_reliability_support sprung_study_view sprung_storage_postgres)
 add_dependencies(sprung_dashboard_test sprung-coordinator sprung-worker sprung sprung_web)
 
-# The study types of issue 5 (weighting, DOE, sweep + TOPSIS, validation) on one cluster.
+# The study types beyond search (weighting, DOE, sweep + TOPSIS, validation) on one cluster.
 sprung_test(sprung_study_types_test SOURCES study_types_test.cc
   LIBS sprung_reliability_support nlohmann_json::nlohmann_json)
 add_dependencies(sprung_study_types_test sprung sprung-coordinator sprung-worker)

@@ -1,6 +1,6 @@
-// Criterion weights for multi-criteria decisions: Shannon entropy of a decision matrix
-// (Shannon 1948, as used for TOPSIS by seed 004) and AHP from a pairwise comparison matrix
-// (Saaty, "The Analytic Hierarchy Process", 1980). Pure functions; thread-safe.
+// Criterion weights for multi-criteria decisions: Shannon entropy of a decision matrix (Shannon
+// 1948, as the sports car TOPSIS paper, docs/references.md, 004, uses it) and AHP from a pairwise
+// comparison matrix (Saaty, "The Analytic Hierarchy Process", 1980). Pure functions; thread-safe.
 #ifndef SPRUNG_COORDINATOR_ANALYSIS_CRITERIA_WEIGHTS_H_
 #define SPRUNG_COORDINATOR_ANALYSIS_CRITERIA_WEIGHTS_H_
 

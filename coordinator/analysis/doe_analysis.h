@@ -1,8 +1,8 @@
-// Analysis of a designed experiment the way Minitab's "Analyze Factorial Design" reports it
-// (seed 003's Tables 4 to 6): least squares in coded units with block and interaction terms;
-// effects, coefficients, standard errors, t and p; an ANOVA table with sequential and
-// adjusted sums of squares; S, R^2, adjusted R^2, PRESS and predicted R^2; residuals, fits
-// and leverages; a Pareto ranking of the standardised effects.
+// Analysis of a designed experiment the way Minitab's "Analyze Factorial Design" reports it (Tables
+// 4 to 6 of the quarter-car rig DOE paper, docs/references.md, 003): least squares in coded units
+// with block and interaction terms; effects, coefficients, standard errors, t and p; an ANOVA table
+// with sequential and adjusted sums of squares; S, R^2, adjusted R^2, PRESS and predicted R^2;
+// residuals, fits and leverages; a Pareto ranking of the standardised effects.
 //
 // Coding: each factor maps its smallest observed value to -1 and its largest to +1
 // (coded = (x - centre) / half-range), so two-level factors are exactly -1/+1 and a term is a

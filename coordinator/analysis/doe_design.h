@@ -1,8 +1,8 @@
-// Designs of experiments: full factorials with any number of levels per factor, replicated,
-// blocked by whole replicates and randomised within blocks (seed 003's 2^3 with cam speed as
-// the block), and Latin hypercube samples (McKay, Beckman and Conover, 1979).
-// Both draw from Random, so one seed gives the same design on every platform.
-// Pure functions; thread-safe.
+// Designs of experiments: full factorials with any number of levels per factor, replicated, blocked
+// by whole replicates and randomised within blocks (the 2^3 of the quarter-car rig DOE paper,
+// docs/references.md, 003, with cam speed as the block), and Latin hypercube samples (McKay,
+// Beckman and Conover, 1979). Both draw from Random, so one seed gives the same design on every
+// platform. Pure functions; thread-safe.
 //
 //   FullFactorialOptions options;
 //   options.factors = {{"K", 18000, 26000}, {"C", 418, 673}, {"M", 41, 81}};

@@ -1,8 +1,8 @@
-// One-at-a-time parameter sweeps around a nominal design (seed 004: ks from 10,000 to
-// 200,000 N/m in steps of 10,000 at cs = 1,000 N s/m, then cs from 500 to 10,000 in steps of
-// 500 at ks = 100,000). A plan lists every candidate (all parameters, the swept one set);
-// once evaluated, a SweepTable of metrics per candidate feeds Topsis directly.
-// Pure functions; thread-safe.
+// One-at-a-time parameter sweeps around a nominal design (the sports car TOPSIS paper,
+// docs/references.md, 004: ks from 10,000 to 200,000 N/m in steps of 10,000 at cs = 1,000 N s/m,
+// then cs from 500 to 10,000 in steps of 500 at ks = 100,000). A plan lists every candidate (all
+// parameters, the swept one set); once evaluated, a SweepTable of metrics per candidate feeds
+// Topsis directly. Pure functions; thread-safe.
 //
 //   SweepPlanOptions plan;
 //   plan.nominal = {{"ks", 29300}, {"cs", 3000}};
@@ -34,7 +34,7 @@ struct SweepAxis {
   // start == stop).
   std::optional<double> step;
   std::optional<int> count;
-  // Values that replace the nominal ones during this sweep only (seed 004 sweeps ks at
+  // Values that replace the nominal ones during this sweep only (the sports car paper sweeps ks at
   // cs = 1,000 although the nominal cs is 3,000).
   std::vector<std::pair<std::string, double>> hold;
 };

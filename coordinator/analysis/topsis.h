@@ -1,8 +1,8 @@
-// TOPSIS (Hwang and Yoon, 1981): ranks alternatives by their relative closeness to the ideal
-// point, as seed 004 picks its spring and damper. Vector normalisation
-// r_ij = x_ij / sqrt(sum_i x_ij^2), weighted v_ij = w_j r_ij, ideal v+_j = best v_ij (max for
-// a benefit criterion, min for a cost), anti-ideal v-_j = worst, Euclidean distances d+_i and
-// d-_i, closeness C_i = d-_i / (d+_i + d-_i) in [0, 1], rank 1 for the largest C.
+// TOPSIS (Hwang and Yoon, 1981): ranks alternatives by their relative closeness to the ideal point,
+// as the sports car TOPSIS paper (docs/references.md, 004) picks its spring and damper. Vector
+// normalisation r_ij = x_ij / sqrt(sum_i x_ij^2), weighted v_ij = w_j r_ij, ideal v+_j = best v_ij
+// (max for a benefit criterion, min for a cost), anti-ideal v-_j = worst, Euclidean distances d+_i
+// and d-_i, closeness C_i = d-_i / (d+_i + d-_i) in [0, 1], rank 1 for the largest C.
 //
 //   TopsisOptions options;
 //   options.weighting = TopsisWeighting::kEntropy;
@@ -35,7 +35,7 @@ struct TopsisCriterion {
 enum class TopsisWeighting {
   kEqual,    // 1 / n each
   kGiven,    // TopsisCriterion::weight, normalised
-  kEntropy,  // Shannon entropy of the decision matrix (seed 004's choice)
+  kEntropy,  // Shannon entropy of the decision matrix (the sports car paper's choice)
   kAhp,      // principal eigenvector of TopsisOptions::ahp_pairwise
 };
 

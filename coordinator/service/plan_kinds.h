@@ -1,8 +1,8 @@
-// The study types of issue 5 in the plan builder: weighting, DOE and sweep studies, TOPSIS
-// decisions and validation scenarios, each validated whole (INVALID_ARGUMENT naming the
-// field, e.g. "algorithm.weighting.weights[2].values: 3 weights for 2 objectives") and
-// turned into study_kinds.h's plain types. Internal to coordinator/service (plan_builder.cc
-// and the Decide handler). Pure functions; thread-safe.
+// The plan builder's study types beyond search: weighting, DOE and sweep studies, TOPSIS decisions
+// and validation scenarios, each validated whole (INVALID_ARGUMENT naming the field, e.g.
+// "algorithm.weighting.weights[2].values: 3 weights for 2 objectives") and turned into
+// study_kinds.h's plain types. Internal to coordinator/service (plan_builder.cc and the Decide
+// handler). Pure functions; thread-safe.
 #ifndef SPRUNG_COORDINATOR_SERVICE_PLAN_KINDS_H_
 #define SPRUNG_COORDINATOR_SERVICE_PLAN_KINDS_H_
 
@@ -20,9 +20,9 @@
 
 namespace sprung::coordinator {
 
-// The evaluations an iterative optimiser spends: all `total` when `budget` (max_evaluations)
-// is 0, else the fewer of `total` and the whole generations of `per_generation` that fit in
-// `budget` (a generation is never cut short).
+// The evaluations an iterative optimiser spends: all `total` when `budget` (max_evaluations) is 0,
+// else the fewer of `total` and the whole generations of `per_generation` that fit in `budget` (a
+// generation is never cut short).
 int64_t WholeGenerations(int64_t total, int64_t per_generation, int64_t budget);
 
 // The same status with `prefix` before its message.

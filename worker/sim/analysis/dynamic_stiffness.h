@@ -1,7 +1,7 @@
-// Dynamic stiffness of a force element or assembly (e.g. series_damper_mount), as a component
-// rig measures it and seed 000 reports it (N/mm against frequency): the element is driven with
-// x(t) = A sin(2 pi f t) (HarmonicDrive), the transient is skipped, and the first harmonic of
-// the force is taken by Fourier projection over whole analysed cycles,
+// Dynamic stiffness of a force element or assembly (e.g. series_damper_mount), as a component rig
+// measures it and Kaldas et al. (docs/references.md, 000) report it (N/mm against frequency): the
+// element is driven with x(t) = A sin(2 pi f t) (HarmonicDrive), the transient is skipped, and the
+// first harmonic of the force is taken by Fourier projection over whole analysed cycles,
 //
 //     F1 = K' A sin(w t) + K'' A cos(w t),      K* = K' + i K'',
 //

@@ -54,9 +54,10 @@ void AppendAirSpringDamperTypes(std::vector<ElementType>* types) {
        [](std::span<const double> v) {
          return std::make_unique<PowerLawDamper>(v[0], v[1], v[2], v[3]);
        }});
-  // Defaults: a two-slope reading of seed 002's front damper bench table, knee at its
-  // 130 mm/s point: compression 1480 N / 0.13 m/s, then (4600 - 1480) N / 0.52 m/s; rebound
-  // 1380 N / 0.13 m/s, then (4400 - 1380) N / 0.52 m/s.
+  // Defaults: a two-slope reading of the front damper bench table in the multi-island GA cab
+  // suspension paper (docs/references.md, 002), knee at its 130 mm/s point: compression
+  // 1480 N / 0.13 m/s, then (4600 - 1480) N / 0.52 m/s; rebound 1380 N / 0.13 m/s, then
+  // (4400 - 1380) N / 0.52 m/s.
   types->push_back(
       {{"digressive_damper",
         "Piecewise linear damper: low-speed slope up to v_knee, high-speed slope beyond, per "

@@ -1,6 +1,7 @@
-// Registry entries of the air spring-damper force laws (seed 002) and the digressive damper:
-// polynomial_spring, piecewise_spring, power_law_damper, digressive_damper. Kept apart from
-// element_registry.cc so that file only lists where each family comes from.
+// Registry entries of the air spring-damper force laws (the multi-island GA cab suspension paper,
+// docs/references.md, 002) and the digressive damper: polynomial_spring, piecewise_spring,
+// power_law_damper, digressive_damper. Kept apart from element_registry.cc so that file only lists
+// where each family comes from.
 #ifndef SPRUNG_WORKER_SIM_ELEMENTS_AIR_SPRING_DAMPER_TYPES_H_
 #define SPRUNG_WORKER_SIM_ELEMENTS_AIR_SPRING_DAMPER_TYPES_H_
 
@@ -10,7 +11,8 @@
 
 namespace sprung::sim {
 
-// Seed 002's coefficients in SI (fitted there with x in mm, v in mm/s, F in N).
+// The air unit of the multi-island GA cab suspension paper (docs/references.md, 002) in SI (fitted
+// there with x in mm, v in mm/s, F in N).
 struct Seed002AirUnit {
   // Front spring F = A x + B x^2 + C x^3: A = 2.829 N/mm, B = -1.35 N/mm^2, C = 0.1267 N/mm^3.
   static constexpr double kFrontK1 = 2.829e3;   // N/m

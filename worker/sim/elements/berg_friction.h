@@ -1,6 +1,6 @@
-// Berg's smooth friction model as used by seed 000 (Kaldas et al., eq. 6; docs/references.md):
-// rate-independent, its force depends only on the deflection x and a reference point
-// (xs, Ffrs) taken at the last reversal of motion, delta = Ffrs / Ffrmax:
+// Berg's smooth friction model as used by Kaldas et al. (docs/references.md, 000, eq. 6):
+// rate-independent, its force depends only on the deflection x and a reference point (xs, Ffrs)
+// taken at the last reversal of motion, delta = Ffrs / Ffrmax:
 //
 //     F = Ffrs                                                          x == xs
 //     F = Ffrs + (x - xs) / (xfr (1 - delta) + (x - xs)) (Ffrmax - Ffrs)    x >  xs

@@ -2,12 +2,12 @@
 //
 //     F(v) = scale * [ c v + cp (1 + eta sgn v) |v|^n sgn v ]
 //
-// a linear part c (N s/m) plus an asymmetric power law (docs/references.md, seed 002; eta > 0 makes
-// extension, i.e. rebound, harder than compression). Seed 002 prints its fits as
-// c' [1 + eta' sgn v] |v|^n with |eta'| > 1, which is this form with cp = c' eta' and
-// eta = 1 / eta'. With c > 0, cp >= 0 and |eta| < 1 the law is strictly increasing (slope >= scale
-// c), so it has an inverse: Velocity(F) is what makes a damper in series with a spring an ODE.
-// Value type; thread-safe.
+// a linear part c (N s/m) plus an asymmetric power law (the multi-island GA cab suspension paper,
+// docs/references.md, 002; eta > 0 makes extension, i.e. rebound, harder than compression). That
+// paper prints its fits as c' [1 + eta' sgn v] |v|^n with |eta'| > 1, which is this form with
+// cp = c' eta' and eta = 1 / eta'. With c > 0, cp >= 0 and |eta| < 1 the law is strictly increasing
+// (slope >= scale c), so it has an inverse: Velocity(F) is what makes a damper in series with a
+// spring an ODE. Value type; thread-safe.
 #ifndef SPRUNG_WORKER_SIM_ELEMENTS_DAMPER_LAW_H_
 #define SPRUNG_WORKER_SIM_ELEMENTS_DAMPER_LAW_H_
 
@@ -18,7 +18,7 @@ struct DamperLaw {
   double cp = 0.0;     // N (s/m)^n, power-law coefficient
   double eta = 0.0;    // asymmetry, |eta| < 1
   double n = 1.0;      // power-law exponent, > 0
-  double scale = 1.0;  // seed 000's damping-curve factor Fd
+  double scale = 1.0;  // the damping-curve factor Fd of Kaldas et al. (docs/references.md, 000)
 
   // Force at extension rate v (N, tension positive).
   double Force(double v) const;

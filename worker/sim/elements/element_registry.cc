@@ -31,8 +31,8 @@ std::vector<ElementType> BuildTypes() {
                     "Linear viscous damper F = c v (v: extension rate of the connection).",
                     {{"c", "N s/m", "damping coefficient", 1000.0, 0.0, 1.0e7}}},
                    [](std::span<const double> v) { return std::make_unique<LinearDamper>(v[0]); }});
-  AppendAirSpringDamperTypes(&types);  // seed 002 air spring-damper laws
-  AddNonlinearElementTypes(&types);    // seed 000 top mount, friction, hysteresis
+  AppendAirSpringDamperTypes(&types);  // air spring-damper laws (docs/references.md, 002)
+  AddNonlinearElementTypes(&types);    // top mount, friction, hysteresis (Kaldas et al., 000)
   AddIdentificationElementTypes(&types);  // terms of the identification effect library
   AddTravelElementTypes(&types);          // its stops, play, knee and gas spring
   AddForceMapType(&types);                // the residual's non-parametric force

@@ -1,10 +1,11 @@
-// Maxwell element: a spring kd in series with a damper (the viscous part of seed 000's top
-// mount). Internal state: the damper's displacement xc, so that the force through both is
+// Maxwell element: a spring kd in series with a damper (the viscous part of the top mount of
+// Kaldas et al., docs/references.md, 000). Internal state: the damper's displacement xc, so that
+// the force through both is
 //
 //     F = kd (x - xc),        D(xc') = kd (x - xc)   i.e.  xc' = D^-1(kd (x - xc)),
 //
 // with D a DamperLaw: linear c, optionally plus a power law cp (1 + eta sgn v)|v|^n sgn v, the
-// whole curve scaled by fd (seed 000 scales its damping curve that way). For a linear damper
+// whole curve scaled by fd (Kaldas et al. scale their damping curve that way). For a linear damper
 // this is c xc' = kd (x - xc), dynamic stiffness K* = kd (i w c) / (kd + i w c).
 //
 // Roles: kd (N/m), c (N s/m), cp (N (s/m)^n), eta (-), n (-), fd (-).

@@ -13,8 +13,9 @@
 namespace sprung::sim {
 namespace {
 
-// Power-law roles shared by maxwell and series_damper_mount (seed 002's damping law). The
-// ranges keep the law strictly increasing: cp >= 0, |eta| < 1, n > 0.
+// Power-law roles shared by maxwell and series_damper_mount (the damping law of the multi-island GA
+// cab suspension paper, docs/references.md, 002). The ranges keep the law strictly increasing:
+// cp >= 0, |eta| < 1, n > 0.
 const ParameterInfo kCp{"cp", "N (s/m)^n", "power-law damping coefficient (0: linear damper)",
                         0.0,  0.0,         1.0e7};
 const ParameterInfo kEta{"eta", "-",   "power-law asymmetry, > 0 stiffer in extension (rebound)",

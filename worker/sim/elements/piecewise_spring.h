@@ -1,5 +1,6 @@
-// Piecewise spring of seed 002's rear air spring: linear inside a working range [a, b], with
-// quadratic-plus-cubic terms added outside it (x extension, F tension):
+// Piecewise spring of the rear air spring in the multi-island GA cab suspension paper
+// (docs/references.md, 002): linear inside a working range [a, b], with quadratic-plus-cubic terms
+// added outside it (x extension, F tension):
 //
 //     F = k x + d (x - b)^2 + e (x - b)^3      x > b
 //     F = k x                                  a <= x <= b

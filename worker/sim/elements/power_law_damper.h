@@ -1,5 +1,6 @@
-// Asymmetric power-law damper of seed 002, F = c [1 + eta sgn(v)] |v|^n (v extension rate in
-// m/s, F tension in N; roles "c" N (s/m)^n, "eta", "n", "v_eps" m/s).
+// Asymmetric power-law damper of the multi-island GA cab suspension paper (docs/references.md,
+// 002), F = c [1 + eta sgn(v)] |v|^n (v extension rate in m/s, F tension in N; roles "c" N (s/m)^n,
+// "eta", "n", "v_eps" m/s).
 //
 // Read with the seed's signs (c < 0, eta < -1) the law is dissipative in both directions:
 // extension (v > 0) gives F = c_ext v^n with c_ext = c (1 + eta) > 0, compression gives

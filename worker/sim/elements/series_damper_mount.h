@@ -1,6 +1,6 @@
-// A damper in series with a rubber top mount: seed 000's strut (Kaldas et al., eqs. 3-7). The
-// damper acts between the connection's second point (the wheel) and a massless node Xk, the
-// mount between Xk and the first point (the body); the force through both is the same.
+// A damper in series with a rubber top mount: the strut of Kaldas et al. (docs/references.md, 000,
+// eqs. 3-7). The damper acts between the connection's second point (the wheel) and a massless node
+// Xk, the mount between Xk and the first point (the body); the force through both is the same.
 //
 //   mount deflection  y = x_body - Xk   (the top-mount deformation, TMD; extension positive)
 //   mount force       Fm = ke1 y + ke2 y^2 + ke3 y^3          (elastic, eq. 5)
@@ -42,7 +42,7 @@ struct TopMount {
   BergLaw friction;
   double kd = 0.0;  // N/m, Maxwell spring
   double cd = 1.0;  // N s/m, Maxwell damper (times fd)
-  double fd = 1.0;  // -, seed 000's scale of the viscous part
+  double fd = 1.0;  // -, Kaldas et al.'s scale of the viscous part
 };
 
 class SeriesDamperMount final : public ForceElement {

@@ -1,4 +1,5 @@
-// bump: the half-sine bump of seed 003 as a road profile,
+// bump: the half-sine bump of the quarter-car rig DOE paper (docs/references.md, 003) as a
+// road profile,
 //   z(x) = h sin(pi (x - d) / l)  for d < x < d + l, else 0,  x = speed t - axle_offset,
 // which is the paper's z_r = h sin(pi v (t - d/v) / l) on d/v < t < (d + l)/v for the front
 // axle. Velocity is dz/dx * speed, analytic; it jumps at the bump's ends like the profile's

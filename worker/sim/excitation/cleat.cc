@@ -1,15 +1,15 @@
-// cleat: the triangle cleat of seed 000 as a road profile,
+// cleat: the triangle cleat of Kaldas et al. (docs/references.md, 000) as a road profile,
 //   z(x) = h (1 - |2 (x - d) / l - 1|)  for d < x < d + l, else 0,  x = speed t - axle_offset:
 // a ramp up over l/2 to the height h and down again. Velocity is the profile's slope times the
 // speed, +-2 h speed / l, analytic (0 at the apex, like the mean of the two slopes).
 //
-// Seed 000's printed dimensions lost their zeros: "3 mm" high reads as 30 mm, "4 mm" long as
-// 40 mm or 400 mm. The default length is 0.4 m: Sprung's tyres are point contacts, and a point
-// contact rolling over a 40 mm cleat at 60 km/h sees a 2.4 ms spike whose spectrum reaches far
-// beyond the 80 Hz of seed 000's cost terms, while a real tyre envelops a cleat that short over
-// its contact patch (about 0.1 .. 0.2 m). The 400 mm reading is crossed in 24 ms, its spectrum's
-// first zero is at 2 v / l = 83 Hz: it covers exactly seed 000's 0 .. 80 Hz harshness bands.
-// Set length 0.04 for the literal reading.
+// The paper's printed dimensions lost their zeros: "3 mm" high reads as 30 mm, "4 mm" long as 40 mm
+// or 400 mm. The default length is 0.4 m: Sprung's tyres are point contacts, and a point contact
+// rolling over a 40 mm cleat at 60 km/h sees a 2.4 ms spike whose spectrum reaches far beyond the
+// 80 Hz of the paper's cost terms, while a real tyre envelops a cleat that short over its contact
+// patch (about 0.1 .. 0.2 m). The 400 mm reading is crossed in 24 ms, its spectrum's first zero is
+// at 2 v / l = 83 Hz: it covers exactly the paper's 0 .. 80 Hz harshness bands. Set length 0.04 for
+// the literal reading.
 #include <cmath>
 
 #include "absl/strings/str_cat.h"

@@ -1,5 +1,6 @@
-// white_noise: band-limited Gaussian white noise for FRF estimation (seed 002's white-noise
-// runs), a temporal shape delayed by axle_offset / speed like the others.
+// white_noise: band-limited Gaussian white noise for FRF estimation (the white-noise runs of the
+// multi-island GA cab suspension paper, docs/references.md, 002), a temporal shape delayed by
+// axle_offset / speed like the others.
 //
 // Synthesised once per excitation as a periodic signal (periodic_signal.h) on a grid of
 // 1 / (8 f_high) s, period P = the smallest power-of-two grid with P >= max(duration,

@@ -86,7 +86,8 @@ absl::Status ValidateIsoSettings(const MetricSpec& spec, double sample_rate,
     return absl::OkStatus();
   }
   if (spec.kind == "isolation_rate") {
-    // Optional: both records are weighted alike; unset means unweighted, as in seed 002.
+    // Optional: both records are weighted alike; unset means unweighted, as in the multi-island GA
+    // cab suspension paper (docs/references.md, 002).
     if (!spec.weighting.empty()) {
       absl::StatusOr<Weighting> w = ParseWeighting(spec.weighting);
       if (!w.ok()) return FieldError(absl::StrCat(field, ".weighting"), w.status().message());
@@ -153,7 +154,8 @@ absl::StatusOr<double> ComputeIsoMetric(const MetricSpec& spec,
     return std::sqrt(x * x + y * y + z * z);
   }
   if (spec.kind == "isolation_rate") {
-    // Seed 002: eps = 1 - RMS_upper / RMS_lower across a mount (docs/references.md, 002).
+    // eps = 1 - RMS_upper / RMS_lower across a mount, as the multi-island GA cab suspension paper
+    // defines it (docs/references.md, 002).
     Weighting w = Weighting::kNone;
     if (!spec.weighting.empty()) {
       SPRUNG_ASSIGN_OR_RETURN(w, ParseWeighting(spec.weighting));
@@ -310,7 +312,8 @@ absl::StatusOr<double> ComputeMetric(const MetricSpec& spec,
   if (kind == "max_abs" || kind == "max_abs_deg") {
     double m = 0.0;
     for (double v : x) m = std::max(m, std::abs(v));
-    // Angles are outputs in rad; seed 002 states its roll and pitch limits in degrees.
+    // Angles are outputs in rad; the multi-island GA cab suspension paper (docs/references.md, 002)
+    // states its roll and pitch limits in degrees.
     return kind == "max_abs_deg" ? m * 180.0 / std::numbers::pi : m;
   }
   if (kind == "peak_to_peak") {

@@ -37,7 +37,9 @@ double CrestFactor(std::span<const double> a);
 
 // Multiplying factors of the total value a_v = sqrt((kx a_xw)^2 + (ky a_yw)^2 + (kz a_zw)^2).
 struct TotalValueFactors {
-  double kx = 1.4, ky = 1.4, kz = 1.0;  // ISO 2631-1 7.2.3 health, seated (seed 002)
+  // ISO 2631-1 7.2.3 health, seated, as the multi-island GA cab suspension paper uses them
+  // (docs/references.md, 002).
+  double kx = 1.4, ky = 1.4, kz = 1.0;
 };
 
 // "" or "health" -> 1.4, 1.4, 1; "comfort" -> 1, 1, 1 (8.2.3, seat surface translations);

@@ -13,8 +13,9 @@
 //   Exact gain and phase at every frequency the record can hold, at any sample rate; the pad
 //   (the record length plus 25 decay times of W's slowest pole) makes it the response of the
 //   analog filter started from rest, like the IIR, up to the record's band limitation.
-// ApplyWeighting picks the IIR when its rate allows and the frequency-domain form below it,
-// so records sampled at e.g. 200 Hz (seed 001) are still weighted correctly.
+// ApplyWeighting picks the IIR when its rate allows and the frequency-domain form below it, so
+// records sampled at e.g. 200 Hz (as by Zhao et al., docs/references.md, 001) are still weighted
+// correctly.
 //
 // WeightingFilter is a value type, not thread-safe (it carries state); the free functions are
 // pure and thread-safe.

@@ -45,8 +45,9 @@ inline ModelSpec Spec(std::string topology) {
 std::unique_ptr<DynamicModel> BuildModel(const ModelSpec& spec,
                                          const std::map<std::string, double>& overrides = {});
 
-// The closed-form steady-state body displacement of the quarter car at its seed 004 defaults
-// on the road u = amplitude sin(omega t): the 2x2 complex system of
+// The closed-form steady-state body displacement of the quarter car at its defaults (from the
+// sports car TOPSIS paper, docs/references.md, 004) on the road u = amplitude sin(omega t): the 2x2
+// complex system of
 //   ms xb'' = -ks (xb - xw) - cs (xb' - xw')
 //   mu xw'' =  ks (xb - xw) + cs (xb' - xw') - kt (xw - zr) - ct (xw' - zr').
 double QuarterCarSteadyBody(double amplitude, double omega, double t);
