@@ -186,11 +186,16 @@ absl::StatusOr<v1::ParetoFront> StudiesService::DoFront(const v1::GetParetoFront
   SPRUNG_ASSIGN_OR_RETURN(auto study, DoGet(req.id(), caller));
   std::optional<int> generation;
   if (req.has_generation()) generation = req.generation();
-  SPRUNG_ASSIGN_OR_RETURN(auto front, store_->GetFront(req.id(), generation));
+  // Kept as a StatusOr: moving the optional out (SPRUNG_ASSIGN_OR_RETURN) trips GCC 12's
+  // -Wmaybe-uninitialized, a false positive.
+  const absl::StatusOr<std::optional<storage::FrontRecord>> stored =
+      store_->GetFront(req.id(), generation);
+  if (!stored.ok()) return stored.status();
+  const std::optional<storage::FrontRecord>& front = *stored;
   v1::ParetoFront out;
   out.set_study_id(req.id());
   for (const auto& o : study.spec().objectives()) out.add_objective_names(o.name());
-  // An identification study's front is its best-fitting evaluation (identification_run.cc).
+  // An identification study's front is its best-fitting evaluation (identification_driver.cc).
   if (study.spec().algorithm().has_identification()) out.add_objective_names("fit_error");
   if (!front.has_value()) {
     if (generation.has_value()) {
