@@ -32,7 +32,7 @@
 #include "coordinator/http/coordinator_metrics.h"
 #include "coordinator/http/dashboard_routes.h"
 #include "coordinator/http/http_server.h"
-#include "coordinator/http/metered_study_store.h"
+#include "coordinator/metered_store/metered_study_store.h"
 #include "coordinator/http/readiness.h"
 #include "coordinator/http/view/web_assets.h"
 #include "coordinator/metrics/registry.h"
@@ -202,7 +202,7 @@ int main(int argc, char** argv) {
                 {{"version", build.version}, {"commit", build.commit},
                  {"build_type", build.build_type}})
       ->Set(1);
-  sprung::http::MeteredStudyStore metered_store(postgres->get(), &registry);
+  sprung::coordinator::MeteredStudyStore metered_store(postgres->get(), &registry);
   sprung::storage::StudyStore* store = &metered_store;
   sprung::coordinator::GrpcEvaluatorOptions eval_options;
   eval_options.targets = sprung::coordinator::ParseTargets(workers);

@@ -7,9 +7,8 @@
 #include "absl/strings/match.h"
 #include "absl/strings/numbers.h"
 #include "absl/strings/str_cat.h"
-#include "common/field_error.h"
 #include "common/status_macros.h"
-#include "coordinator/algorithms/factory.h"
+#include "coordinator/service/plan_common.h"
 #include "coordinator/service/plan_kinds.h"
 #include "worker/service/convert.h"
 #include "worker/sim/evaluate.h"
@@ -17,8 +16,6 @@
 
 namespace sprung::coordinator {
 namespace {
-
-bool Finite(double v) { return std::isfinite(v); }
 
 // The evaluation input lists objectives' metrics first, then constraints', then the extra
 // ones; sim::Prepare names them "metrics[k]", which this maps back to the spec's own field.
@@ -169,110 +166,10 @@ absl::Status CheckGoals(const v1::StudySpec& spec, const SpecLimits& limits, Stu
   }
   for (int i = 0; i < spec.metrics_size(); ++i) {
     sim::MetricSpec m = worker::ToSim(spec.metrics(i));
-    if (m.name.empty()) m.name = absl::StrCat(m.scenario, m.scenario.empty() ? "" : "/", m.output,
-                                              "/", m.kind);
+    m.name = MetricName(m);
     SPRUNG_RETURN_IF_ERROR(claim(absl::StrCat("metrics[", i, "].name"), m.name));
     input->metrics.push_back(std::move(m));
   }
-  return absl::OkStatus();
-}
-
-}  // namespace
-
-absl::StatusOr<MigaOptions> MigaFromSpec(const v1::MigaOptions& o, const std::string& field,
-                                         const v1::StudySpec& spec, const StudyPlan& plan) {
-  MigaOptions opt;
-  if (o.has_islands()) opt.num_islands = o.islands();
-  if (o.has_subpopulation_size()) opt.subpopulation_size = o.subpopulation_size();
-  if (o.has_generations()) opt.generations = o.generations();
-  if (o.has_crossover_rate()) opt.crossover_rate = o.crossover_rate();
-  if (o.has_mutation_rate()) opt.mutation_rate = o.mutation_rate();
-  if (o.has_migration_rate()) opt.migration_rate = o.migration_rate();
-  if (o.has_migration_interval()) opt.migration_interval = o.migration_interval();
-  if (o.has_elite_size()) opt.elite_size = o.elite_size();
-  if (o.has_relative_tournament_size()) {
-    opt.relative_tournament_size = o.relative_tournament_size();
-  }
-  opt.constraint_handling = o.constraint_handling() == v1::MigaOptions::FEASIBILITY
-                                ? ConstraintHandling::kFeasibility
-                                : ConstraintHandling::kPenalty;
-  if (o.has_penalty_base()) opt.penalty_base = o.penalty_base();
-  if (o.has_penalty_multiplier()) opt.penalty_multiplier = o.penalty_multiplier();
-  if (o.has_penalty_exponent()) opt.penalty_exponent = o.penalty_exponent();
-  if (o.has_gene_size()) opt.gene_size = o.gene_size();
-  if (o.has_gray_code()) opt.gray_code = o.gray_code();
-  for (const auto& d : plan.objectives) opt.objective_weights.push_back(d.weight);
-  for (int i = 0; i < spec.constraints_size(); ++i) {
-    const auto& c = spec.constraints(i);
-    opt.constraint_weights.push_back(c.has_weight() ? c.weight() : 1.0);
-    opt.constraint_scales.push_back(c.has_scale() ? c.scale() : 1.0);
-  }
-  opt.seed = spec.seed();
-  absl::Status s = opt.Validate();
-  if (!s.ok()) return WithPrefix(s, field);
-  return opt;
-}
-
-namespace {
-
-absl::Status BuildAlgorithm(const v1::StudySpec& spec, const SpecLimits& limits,
-                            StudyPlan* plan) {
-  const uint64_t seed = spec.seed();
-  AlgorithmOptions options;
-  const bool use_nsga2 = spec.algorithm().has_nsga2() ||
-                         (!spec.algorithm().has_miga() && spec.objectives_size() > 1);
-  if (use_nsga2) {
-    const v1::Nsga2Options& o = spec.algorithm().nsga2();
-    Nsga2Options opt;
-    if (o.has_population_size()) opt.population_size = o.population_size();
-    if (o.has_generations()) opt.generations = o.generations();
-    if (o.has_crossover_probability()) opt.crossover_probability = o.crossover_probability();
-    if (o.has_eta_c()) opt.crossover_eta = o.eta_c();
-    if (o.has_mutation_probability()) opt.mutation_probability = o.mutation_probability();
-    if (o.has_eta_m()) opt.mutation_eta = o.eta_m();
-    if (o.has_islands()) opt.num_islands = o.islands();
-    if (o.has_migration_interval()) opt.migration_interval = o.migration_interval();
-    if (o.has_migrants()) opt.migrants = o.migrants();
-    opt.seed = seed;
-    absl::Status s = opt.Validate();
-    if (!s.ok()) return WithPrefix(s, "algorithm.nsga2.");
-    if (opt.population_size > limits.max_population) {
-      return FieldError("algorithm.nsga2.population_size", "over the limit");
-    }
-    const int64_t per_gen = int64_t{opt.population_size} * opt.num_islands;
-    plan->evaluations_total =
-        WholeGenerations(per_gen * opt.generations, per_gen, spec.max_evaluations());
-    options.name = "nsga2";
-    options.nsga2 = opt;
-  } else {
-    SPRUNG_ASSIGN_OR_RETURN(MigaOptions opt,
-                            MigaFromSpec(spec.algorithm().miga(), "algorithm.miga.", spec, *plan));
-    const int64_t per_gen = int64_t{opt.subpopulation_size} * opt.num_islands;
-    if (per_gen > limits.max_population) {
-      return FieldError("algorithm.miga", "islands * subpopulation_size over the limit");
-    }
-    plan->evaluations_total =
-        WholeGenerations(per_gen * opt.generations, per_gen, spec.max_evaluations());
-    options.name = "miga";
-    options.miga = opt;
-  }
-  plan->make_algorithm = [problem = plan->problem, options] {
-    return CreateAlgorithm(problem, options);
-  };
-  if (plan->evaluations_total <= 0) {
-    return FieldError("max_evaluations",
-                      absl::StrCat(spec.max_evaluations(), " is less than one generation"));
-  }
-  // The budget limit holds whether it is given or implied by the generations.
-  if (plan->evaluations_total > limits.max_evaluations) {
-    return FieldError(
-        absl::StrCat("algorithm.", options.name, ".generations"),
-        absl::StrCat("imply ", plan->evaluations_total, " evaluations, over the limit of ",
-                     limits.max_evaluations, " (lower them or set max_evaluations)"));
-  }
-  // Build one now so problems the options cannot see (population vs. variables) show here.
-  auto probe = plan->make_algorithm();
-  if (!probe.ok()) return WithPrefix(probe.status(), "algorithm: ");
   return absl::OkStatus();
 }
 
@@ -304,8 +201,10 @@ absl::StatusOr<std::unique_ptr<StudyPlan>> BuildStudyPlan(const v1::StudySpec& s
   for (const auto& s : spec.scenarios()) input->scenarios.push_back(worker::ToSim(s));
   SPRUNG_RETURN_IF_ERROR(CheckGoals(spec, limits, plan.get(), input.get()));
 
-  auto prepared = sim::Prepare(*input);
-  if (!prepared.ok()) return RenameMetricField(prepared.status(), spec);
+  // Prepare checks the model, scenarios and metrics without simulating.
+  if (auto prepared = sim::Prepare(*input); !prepared.ok()) {
+    return RenameMetricField(prepared.status(), spec);
+  }
   SPRUNG_ASSIGN_OR_RETURN(auto compiled, sim::CompiledModel::Compile(input->model));
   if (spec.algorithm().has_sweep()) {
     // A sweep's variables are its axes' and held parameters (BuildSweep).
@@ -316,13 +215,6 @@ absl::StatusOr<std::unique_ptr<StudyPlan>> BuildStudyPlan(const v1::StudySpec& s
     }
   } else {
     SPRUNG_RETURN_IF_ERROR(CheckVariables(spec, *compiled, limits, &plan->problem.variables));
-  }
-
-  // The nominal design must be valid: a refused fixed value (a negative mass in
-  // model.parameters, a duration over the limits) fails here, not in every evaluation.
-  sim::CandidateResult nominal = (*prepared)->Evaluate(sim::Candidate{"nominal", {}});
-  if (nominal.status == sim::EvaluationStatus::kInvalid) {
-    return FieldError("model", nominal.message);
   }
 
   plan->problem.num_objectives = spec.objectives_size();
@@ -350,10 +242,20 @@ absl::StatusOr<std::unique_ptr<StudyPlan>> BuildStudyPlan(const v1::StudySpec& s
   } else if (algorithm.has_sweep()) {
     SPRUNG_RETURN_IF_ERROR(BuildSweep(spec, limits, *compiled, plan.get()));
   } else {
-    SPRUNG_RETURN_IF_ERROR(BuildAlgorithm(spec, limits, plan.get()));
+    SPRUNG_RETURN_IF_ERROR(BuildSearch(spec, limits, plan.get()));
   }
   SPRUNG_RETURN_IF_ERROR(BuildValidation(spec, plan.get()));
   return plan;
+}
+
+absl::Status CheckNominalDesign(const StudyPlan& plan) {
+  if (!plan.input) return absl::OkStatus();  // an identification study checks its own model
+  SPRUNG_ASSIGN_OR_RETURN(auto prepared, sim::Prepare(*plan.input));
+  const sim::CandidateResult nominal = prepared->Evaluate(sim::Candidate{"nominal", {}});
+  if (nominal.status == sim::EvaluationStatus::kInvalid) {
+    return FieldError("model", nominal.message);
+  }
+  return absl::OkStatus();
 }
 
 }  // namespace sprung::coordinator

@@ -46,5 +46,28 @@ TEST(PlanBudget, ABudgetWithinTheLimitIsAcceptedAndCapsTheGenerations) {
   EXPECT_EQ((*plain)->evaluations_total, 24);
 }
 
+// Building simulates nothing: a nominal design the model refuses (a negative mass) is found
+// only by CheckNominalDesign, which names the model.
+TEST(PlanNominal, BuildingAcceptsWhatOnlyTheNominalSimulationRefuses) {
+  v1::StudySpec spec;
+  const std::string text = R"({"model": {"topology": "quarter_car", "parameters": {"ms": -10}},
+    "variables": [{"name": "ks", "lower": 10000, "upper": 30000}],
+    "scenarios": [{"name": "s", "duration": 1, "sample_rate": 100, "excitation": {"type": "sine",
+                   "parameters": {"amplitude": 0.01, "frequency": 1.5}}}],
+    "objectives": [{"name": "acc", "metric": {"output": "body_acc", "kind": "rms"}}]})";
+  ASSERT_TRUE(google::protobuf::util::JsonStringToMessage(text, &spec).ok());
+  auto plan = BuildStudyPlan(spec, "s");
+  ASSERT_TRUE(plan.ok()) << plan.status();
+  const absl::Status nominal = CheckNominalDesign(**plan);
+  EXPECT_EQ(nominal.code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_THAT(std::string(nominal.message()), HasSubstr("model: "));
+  EXPECT_THAT(std::string(nominal.message()), HasSubstr("ms"));
+
+  (*spec.mutable_model()->mutable_parameters())["ms"] = 300;
+  auto good = BuildStudyPlan(spec, "s");
+  ASSERT_TRUE(good.ok()) << good.status();
+  EXPECT_TRUE(CheckNominalDesign(**good).ok());
+}
+
 }  // namespace
 }  // namespace sprung::coordinator

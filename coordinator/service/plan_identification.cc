@@ -5,6 +5,7 @@
 #include "coordinator/identification/identify.h"
 #include "coordinator/identification/io/spec_proto.h"
 #include "coordinator/identification/simulation.h"
+#include "coordinator/service/plan_common.h"
 #include "coordinator/service/plan_kinds.h"
 
 namespace sprung::coordinator {

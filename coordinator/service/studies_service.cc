@@ -9,7 +9,7 @@
 #include "boost/asio/post.hpp"
 #include "common/security/token_auth.h"
 #include "common/status_macros.h"
-#include "coordinator/service/plan_kinds.h"
+#include "coordinator/service/plan_decision.h"
 #include "coordinator/service/study_convert.h"
 #include "coordinator/study/decision.h"
 #include "coordinator/study/study_finish.h"
@@ -55,6 +55,7 @@ absl::StatusOr<v1::Study> StudiesService::DoCreate(const v1::StudySpec& spec,
                                                    const std::string& owner) {
   const std::string id = NewStudyId();
   SPRUNG_ASSIGN_OR_RETURN(auto plan, BuildStudyPlan(spec, id, options_.limits));
+  SPRUNG_RETURN_IF_ERROR(CheckNominalDesign(*plan));
 
   storage::StudyRecord record;
   record.id = id;
@@ -102,13 +103,9 @@ absl::StatusOr<v1::Decision> StudiesService::DoDecide(const v1::DecideRequest& r
   SPRUNG_ASSIGN_OR_RETURN(storage::StudyRecord record, LookupStudy(request.id(), caller));
   v1::StudySpec spec;
   if (!spec.ParseFromString(record.spec)) return absl::DataLossError("stored spec cannot be parsed");
-  auto plan = BuildStudyPlan(spec, record.id, options_.limits);
-  if (!plan.ok()) {
-    return absl::FailedPreconditionError(
-        absl::StrCat("the stored spec no longer validates: ", plan.status().message()));
-  }
+  // The criteria need only the study's names, not its plan (nothing is compiled or simulated).
   SPRUNG_ASSIGN_OR_RETURN(DecisionDef def,
-                          BuildDecision(request.decision(), "decision", spec, **plan));
+                          BuildDecision(request.decision(), "decision", NamesOf(spec)));
   SPRUNG_ASSIGN_OR_RETURN(auto candidates, def.from_front ? LoadFront(store_, record.id)
                                                           : LoadEvaluations(store_, record.id));
   SPRUNG_ASSIGN_OR_RETURN(DecisionOutcome outcome, RunDecision(def, candidates));

@@ -1,4 +1,5 @@
-// The "doe" analysis: seed 003's regression and ANOVA of every response over the stored runs.
+// The "doe" analysis: the quarter-car rig's regression (docs/references.md, 003) and ANOVA of every
+// response over the stored runs.
 #include "absl/strings/str_cat.h"
 #include "common/status_macros.h"
 #include "coordinator/analysis/analysis_json.h"

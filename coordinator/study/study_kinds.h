@@ -1,8 +1,9 @@
-// The study types beyond a plain NSGA-II / MIGA search (issue 5), in plain types: weighting
-// studies (seed 000), designed experiments (seed 003), one-at-a-time sweeps and TOPSIS
-// decisions (seed 004), and validation on other scenarios (seed 002). coordinator/service
-// builds them from the StudySpec; the runner's finishing step (study_finish.h) turns the
-// stored evaluations into the analyses they describe.
+// The study types beyond a plain NSGA-II / MIGA search, in plain types: weighting studies (Kaldas
+// et al.), designed experiments (the quarter-car rig's full factorial), one-at-a-time sweeps and
+// TOPSIS decisions (the sports-car study), and validation on other scenarios (the cab-matching
+// study); docs/references.md, 000, 003, 004 and 002. coordinator/service builds them from the
+// StudySpec; the runner's finishing step (study_finish.h) turns the stored evaluations into the
+// analyses they describe.
 #ifndef SPRUNG_COORDINATOR_STUDY_STUDY_KINDS_H_
 #define SPRUNG_COORDINATOR_STUDY_STUDY_KINDS_H_
 

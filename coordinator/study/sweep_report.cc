@@ -1,4 +1,5 @@
-// The "sweep" analysis: seed 004's table, one row per candidate, and its TOPSIS decisions.
+// The "sweep" analysis: the sports-car study's table (docs/references.md, 004), one row per
+// candidate, and its TOPSIS decisions.
 #include "absl/strings/str_cat.h"
 #include "common/status_macros.h"
 #include "coordinator/study/decision.h"

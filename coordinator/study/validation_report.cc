@@ -1,5 +1,5 @@
-// The "validation" analysis: seed 002's Tables 12-14, the nominal design against the chosen
-// designs on every validation scenario, with the checks.
+// The "validation" analysis: the cab-matching paper's Tables 12-14 (docs/references.md, 002), the
+// nominal design against the chosen designs on every validation scenario, with the checks.
 #include <cmath>
 #include <limits>
 

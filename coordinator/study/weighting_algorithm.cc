@@ -3,6 +3,7 @@
 #include <utility>
 
 #include "absl/strings/str_cat.h"
+#include "common/status_macros.h"
 #include "coordinator/algorithms/factory.h"
 #include "coordinator/algorithms/state_codec.h"
 #include "nlohmann/json.hpp"
@@ -102,8 +103,7 @@ absl::Status WeightingAlgorithm::Restore(const std::string& state) {
       return absl::InvalidArgumentError("checkpoint is not of this weighting study");
     }
     for (size_t k = 0; k < inner_.size(); ++k) {
-      absl::Status s = inner_[k]->Restore(j.at("inner")[k].get<std::string>());
-      if (!s.ok()) return s;
+      SPRUNG_RETURN_IF_ERROR(inner_[k]->Restore(j.at("inner")[k].get<std::string>()));
     }
     generation_ = j.at("generation").get<int>();
     asked_.assign(inner_.size(), false);

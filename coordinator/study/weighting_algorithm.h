@@ -1,9 +1,9 @@
-// WeightingAlgorithm: seed 000's weighting study as one Algorithm. It runs one inner
-// single-objective optimiser (MIGA) per weight vector, each minimising sum_i w_ki q_i, and
-// asks all of them together each generation, so the runner sends every weight vector's
-// candidates to the shared workers at once. Inner evaluation i of vector k is study
-// evaluation i * K + k (so k = eval_id mod K). The front is each vector's best point, in
-// vector order (the table of optima). Checkpoints hold every inner checkpoint.
+// WeightingAlgorithm: Kaldas et al.'s weighting study (docs/references.md, 000) as one
+// Algorithm. It runs one inner single-objective optimiser (MIGA) per weight vector, each
+// minimising sum_i w_ki q_i, and asks all of them together each generation, so the runner
+// sends every weight vector's candidates to the shared workers at once. Inner evaluation i of
+// vector k is study evaluation i * K + k (so k = eval_id mod K). The front is each vector's
+// best point, in vector order (the table of optima). Checkpoints hold every inner checkpoint.
 #ifndef SPRUNG_COORDINATOR_STUDY_WEIGHTING_ALGORITHM_H_
 #define SPRUNG_COORDINATOR_STUDY_WEIGHTING_ALGORITHM_H_
 

@@ -1,4 +1,5 @@
-// The "weighting" analysis: seed 000's table of optima, one row per weight vector.
+// The "weighting" analysis: Kaldas et al.'s table of optima (docs/references.md, 000), one row per
+// weight vector.
 #include <cmath>
 
 #include "absl/strings/str_cat.h"

@@ -11,6 +11,7 @@
 #include "absl/strings/str_split.h"
 #include "absl/strings/strip.h"
 #include "absl/synchronization/mutex.h"
+#include "common/status_macros.h"
 #include "coordinator/dispatch/batch_size.h"
 #include "grpcpp/grpcpp.h"
 #include "sprung/v1/simulator.grpc.pb.h"
@@ -420,8 +421,7 @@ absl::StatusOr<std::vector<Outcome>> GrpcEvaluator::Impl::Evaluate(
 
 absl::StatusOr<std::unique_ptr<GrpcEvaluator>> GrpcEvaluator::Create(
     GrpcEvaluatorOptions options) {
-  absl::Status s = options.Validate();
-  if (!s.ok()) return s;
+  SPRUNG_RETURN_IF_ERROR(options.Validate());
   return std::unique_ptr<GrpcEvaluator>(
       new GrpcEvaluator(std::make_unique<Impl>(std::move(options))));
 }

@@ -1,10 +1,10 @@
-#include "coordinator/http/metered_study_store.h"
+#include "coordinator/metered_store/metered_study_store.h"
 
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "storage/memory/memory_study_store.h"
 
-namespace sprung::http {
+namespace sprung::coordinator {
 namespace {
 
 using ::testing::HasSubstr;
@@ -56,4 +56,4 @@ TEST(MeteredStudyStore, AFailedCommitCountsAnErrorAndNoEvaluations) {
 }
 
 }  // namespace
-}  // namespace sprung::http
+}  // namespace sprung::coordinator

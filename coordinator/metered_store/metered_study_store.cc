@@ -1,11 +1,11 @@
-#include "coordinator/http/metered_study_store.h"
+#include "coordinator/metered_store/metered_study_store.h"
 
 #include <chrono>
 
 #include "absl/strings/str_replace.h"
 #include "spdlog/spdlog.h"
 
-namespace sprung::http {
+namespace sprung::coordinator {
 
 namespace {
 
@@ -145,4 +145,4 @@ absl::StatusOr<std::vector<storage::DecisionRecord>> MeteredStudyStore::ListDeci
   return inner_->ListDecisions(study_id);
 }
 
-}  // namespace sprung::http
+}  // namespace sprung::coordinator

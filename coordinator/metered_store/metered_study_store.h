@@ -8,8 +8,8 @@
 // (debug level) and every failed write (warning), so a study's life can be followed by id.
 //
 // Thread-safe as the wrapped store is. Borrows `inner` and `registry`; both must outlive it.
-#ifndef SPRUNG_COORDINATOR_HTTP_METERED_STUDY_STORE_H_
-#define SPRUNG_COORDINATOR_HTTP_METERED_STUDY_STORE_H_
+#ifndef SPRUNG_COORDINATOR_METERED_STORE_METERED_STUDY_STORE_H_
+#define SPRUNG_COORDINATOR_METERED_STORE_METERED_STUDY_STORE_H_
 
 #include <functional>
 #include <map>
@@ -18,7 +18,7 @@
 #include "coordinator/metrics/registry.h"
 #include "storage/study_store.h"
 
-namespace sprung::http {
+namespace sprung::coordinator {
 
 class MeteredStudyStore : public storage::StudyStore {
  public:
@@ -60,6 +60,6 @@ class MeteredStudyStore : public storage::StudyStore {
   metrics::Counter* evaluations_failed_;
 };
 
-}  // namespace sprung::http
+}  // namespace sprung::coordinator
 
-#endif  // SPRUNG_COORDINATOR_HTTP_METERED_STUDY_STORE_H_
+#endif  // SPRUNG_COORDINATOR_METERED_STORE_METERED_STUDY_STORE_H_
