@@ -29,6 +29,7 @@ find_package(CLI11 REQUIRED)
 find_package(benchmark REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 find_package(spdlog REQUIRED)
+find_package(NLopt REQUIRED)
 
 include(CTest)
 include(GoogleTest)
