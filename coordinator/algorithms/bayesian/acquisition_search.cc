@@ -75,9 +75,8 @@ AcquisitionMaximum MaximizeAcquisition(
   }
   std::vector<size_t> order(screened.size());
   std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
-    return screened[a].value > screened[b].value;
-  });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](size_t a, size_t b) { return screened[a].value > screened[b].value; });
   Scored best = screened[order.front()];
   const size_t starts = std::min(order.size(), static_cast<size_t>(options.refine_starts));
   const std::vector<double> lower(static_cast<size_t>(d), 0.0);

@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "Eigen/Core"
-#include "coordinator/algorithms/algorithm.h"
 #include "common/random.h"
+#include "coordinator/algorithms/algorithm.h"
 
 namespace sprung::coordinator {
 
@@ -23,7 +23,7 @@ struct AcquisitionSearchOptions {
 };
 
 struct AcquisitionMaximum {
-  Eigen::VectorXd u;  // snapped, in the unit box
+  Eigen::VectorXd u;   // snapped, in the unit box
   double value = 0.0;  // may be -infinity when the acquisition vanishes everywhere screened
 };
 

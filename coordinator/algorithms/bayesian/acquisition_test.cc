@@ -12,7 +12,8 @@ namespace {
 // three digits of nineteen, leaving a reference far more accurate than a double.
 double LogHLongDouble(double z) {
   const long double zl = z;
-  const long double pdf = std::exp(-0.5L * zl * zl) / std::sqrt(2.0L * std::numbers::pi_v<long double>);
+  const long double pdf =
+      std::exp(-0.5L * zl * zl) / std::sqrt(2.0L * std::numbers::pi_v<long double>);
   const long double cdf = 0.5L * std::erfc(-zl / std::sqrt(2.0L));
   return static_cast<double>(std::log(pdf + zl * cdf));
 }
@@ -61,8 +62,10 @@ TEST(LogNormalCdf, MatchesErfcAndStaysAccurateInTheFarTail) {
     EXPECT_NEAR(LogNormalCdf(z), std::log(0.5 * std::erfc(-z / std::sqrt(2.0))), 1e-12) << z;
   }
   for (double z : {-20.0, -25.0, -30.0}) {
-    const long double ref = std::log(0.5L * std::erfc(-static_cast<long double>(z) / std::sqrt(2.0L)));
-    EXPECT_NEAR(LogNormalCdf(z), static_cast<double>(ref), 1e-12 * std::abs(static_cast<double>(ref)));
+    const long double ref =
+        std::log(0.5L * std::erfc(-static_cast<long double>(z) / std::sqrt(2.0L)));
+    EXPECT_NEAR(LogNormalCdf(z), static_cast<double>(ref),
+                1e-12 * std::abs(static_cast<double>(ref)));
   }
   EXPECT_TRUE(std::isfinite(LogNormalCdf(-100.0)));
 }

@@ -75,18 +75,19 @@ absl::Status BayesianOptions::Validate() const {
 }
 
 json BayesianOptions::ToJson() const {
-  return json{{"max_evaluations", max_evaluations},
-              {"batch_size", batch_size},
-              {"initial_points", initial_points.has_value() ? json(*initial_points) : json(nullptr)},
-              {"max_gp_points", max_gp_points},
-              {"refit_interval", refit_interval},
-              {"hyper_starts", hyper_starts},
-              {"hyper_max_evaluations", hyper_max_evaluations},
-              {"num_candidates", num_candidates},
-              {"refine_starts", refine_starts},
-              {"refine_max_evaluations", refine_max_evaluations},
-              {"mc_samples", mc_samples},
-              {"seed", seed}};
+  return json{
+      {"max_evaluations", max_evaluations},
+      {"batch_size", batch_size},
+      {"initial_points", initial_points.has_value() ? json(*initial_points) : json(nullptr)},
+      {"max_gp_points", max_gp_points},
+      {"refit_interval", refit_interval},
+      {"hyper_starts", hyper_starts},
+      {"hyper_max_evaluations", hyper_max_evaluations},
+      {"num_candidates", num_candidates},
+      {"refine_starts", refine_starts},
+      {"refine_max_evaluations", refine_max_evaluations},
+      {"mc_samples", mc_samples},
+      {"seed", seed}};
 }
 
 absl::StatusOr<std::unique_ptr<BayesianOptimizer>> BayesianOptimizer::Create(
@@ -118,9 +119,8 @@ absl::Status BayesianOptimizer::Seed(
     const auto& [x, r] = prior[i];
     const std::string where = absl::StrCat("Seed: prior[", i, "]");
     if (x.size() != problem_.variables.size()) {
-      return absl::InvalidArgumentError(absl::StrCat(where, " has ", x.size(),
-                                                     " variables, the problem has ",
-                                                     problem_.variables.size()));
+      return absl::InvalidArgumentError(absl::StrCat(
+          where, " has ", x.size(), " variables, the problem has ", problem_.variables.size()));
     }
     for (double v : x) {
       if (!std::isfinite(v)) {
@@ -178,7 +178,8 @@ std::vector<CandidatePoint> BayesianOptimizer::InitialDesign(int count) {
 std::vector<CandidatePoint> BayesianOptimizer::RandomBatch(int count) {
   std::vector<CandidatePoint> batch;
   for (int k = 0; k < count; ++k) {
-    batch.push_back(CandidatePoint{next_id_++, generation_, 0, RandomPoint(problem_.variables, rng_)});
+    batch.push_back(
+        CandidatePoint{next_id_++, generation_, 0, RandomPoint(problem_.variables, rng_)});
   }
   return batch;
 }
@@ -334,9 +335,9 @@ std::vector<CandidatePoint> BayesianOptimizer::ModelBatch(int count) {
     const double log_pof = predict(u);
     if (!has_feasible || log_pof == -kInf) return log_pof;
     if (m == 1) return LogExpectedImprovement(mean[0], sd[0], best) + log_pof;
-    const double ehvi = m == 2 ? ExpectedHypervolumeImprovement2D(front, reference, mean, sd)
-                               : MonteCarloHypervolumeImprovement(front, reference, mean, sd,
-                                                                  normals);
+    const double ehvi = m == 2
+                            ? ExpectedHypervolumeImprovement2D(front, reference, mean, sd)
+                            : MonteCarloHypervolumeImprovement(front, reference, mean, sd, normals);
     return std::log(ehvi) + log_pof;
   };
   // Where the acquisition vanishes everywhere screened (EHVI underflows far behind a front

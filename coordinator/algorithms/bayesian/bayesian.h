@@ -61,9 +61,9 @@
 #include "Eigen/Core"
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
+#include "common/random.h"
 #include "coordinator/algorithms/algorithm.h"
 #include "coordinator/algorithms/pareto.h"
-#include "common/random.h"
 #include "nlohmann/json.hpp"
 
 namespace sprung::coordinator {
@@ -115,8 +115,8 @@ class BayesianOptimizer final : public Algorithm {
  public:
   // INVALID_ARGUMENT when the options or the problem are invalid (ValidateProblem), or the
   // problem has more than 3 objectives.
-  static absl::StatusOr<std::unique_ptr<BayesianOptimizer>> Create(
-      const Problem& problem, const BayesianOptions& options);
+  static absl::StatusOr<std::unique_ptr<BayesianOptimizer>> Create(const Problem& problem,
+                                                                   const BayesianOptions& options);
 
   // Warm start: adds points evaluated elsewhere (an earlier study of the same problem) to the
   // model, in the order given, before the first Ask. They shrink the initial design (by the

@@ -279,8 +279,7 @@ TEST(BayesianOptimizer, IntegerAndLevelVariablesAreProposedOnTheirValues) {
   auto bo = Make(p.problem, FastOptions(25));
   for (const CandidatePoint& c : RunToDone(*bo, p)) {
     EXPECT_EQ(c.x[0], std::round(c.x[0])) << c.id;
-    EXPECT_THAT((std::vector<double>{10.0, 15.0, 25.0, 40.0}), ::testing::Contains(c.x[1]))
-        << c.id;
+    EXPECT_THAT((std::vector<double>{10.0, 15.0, 25.0, 40.0}), ::testing::Contains(c.x[1])) << c.id;
   }
   const std::vector<FrontMember> front = bo->Front();
   ASSERT_EQ(front.size(), 1u);

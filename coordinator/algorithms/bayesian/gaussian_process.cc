@@ -59,16 +59,16 @@ double LogMarginalLikelihood(const Eigen::MatrixXd& x, const Eigen::VectorXd& y,
   // which vanishes on the diagonal; off-diagonal pairs are counted twice by symmetry.
   for (Eigen::Index a = 0; a < n; ++a) {
     for (Eigen::Index b = 0; b < a; ++b) {
-      const Eigen::ArrayXd d2 = (x.row(a) - x.row(b)).transpose().array().square() *
-                                p.inverse_squared_lengths.array();
+      const Eigen::ArrayXd d2 =
+          (x.row(a) - x.row(b)).transpose().array().square() * p.inverse_squared_lengths.array();
       const double r = std::sqrt(d2.sum());
-      const double common = p.signal_variance * (5.0 / 3.0) * (1.0 + kSqrt5 * r) *
-                            std::exp(-kSqrt5 * r) * w(a, b);
+      const double common =
+          p.signal_variance * (5.0 / 3.0) * (1.0 + kSqrt5 * r) * std::exp(-kSqrt5 * r) * w(a, b);
       gradient->head(d) += (common * d2).matrix();
     }
   }
   // The factor 2 of the symmetric pairs cancels the 1/2 of the trace formula.
-  (*gradient)[d] = 0.5 * (w.array() * kf.array()).sum();  // dK/d log s2 = Kf
+  (*gradient)[d] = 0.5 * (w.array() * kf.array()).sum();    // dK/d log s2 = Kf
   (*gradient)[d + 1] = 0.5 * p.noise_variance * w.trace();  // dK/d log noise = noise I
   return lml;
 }

@@ -55,7 +55,8 @@ double FiniteDifference(const Eigen::MatrixXd& x, const Eigen::VectorXd& y,
   Eigen::VectorXd minus = theta;
   plus[j] += h;
   minus[j] -= h;
-  return (LogMarginalLikelihood(x, y, plus, nullptr) - LogMarginalLikelihood(x, y, minus, nullptr)) /
+  return (LogMarginalLikelihood(x, y, plus, nullptr) -
+          LogMarginalLikelihood(x, y, minus, nullptr)) /
          (2.0 * h);
 }
 

@@ -80,8 +80,8 @@ double HypervolumeImprovement(const std::vector<std::vector<double>>& front,
     if (inside) clipped.push_back(std::move(q));
   }
   if (clipped.empty()) return box;
-  const double covered = m == 2 ? Hypervolume2D(clipped, reference)
-                                : Hypervolume(clipped, reference).value_or(0.0);
+  const double covered =
+      m == 2 ? Hypervolume2D(clipped, reference) : Hypervolume(clipped, reference).value_or(0.0);
   return std::max(box - covered, 0.0);
 }
 

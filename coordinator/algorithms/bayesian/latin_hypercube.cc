@@ -24,8 +24,8 @@ std::vector<std::vector<double>> LatinHypercube(int n, int d, Random& rng) {
   return points;
 }
 
-std::vector<std::vector<double>> LatinHypercubeDesign(const std::vector<Variable>& variables,
-                                                      int n, Random& rng) {
+std::vector<std::vector<double>> LatinHypercubeDesign(const std::vector<Variable>& variables, int n,
+                                                      Random& rng) {
   std::vector<std::vector<double>> points =
       LatinHypercube(n, static_cast<int>(variables.size()), rng);
   for (std::vector<double>& p : points) {

@@ -6,8 +6,8 @@
 
 #include <vector>
 
-#include "coordinator/algorithms/algorithm.h"
 #include "common/random.h"
+#include "coordinator/algorithms/algorithm.h"
 
 namespace sprung::coordinator {
 
@@ -19,8 +19,8 @@ std::vector<std::vector<double>> LatinHypercube(int n, int d, Random& rng);
 // The same design on a problem's variables: continuous ones scaled to [lower, upper]; integer
 // and level variables take the value whose equal share of [0, 1) the coordinate falls in, so
 // their values are stratified too (each drawn about n / (number of values) times).
-std::vector<std::vector<double>> LatinHypercubeDesign(const std::vector<Variable>& variables,
-                                                      int n, Random& rng);
+std::vector<std::vector<double>> LatinHypercubeDesign(const std::vector<Variable>& variables, int n,
+                                                      Random& rng);
 
 }  // namespace sprung::coordinator
 

@@ -17,6 +17,7 @@ namespace sprung::coordinator {
 namespace {
 
 using bayesian_test::BraninProblem;
+using bayesian_test::EvaluateCandidate;
 using bayesian_test::GramacyProblem;
 using bayesian_test::Hartmann6Problem;
 using bayesian_test::RandomSearchBest;
@@ -102,6 +103,59 @@ TEST(BayesianSurvey, DISABLED_PrintsZdt1HypervolumePerSeed) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::printf("zdt1 seed %d: BO %.4f (%.1f s), random %.4f\n", s, bo, secs,
                 RandomSearchZdt1Hypervolume(100, s));
+  }
+}
+
+// Prints the time of each Ask with the default options on Hartmann-6: a default run of 60
+// evaluations, then Asks above the cost cap (a 600-point warm start, so the GPs hold 500).
+TEST(BayesianSurvey, DISABLED_PrintsAskTimesWithDefaultOptions) {
+  const TestProblem p = Hartmann6Problem();
+  auto time_asks = [&](BayesianOptimizer& bo, const char* label) {
+    while (!bo.Done()) {
+      const auto start = std::chrono::steady_clock::now();
+      const std::vector<CandidatePoint> batch = bo.Ask();
+      const double secs =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      std::printf("%s ask %d (%zu points): %.3f s\n", label, bo.Generation(), batch.size(), secs);
+      std::vector<PointResult> results;
+      for (const CandidatePoint& c : batch) results.push_back(EvaluateCandidate(p, c));
+      ASSERT_TRUE(bo.Tell(results).ok());
+    }
+  };
+  BayesianOptions o;
+  o.max_evaluations = 60;
+  auto bo = BayesianOptimizer::Create(p.problem, o);
+  ASSERT_TRUE(bo.ok());
+  time_asks(**bo, "default");
+  std::printf("default best %.6f\n", (*bo)->Front()[0].objectives[0]);
+
+  Random rng(3);
+  std::vector<std::pair<std::vector<double>, PointResult>> prior;
+  for (int k = 0; k < 600; ++k) {
+    PointResult r;
+    r.id = k;
+    std::vector<double> x = RandomPoint(p.problem.variables, rng);
+    p.evaluate(x, r);
+    prior.emplace_back(std::move(x), r);
+  }
+  o.max_evaluations = 6;
+  auto capped = BayesianOptimizer::Create(p.problem, o);
+  ASSERT_TRUE(capped.ok());
+  ASSERT_TRUE((*capped)->Seed(prior).ok());
+  time_asks(**capped, "capped");
+}
+
+// Compares the default options with the tests' cheaper ones on Hartmann-6.
+TEST(BayesianSurvey, DISABLED_PrintsDefaultAgainstTestOptions) {
+  const TestProblem p = Hartmann6Problem();
+  for (int budget : {60, 120}) {
+    for (uint64_t s = 0; s <= 4; ++s) {
+      BayesianOptions d;
+      d.max_evaluations = budget;
+      d.seed = s;
+      std::printf("hartmann6 %d seed %d: default %.6f test %.6f\n", budget, static_cast<int>(s),
+                  BestFound(p, d), BestFound(p, TestOptions(budget, s)));
+    }
   }
 }
 

@@ -38,7 +38,8 @@ inline double Branin(double x1, double x2) {
 
 inline TestProblem BraninProblem() {
   TestProblem p;
-  p.problem.variables = {Variable{"x1", -5.0, 10.0, false, {}}, Variable{"x2", 0.0, 15.0, false, {}}};
+  p.problem.variables = {Variable{"x1", -5.0, 10.0, false, {}},
+                         Variable{"x2", 0.0, 15.0, false, {}}};
   p.evaluate = [](const std::vector<double>& x, PointResult& r) {
     r.objectives = {Branin(x[0], x[1])};
   };
