@@ -1,7 +1,8 @@
 // Gaussian-process Bayesian optimisation (Jones, Schonlau and Welch 1998, "Efficient global
 // optimization of expensive black-box functions") as an ask/tell Algorithm, for models too
 // expensive for a population method: it spends a few hundred evaluations where NSGA-II spends
-// tens of thousands, and pays for it with seconds of modelling per Ask.
+// tens of thousands, and pays for it in modelling: on Hartmann-6 with the default options an
+// Ask took 10-50 ms up to 60 points and 0.2 s (2 s when re-fitting) at the 500-point cap.
 //
 // Each output (objective and constraint violation) gets an independent Gaussian process with a
 // Matern 5/2 ARD kernel (Rasmussen and Williams 2006) over the variables mapped to the unit
@@ -34,6 +35,12 @@
 //     likelihood evaluation. Hyperparameters are re-optimised at every Ask while the GP holds
 //     at most 200 points; beyond that, every refit_interval-th Ask and from the previous
 //     optimum only (the others reuse it).
+//   - Violations arrive clamped at 0, so a violation GP sees every feasible point as 0 and
+//     gives P(feasible) of about 1/2 next to them: a common factor over the observed feasible
+//     region, so it does not distort the ranking there; it does favour unexplored regions the
+//     model thinks comfortably feasible, which is the exploration wanted.
+//   - A proposal identical to a known or already chosen point (possible only with integer or
+//     level variables) is replaced by a uniformly random point.
 //   - Multi-start: hyper_starts random starts (hyperparameter_fit.h's RandomTheta) plus the
 //     previous optimum (DefaultTheta before the first fit), hyper_max_evaluations each.
 //
