@@ -2,9 +2,7 @@
 // problems, each with a bound that a working Bayesian optimiser meets at the budget and random
 // search of the same budget does not (checked here too, over several seeds, so the bound is
 // known to discriminate).
-#include <chrono>
 #include <cstdio>
-#include <cstdlib>
 #include <limits>
 
 #include "coordinator/algorithms/bayesian/bayesian.h"
@@ -43,35 +41,6 @@ double BestFound(const TestProblem& p, const BayesianOptions& options) {
   return front.empty() ? std::numeric_limits<double>::infinity() : front.front().objectives[0];
 }
 
-// Prints, for seeds 1..SPRUNG_SURVEY_SEEDS (default 5), what BO and random search reach.
-// Run by hand: --gtest_also_run_disabled_tests --gtest_filter='*Survey*'.
-TEST(BayesianSurvey, DISABLED_PrintsBestValuesPerSeed) {
-  const char* env = std::getenv("SPRUNG_SURVEY_SEEDS");
-  const int seeds = env != nullptr ? std::atoi(env) : 5;
-  struct Case {
-    const char* name;
-    TestProblem problem;
-    int budget;
-    int batch;
-  };
-  const Case cases[] = {{"branin", BraninProblem(), 60, 1},
-                        {"hartmann6", Hartmann6Problem(), 120, 1},
-                        {"hartmann6 q=4", Hartmann6Problem(), 120, 4},
-                        {"gramacy", GramacyProblem(), 40, 1}};
-  for (const Case& c : cases) {
-    for (int s = 1; s <= seeds; ++s) {
-      BayesianOptions o = TestOptions(c.budget, s);
-      o.batch_size = c.batch;
-      const auto start = std::chrono::steady_clock::now();
-      const double bo = BestFound(c.problem, o);
-      const double secs =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      std::printf("%-14s seed %d: BO %.6f (%.1f s), random %.6f\n", c.name, s, bo, secs,
-                  RandomSearchBest(c.problem, c.budget, s));
-    }
-  }
-}
-
 // Hypervolume (reference (11, 11), as the NSGA-II tests use) of the feasible non-dominated
 // points among `evaluations` uniformly random points of ZDT1 with 6 variables.
 double RandomSearchZdt1Hypervolume(int evaluations, uint64_t seed) {
@@ -91,72 +60,6 @@ double BayesianZdt1Hypervolume(const BayesianOptions& options) {
   EXPECT_TRUE(bo.ok()) << bo.status();
   test_util::RunStudy(**bo, b);
   return test_util::FrontHypervolume(**bo, {11.0, 11.0});
-}
-
-TEST(BayesianSurvey, DISABLED_PrintsZdt1HypervolumePerSeed) {
-  const char* env = std::getenv("SPRUNG_SURVEY_SEEDS");
-  const int seeds = env != nullptr ? std::atoi(env) : 5;
-  for (int s = 1; s <= seeds; ++s) {
-    const auto start = std::chrono::steady_clock::now();
-    const double bo = BayesianZdt1Hypervolume(TestOptions(100, s));
-    const double secs =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::printf("zdt1 seed %d: BO %.4f (%.1f s), random %.4f\n", s, bo, secs,
-                RandomSearchZdt1Hypervolume(100, s));
-  }
-}
-
-// Prints the time of each Ask with the default options on Hartmann-6: a default run of 60
-// evaluations, then Asks above the cost cap (a 600-point warm start, so the GPs hold 500).
-TEST(BayesianSurvey, DISABLED_PrintsAskTimesWithDefaultOptions) {
-  const TestProblem p = Hartmann6Problem();
-  auto time_asks = [&](BayesianOptimizer& bo, const char* label) {
-    while (!bo.Done()) {
-      const auto start = std::chrono::steady_clock::now();
-      const std::vector<CandidatePoint> batch = bo.Ask();
-      const double secs =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      std::printf("%s ask %d (%zu points): %.3f s\n", label, bo.Generation(), batch.size(), secs);
-      std::vector<PointResult> results;
-      for (const CandidatePoint& c : batch) results.push_back(EvaluateCandidate(p, c));
-      ASSERT_TRUE(bo.Tell(results).ok());
-    }
-  };
-  BayesianOptions o;
-  o.max_evaluations = 60;
-  auto bo = BayesianOptimizer::Create(p.problem, o);
-  ASSERT_TRUE(bo.ok());
-  time_asks(**bo, "default");
-  std::printf("default best %.6f\n", (*bo)->Front()[0].objectives[0]);
-
-  Random rng(3);
-  std::vector<std::pair<std::vector<double>, PointResult>> prior;
-  for (int k = 0; k < 600; ++k) {
-    PointResult r;
-    r.id = k;
-    std::vector<double> x = RandomPoint(p.problem.variables, rng);
-    p.evaluate(x, r);
-    prior.emplace_back(std::move(x), r);
-  }
-  o.max_evaluations = 6;
-  auto capped = BayesianOptimizer::Create(p.problem, o);
-  ASSERT_TRUE(capped.ok());
-  ASSERT_TRUE((*capped)->Seed(prior).ok());
-  time_asks(**capped, "capped");
-}
-
-// Compares the default options with the tests' cheaper ones on Hartmann-6.
-TEST(BayesianSurvey, DISABLED_PrintsDefaultAgainstTestOptions) {
-  const TestProblem p = Hartmann6Problem();
-  for (int budget : {60, 120}) {
-    for (uint64_t s = 0; s <= 4; ++s) {
-      BayesianOptions d;
-      d.max_evaluations = budget;
-      d.seed = s;
-      std::printf("hartmann6 %d seed %d: default %.6f test %.6f\n", budget, static_cast<int>(s),
-                  BestFound(p, d), BestFound(p, TestOptions(budget, s)));
-    }
-  }
 }
 
 // Random search's best over seeds 1..10 at `budget` evaluations, the yardstick every bound below
