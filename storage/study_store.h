@@ -46,6 +46,8 @@ struct EvaluationRecord {
   int64_t eval_id = 0;
   int generation = 0;
   int island = 0;
+  // An identification study's loop step (0: the nominal model); unset for every other kind.
+  std::optional<int> step;
   std::map<std::string, double> params;
   std::vector<double> objectives;
   std::vector<double> constraints;
@@ -74,7 +76,9 @@ struct GenerationCommit {
   int generation = 0;
   std::vector<EvaluationRecord> evaluations;
   std::optional<FrontRecord> front;
-  CheckpointRecord checkpoint;
+  // Unset: the generation stores no checkpoint and LatestCheckpoint stays as it was (an
+  // identification study resumes from its analyses, not from a checkpoint).
+  std::optional<CheckpointRecord> checkpoint;
   // When set, the study's state and message change in the same transaction, with the rules of
   // UpdateStudyState. A runner whose last state write failed while the database was away puts
   // it here, so no reader ever sees the new generation next to the stale state.
@@ -117,7 +121,7 @@ class StudyStore {
                                         const std::string& message) = 0;
 
   // One transaction: the evaluations (idempotent on eval_id), the front and the checkpoint of
-  // the generation. On failure nothing of it is stored.
+  // the generation (each when given). On failure nothing of it is stored.
   virtual absl::Status CommitGeneration(const GenerationCommit& commit) = 0;
 
   virtual absl::StatusOr<std::optional<CheckpointRecord>> LatestCheckpoint(

@@ -26,9 +26,9 @@ absl::Status ValidateGenerationCommit(const GenerationCommit& commit) {
         absl::StrCat("GenerationCommit.front.generation (", commit.front->generation,
                      ") differs from GenerationCommit.generation (", commit.generation, ")"));
   }
-  if (commit.checkpoint.generation != commit.generation) {
+  if (commit.checkpoint.has_value() && commit.checkpoint->generation != commit.generation) {
     return absl::InvalidArgumentError(
-        absl::StrCat("GenerationCommit.checkpoint.generation (", commit.checkpoint.generation,
+        absl::StrCat("GenerationCommit.checkpoint.generation (", commit.checkpoint->generation,
                      ") differs from GenerationCommit.generation (", commit.generation, ")"));
   }
   std::vector<int64_t> ids;

@@ -12,7 +12,8 @@ namespace sprung::storage {
 absl::Status ValidateNewStudy(const StudyRecord& study);
 
 // INVALID_ARGUMENT when the study id is empty, the generation negative, the front's or the
-// checkpoint's generation differs from the commit's, or two evaluations share an eval_id.
+// checkpoint's generation (either when present) differs from the commit's, or two evaluations
+// share an eval_id.
 absl::Status ValidateGenerationCommit(const GenerationCommit& commit);
 
 // INVALID_ARGUMENT naming `status` when filter.status is set and not "ok", "invalid" or

@@ -28,5 +28,18 @@ TEST(ValidateEvaluationFilter, RefusesAnUnknownStatusNamingTheFieldAndTheNearest
   EXPECT_THAT(ValidateEvaluationFilter(filter).message(), HasSubstr("did you mean 'failed'?"));
 }
 
+TEST(ValidateGenerationCommit, ChecksTheCheckpointsGenerationOnlyWhenThereIsOne) {
+  GenerationCommit commit;
+  commit.study_id = "s1";
+  commit.generation = 2;
+  EXPECT_TRUE(ValidateGenerationCommit(commit).ok());
+  commit.checkpoint = CheckpointRecord{2, "state"};
+  EXPECT_TRUE(ValidateGenerationCommit(commit).ok());
+  commit.checkpoint->generation = 1;
+  const absl::Status s = ValidateGenerationCommit(commit);
+  EXPECT_EQ(s.code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_THAT(s.message(), HasSubstr("GenerationCommit.checkpoint.generation (1)"));
+}
+
 }  // namespace
 }  // namespace sprung::storage

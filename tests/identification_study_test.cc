@@ -25,6 +25,7 @@
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "nlohmann/json.hpp"
+#include "storage/postgres/postgres_study_store.h"
 #include "tests/support/reliability/identification_specs.h"
 #include "tests/support/reliability/study_checks.h"
 #include "tests/support/reliability/shared_cluster.h"
@@ -50,10 +51,11 @@ v1::StudySpec Study(const v1::IdentificationSpec& identification) {
 }
 
 // The same loop in this process: the reference the study must reproduce, with the number of
-// evaluations made before each of its resume points.
+// evaluations made before each of its resume points and the loop step of every evaluation.
 struct ReferenceRun {
   id::IdentificationResult result;
   std::vector<int> before;
+  std::vector<int> steps;  // by eval id
 };
 const ReferenceRun& ReferenceWithPoints() {
   static const auto* reference = [] {
@@ -66,6 +68,7 @@ const ReferenceRun& ReferenceWithPoints() {
     id::RunControl control;
     control.on_evaluated = [&](const id::EvaluatedBatch& b) {
       evaluations += static_cast<int>(b.points->size());
+      run->steps.insert(run->steps.end(), b.points->size(), b.step);
       return absl::OkStatus();
     };
     control.on_resume_point = [&](const id::ResumePoint&) { run->before.push_back(evaluations); };
@@ -131,7 +134,15 @@ void ExpectStoredLikeTheReference(const std::string& study_id, bool every_evalua
   ASSERT_TRUE(evaluations.ok()) << evaluations.status();
   double best = INFINITY;
   int64_t best_id = -1;
+  const std::vector<int>& loop_steps = ReferenceWithPoints().steps;
   for (const v1::StoredEvaluation& e : *evaluations) {
+    // The loop step has a field of its own; an identification has no islands.
+    ASSERT_TRUE(e.has_step()) << e.eval_id();
+    EXPECT_EQ(e.island(), 0) << e.eval_id();
+    if (every_evaluation_once) {
+      ASSERT_LT(e.eval_id(), static_cast<int64_t>(loop_steps.size()));
+      EXPECT_EQ(e.step(), loop_steps[e.eval_id()]) << e.eval_id();
+    }
     if (e.status() != "ok") continue;
     ASSERT_EQ(e.objectives_size(), 1);
     EXPECT_EQ(e.objectives(0), e.metrics().at("fit_error"));
@@ -145,6 +156,13 @@ void ExpectStoredLikeTheReference(const std::string& study_id, bool every_evalua
   ASSERT_TRUE(front.ok()) << front.status();
   ASSERT_EQ(front->points_size(), 1);
   EXPECT_EQ(front->points(0).eval_id(), best_id);
+  // It resumes from its analyses, so it stores no checkpoint.
+  auto store = storage::PostgresStudyStore::Connect(Cluster()->db(), {});
+  ASSERT_TRUE(store.ok()) << store.status();
+  absl::StatusOr<std::optional<storage::CheckpointRecord>> checkpoint =
+      (*store)->LatestCheckpoint(study_id);
+  ASSERT_TRUE(checkpoint.ok()) << checkpoint.status();
+  EXPECT_FALSE(checkpoint->has_value());
 }
 
 TEST(IdentificationStudy, StoresEveryEvaluationAndTheResultOfTheInProcessLoopExactly) {

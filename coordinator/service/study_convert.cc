@@ -63,6 +63,7 @@ v1::StoredEvaluation ToProto(const storage::EvaluationRecord& r) {
   e.set_eval_id(r.eval_id);
   e.set_generation(r.generation);
   e.set_island(r.island);
+  if (r.step.has_value()) e.set_step(*r.step);
   for (const auto& [k, v] : r.params) (*e.mutable_params())[k] = v;
   for (double v : r.objectives) e.add_objectives(v);
   for (double v : r.constraints) e.add_constraints(v);

@@ -249,8 +249,7 @@ absl::Status AlgorithmDriver::RunGeneration(StudyRun& run,
   fr.hypervolume = counters.hypervolume;
   commit.front = fr;
   envelope_.algorithm_state = algorithm_->Checkpoint();
-  commit.checkpoint.generation = commit.generation;
-  commit.checkpoint.state = EncodeCheckpoint(envelope_);
+  commit.checkpoint = storage::CheckpointRecord{commit.generation, EncodeCheckpoint(envelope_)};
 
   SPRUNG_RETURN_IF_ERROR(run.Commit(std::move(commit)));
   counters.done += static_cast<int64_t>(points.size());

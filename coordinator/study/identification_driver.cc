@@ -114,7 +114,7 @@ absl::Status IdentificationDriver::Run(StudyRun& run) {
       storage::EvaluationRecord rec;
       rec.eval_id = next_id + static_cast<int64_t>(i);
       rec.generation = batch;
-      rec.island = b.step;
+      rec.step = b.step;  // island stays 0: an identification has none
       for (std::size_t j = 0; j < b.parameters->size(); ++j) {
         rec.params[(*b.parameters)[j].name] = (*b.points)[i][static_cast<int>(j)];
       }
@@ -137,8 +137,7 @@ absl::Status IdentificationDriver::Run(StudyRun& run) {
       commit.evaluations.push_back(std::move(rec));
     }
     if (best) commit.front = storage::FrontRecord{batch, {best->second}, 0.0};
-    commit.checkpoint.generation = batch;
-    commit.checkpoint.state = absl::StrCat("identification step ", b.step, ": ", b.phase);
+    // No checkpoint: a restart resumes from the "identification_resume" analysis.
     SPRUNG_RETURN_IF_ERROR(run.Commit(std::move(commit)));
     next_id += static_cast<int64_t>(b.points->size());
     counters.done += batch_done;

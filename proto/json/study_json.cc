@@ -62,12 +62,15 @@ nlohmann::json EvaluationToJson(const v1::StoredEvaluation& e) {
   for (double v : e.objectives()) objectives.push_back(Number(v));
   nlohmann::json constraints = nlohmann::json::array();
   for (double v : e.constraints()) constraints.push_back(Number(v));
-  return {{"eval_id", e.eval_id()},     {"generation", e.generation()},
-          {"island", e.island()},       {"params", MapToJson(e.params())},
-          {"objectives", objectives},   {"constraints", constraints},
-          {"metrics", MapToJson(e.metrics())}, {"status", e.status()},
-          {"error", e.error()},         {"worker", e.worker()},
-          {"sim_ms", Number(e.sim_ms())}};
+  nlohmann::json out = {{"eval_id", e.eval_id()},     {"generation", e.generation()},
+                        {"island", e.island()},       {"params", MapToJson(e.params())},
+                        {"objectives", objectives},   {"constraints", constraints},
+                        {"metrics", MapToJson(e.metrics())}, {"status", e.status()},
+                        {"error", e.error()},         {"worker", e.worker()},
+                        {"sim_ms", Number(e.sim_ms())}};
+  // Only identification studies have one; other evaluations keep their exact old JSON.
+  if (e.has_step()) out["step"] = e.step();
+  return out;
 }
 
 nlohmann::json FrontToJson(const v1::ParetoFront& f) {

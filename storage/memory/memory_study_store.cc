@@ -130,7 +130,7 @@ absl::Status MemoryStudyStore::CommitGeneration(const GenerationCommit& commit) 
     if (e.status != "ok") ++study->record.evaluations_failed;
   }
   if (commit.front.has_value()) study->fronts[commit.generation] = *commit.front;
-  study->checkpoints[commit.generation] = commit.checkpoint;
+  if (commit.checkpoint.has_value()) study->checkpoints[commit.generation] = *commit.checkpoint;
   study->record.generation = std::max(study->record.generation, commit.generation);
   if (commit.state.has_value()) SetState(study->record, commit.state->state, commit.state->message);
   return absl::OkStatus();

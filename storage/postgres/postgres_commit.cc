@@ -1,6 +1,6 @@
-// PostgresStudyStore::CommitGeneration: a generation's evaluations, front and checkpoint in one
-// transaction, evaluations sent as column arrays (one statement per insert_batch_rows rows)
-// rather than one round trip per row.
+// PostgresStudyStore::CommitGeneration: a generation's evaluations, front and checkpoint (each
+// when given) in one transaction, evaluations sent as column arrays (one statement per
+// insert_batch_rows rows) rather than one round trip per row.
 #include <algorithm>
 
 #include "absl/strings/str_cat.h"
@@ -27,7 +27,7 @@ absl::StatusOr<std::vector<Param>> EncodeBatch(const std::string& study_id,
   std::vector<int64_t> islands;
   std::vector<double> sim_ms;
   std::vector<std::optional<std::string>> params, objectives, constraints, metrics, status, error,
-      worker;
+      worker, steps;  // steps: a NULL element for an evaluation without one
   for (size_t i = begin; i < end; ++i) {
     const EvaluationRecord& e = all[i];
     ids.push_back(e.eval_id);
@@ -43,6 +43,8 @@ absl::StatusOr<std::vector<Param>> EncodeBatch(const std::string& study_id,
     status.emplace_back(e.status);
     error.emplace_back(e.error);
     worker.emplace_back(e.worker);
+    steps.push_back(e.step.has_value() ? std::optional<std::string>(absl::StrCat(*e.step))
+                                       : std::nullopt);
   }
   return std::vector<Param>{
       Param::Text(study_id),
@@ -57,6 +59,7 @@ absl::StatusOr<std::vector<Param>> EncodeBatch(const std::string& study_id,
       Param::Text(pg::TextArrayLiteral(error)),
       Param::Text(pg::TextArrayLiteral(worker)),
       Param::Text(pg::Float8ArrayLiteral(sim_ms)),
+      Param::Text(pg::TextArrayLiteral(steps)),  // '{"3",NULL}' reads as integer[] too
   };
 }
 
@@ -96,10 +99,12 @@ absl::Status PostgresStudyStore::CommitGeneration(const GenerationCommit& commit
               .status());
     }
     SPRUNG_RETURN_IF_ERROR(hook("front"));
-    SPRUNG_RETURN_IF_ERROR(conn.Exec(pg::kUpsertCheckpoint,
-                                     {Param::Text(commit.study_id), Param::Int(commit.generation),
-                                      Param::Bytes(commit.checkpoint.state)})
-                               .status());
+    if (commit.checkpoint.has_value()) {
+      SPRUNG_RETURN_IF_ERROR(conn.Exec(pg::kUpsertCheckpoint,
+                                       {Param::Text(commit.study_id), Param::Int(commit.generation),
+                                        Param::Bytes(commit.checkpoint->state)})
+                                 .status());
+    }
     SPRUNG_RETURN_IF_ERROR(conn.Exec(pg::kAdvanceGeneration,
                                      {Param::Text(commit.study_id), Param::Int(commit.generation)})
                                .status());

@@ -38,6 +38,7 @@ absl::StatusOr<EvaluationRecord> EvaluationFromRow(const PgResult& r, int row) {
   e.worker = std::string(r.Text(row, 9));
   e.sim_ms = r.Double(row, 10);
   e.created_at_ms = r.Int(row, 11);
+  if (!r.IsNull(row, 12)) e.step = static_cast<int>(r.Int(row, 12));
   return e;
 }
 

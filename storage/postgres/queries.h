@@ -76,19 +76,20 @@ inline constexpr Query kLockStudy{"lock_study",
                                   "SELECT 1 FROM studies WHERE id = $1::text FOR UPDATE"};
 // Many evaluations in one statement: one array per column, unnest()ed into rows. Rows already
 // stored are skipped (a retried commit), and the study's counters grow by what was inserted.
-// Per-row arrays and maps travel as text inside a text[] and are cast per row.
+// Per-row arrays and maps travel as text inside a text[] and are cast per row. $13 holds NULL
+// for rows without a step.
 inline constexpr Query kInsertEvaluations{"insert_evaluations", R"sql(
 WITH input AS (
   SELECT * FROM unnest($2::bigint[], $3::integer[], $4::integer[], $5::text[], $6::text[],
                        $7::text[], $8::text[], $9::text[], $10::text[], $11::text[],
-                       $12::float8[])
+                       $12::float8[], $13::integer[])
     AS t(eval_id, generation, island, params, objectives, constraints, metrics, status,
-         error, worker, sim_ms)
+         error, worker, sim_ms, step)
 ), inserted AS (
   INSERT INTO evaluations (study_id, eval_id, generation, island, params, objectives,
-                           constraints, metrics, status, error, worker, sim_ms)
+                           constraints, metrics, status, error, worker, sim_ms, step)
   SELECT $1::text, eval_id, generation, island, params::jsonb, objectives::float8[],
-         constraints::float8[], metrics::jsonb, status, error, worker, sim_ms
+         constraints::float8[], metrics::jsonb, status, error, worker, sim_ms, step
   FROM input ORDER BY eval_id
   ON CONFLICT (study_id, eval_id) DO NOTHING
   RETURNING status
@@ -121,7 +122,7 @@ inline constexpr Query kLatestCheckpoint{
 inline constexpr Query kListEvaluations{"list_evaluations", R"sql(
 SELECT eval_id, generation, island, params::text, objectives::text, constraints::text,
        metrics::text, status, error, worker, sim_ms,
-       (extract(epoch FROM created_at) * 1000)::bigint
+       (extract(epoch FROM created_at) * 1000)::bigint, step
 FROM evaluations
 WHERE study_id = $1::text
   AND ($2::integer IS NULL OR generation = $2::integer)

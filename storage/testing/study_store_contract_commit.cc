@@ -24,7 +24,7 @@ TEST_P(StudyStoreContract, CommittingAGenerationTwiceStoresEachEvaluationOnce) {
   commit.evaluations[3].status = "failed";
   ASSERT_TRUE(store_->CommitGeneration(commit).ok());
   commit.front->hypervolume = 9.0;  // the retry's front and checkpoint replace the first ones
-  commit.checkpoint.state = "second";
+  commit.checkpoint->state = "second";
   commit.evaluations[0].worker = "another worker";  // ...but stored evaluations are kept
   ASSERT_TRUE(store_->CommitGeneration(commit).ok());
   EXPECT_EQ(CountEvaluations(*store_, "s1"), 10);
@@ -70,7 +70,7 @@ TEST_P(StudyStoreContract, AnInvalidCommitStoresNothing) {
   duplicate_ids.evaluations[4].eval_id = 1;
   EXPECT_EQ(store_->CommitGeneration(duplicate_ids).code(), absl::StatusCode::kInvalidArgument);
   GenerationCommit wrong_checkpoint = MakeCommit("s1", 2, 1, 5);
-  wrong_checkpoint.checkpoint.generation = 1;
+  wrong_checkpoint.checkpoint->generation = 1;
   EXPECT_EQ(store_->CommitGeneration(wrong_checkpoint).code(), absl::StatusCode::kInvalidArgument);
   GenerationCommit wrong_front = MakeCommit("s1", 2, 1, 5);
   wrong_front.front->generation = 3;
@@ -95,7 +95,7 @@ TEST_P(StudyStoreContract, LatestCheckpointIsThatOfTheHighestGeneration) {
   ASSERT_TRUE(store_->CreateStudy(MakeStudy("s1")).ok());
   EXPECT_FALSE(store_->LatestCheckpoint("s1")->has_value());
   GenerationCommit g0 = MakeCommit("s1", 0, 1, 2);
-  g0.checkpoint.state = std::string("\0\x01\xfe binary", 10);
+  g0.checkpoint->state = std::string("\0\x01\xfe binary", 10);
   ASSERT_TRUE(store_->CommitGeneration(g0).ok());
   ASSERT_TRUE(store_->CommitGeneration(MakeCommit("s1", 2, 10, 2)).ok());
   ASSERT_TRUE(store_->CommitGeneration(MakeCommit("s1", 1, 20, 2)).ok());  // late, lower
@@ -110,10 +110,59 @@ TEST_P(StudyStoreContract, LatestCheckpointIsThatOfTheHighestGeneration) {
 TEST_P(StudyStoreContract, CheckpointBytesRoundTripExactly) {
   ASSERT_TRUE(store_->CreateStudy(MakeStudy("s1")).ok());
   GenerationCommit commit = MakeCommit("s1", 0, 1, 1);
-  commit.checkpoint.state.clear();
-  for (int b = 0; b < 256; ++b) commit.checkpoint.state.push_back(static_cast<char>(b));
+  commit.checkpoint->state.clear();
+  for (int b = 0; b < 256; ++b) commit.checkpoint->state.push_back(static_cast<char>(b));
   ASSERT_TRUE(store_->CommitGeneration(commit).ok());
-  EXPECT_EQ((*store_->LatestCheckpoint("s1"))->state, commit.checkpoint.state);
+  EXPECT_EQ((*store_->LatestCheckpoint("s1"))->state, commit.checkpoint->state);
+}
+
+TEST_P(StudyStoreContract, ACommitWithoutACheckpointLeavesTheLatestCheckpointAsItWas) {
+  ASSERT_TRUE(store_->CreateStudy(MakeStudy("s1")).ok());
+  GenerationCommit bare = MakeCommit("s1", 0, 1, 2);
+  bare.checkpoint.reset();
+  bare.front.reset();
+  ASSERT_TRUE(store_->CommitGeneration(bare).ok());
+  EXPECT_FALSE(store_->LatestCheckpoint("s1")->has_value());
+  EXPECT_EQ(store_->GetStudy("s1")->generation, 0);
+  EXPECT_EQ(CountEvaluations(*store_, "s1"), 2);
+  ASSERT_TRUE(store_->CommitGeneration(MakeCommit("s1", 1, 10, 2)).ok());
+  GenerationCommit later = MakeCommit("s1", 2, 20, 2);
+  later.checkpoint.reset();
+  ASSERT_TRUE(store_->CommitGeneration(later).ok());
+  absl::StatusOr<std::optional<CheckpointRecord>> latest = store_->LatestCheckpoint("s1");
+  ASSERT_TRUE(latest.ok() && latest->has_value()) << latest.status();
+  EXPECT_EQ((*latest)->generation, 1);
+  EXPECT_EQ((*latest)->state, "state of generation 1");
+  EXPECT_EQ(store_->GetStudy("s1")->generation, 2);
+  // Retrying generation 1 without its checkpoint keeps the stored one.
+  GenerationCommit retry = MakeCommit("s1", 1, 10, 2);
+  retry.checkpoint.reset();
+  ASSERT_TRUE(store_->CommitGeneration(retry).ok());
+  EXPECT_EQ((*store_->LatestCheckpoint("s1"))->state, "state of generation 1");
+}
+
+TEST_P(StudyStoreContract, AnEvaluationsStepRoundTripsAndIsUnsetUnlessGiven) {
+  ASSERT_TRUE(store_->CreateStudy(MakeStudy("s1")).ok());
+  GenerationCommit commit = MakeCommit("s1", 0, 1, 4);
+  commit.evaluations[0].step = 0;  // the nominal model: set, not to be confused with unset
+  commit.evaluations[1].step = 3;
+  commit.evaluations[2].step = 2147483647;
+  ASSERT_TRUE(store_->CommitGeneration(commit).ok());
+  absl::StatusOr<std::vector<EvaluationRecord>> stored = store_->ListEvaluations("s1", {});
+  ASSERT_TRUE(stored.ok()) << stored.status();
+  ASSERT_EQ(stored->size(), 4u);
+  EXPECT_EQ((*stored)[0].step, std::optional<int>(0));
+  EXPECT_EQ((*stored)[1].step, std::optional<int>(3));
+  EXPECT_EQ((*stored)[2].step, std::optional<int>(2147483647));
+  EXPECT_EQ((*stored)[3].step, std::nullopt);
+  for (size_t i = 0; i < stored->size(); ++i) {
+    EXPECT_EQ((*stored)[i].island, commit.evaluations[i].island) << i;  // independent of step
+  }
+  // Pagination and filters return the step too.
+  EvaluationFilter page;
+  page.after_eval_id = 1;
+  page.limit = 1;
+  EXPECT_EQ(store_->ListEvaluations("s1", page)->at(0).step, std::optional<int>(3));
 }
 
 TEST_P(StudyStoreContract, FrontIsReturnedByGenerationOrTheLatest) {

@@ -166,7 +166,7 @@
   // ---- identification studies (docs/identification.md) --------------------------------
   // An identification study stores one "identification_step" analysis per completed step
   // and, at the end, the whole result as "identification" (with each step's diagnosis
-  // series); its evaluations carry fit_error and validation_error, island = step.
+  // series); its evaluations carry fit_error and validation_error and their loop step.
   function algorithmName(spec) {
     const a = spec.algorithm;
     if (a && typeof a === 'object') return a.identification ? 'identification' : (Object.keys(a)[0] || '');
@@ -380,7 +380,7 @@
           [a.rank, esc(a.name), fmt(a.closeness), fmt(a.distance_to_ideal), fmt(a.distance_to_anti_ideal)])) + '</div>';
     const ev = bundle.evaluations;
     const evRows = ev.rows.slice().reverse().map((e) => [e.eval_id, e.generation]
-      .concat(cols.identification ? [e.island] : [], [esc(e.status)], e.objectives.map(fmt),
+      .concat(cols.identification ? [e.step !== undefined ? e.step : ''] : [], [esc(e.status)], e.objectives.map(fmt),
         cols.metrics.map((n) => fmt(metric(e, n))), [esc(e.worker), fmt(e.sim_ms)]));
     const decisions = bundle.decisions || [];
     // The analyses the identification section shows are not printed again.
