@@ -323,15 +323,8 @@ std::string Miga::Checkpoint() const {
 absl::Status Miga::Restore(const std::string& bytes) {
   return RestoreGuard([&]() -> absl::Status {
     const json state = json::parse(bytes);
-    const std::string format = state.at("format").get<std::string>();
-    if (format != kFormat) {
-      return absl::InvalidArgumentError(
-          absl::StrCat("checkpoint format is \"", format, "\", expected \"", kFormat, "\""));
-    }
-    SPRUNG_RETURN_IF_ERROR(CheckSameOptions(options_.ToJson(), state.at("options")));
-    SPRUNG_RETURN_IF_ERROR(CheckSameOptions(ProblemToJson(problem_), state.at("problem")));
     SPRUNG_ASSIGN_OR_RETURN(Random::State rng,
-                            Random::StateFromHex(state.at("rng").get<std::string>()));
+                            CheckCheckpointHeader(state, kFormat, options_.ToJson(), problem_));
     const auto genes_of = [&](const json& j) {
       Chromosome c = BinaryCoding::FromString(j.at("genes").get<std::string>());
       if (static_cast<int>(c.size()) != coding_.num_bits()) {

@@ -263,15 +263,8 @@ std::string Nsga2::Checkpoint() const {
 absl::Status Nsga2::Restore(const std::string& bytes) {
   return RestoreGuard([&]() -> absl::Status {
     const json state = json::parse(bytes);
-    if (state.at("format").get<std::string>() != kFormat) {
-      return absl::InvalidArgumentError(absl::StrCat("checkpoint format is \"",
-                                                     state.at("format").get<std::string>(),
-                                                     "\", expected \"", kFormat, "\""));
-    }
-    SPRUNG_RETURN_IF_ERROR(CheckSameOptions(options_.ToJson(), state.at("options")));
-    SPRUNG_RETURN_IF_ERROR(CheckSameOptions(ProblemToJson(problem_), state.at("problem")));
     SPRUNG_ASSIGN_OR_RETURN(Random::State rng,
-                            Random::StateFromHex(state.at("rng").get<std::string>()));
+                            CheckCheckpointHeader(state, kFormat, options_.ToJson(), problem_));
     std::vector<std::vector<Individual>> islands;
     for (const json& members : state.at("islands")) {
       std::vector<Individual> pop;

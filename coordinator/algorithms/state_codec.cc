@@ -7,6 +7,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "common/hex.h"
+#include "common/status_macros.h"
 
 namespace sprung::coordinator {
 
@@ -105,6 +106,19 @@ absl::Status CheckSameOptions(const json& expected, const json& stored) {
     }
   }
   return absl::InvalidArgumentError("checkpoint was written with different options");
+}
+
+absl::StatusOr<Random::State> CheckCheckpointHeader(const json& state, std::string_view format,
+                                                    const json& options, const Problem& problem) {
+  const std::string stored_format = state.at("format").get<std::string>();
+  if (stored_format != format) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("checkpoint format is \"", stored_format, "\", expected \"",
+                     std::string(format), "\""));
+  }
+  SPRUNG_RETURN_IF_ERROR(CheckSameOptions(options, state.at("options")));
+  SPRUNG_RETURN_IF_ERROR(CheckSameOptions(ProblemToJson(problem), state.at("problem")));
+  return Random::StateFromHex(state.at("rng").get<std::string>());
 }
 
 }  // namespace sprung::coordinator

@@ -8,9 +8,12 @@
 
 #include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "absl/status/status.h"
+#include "absl/status/statusor.h"
+#include "common/random.h"
 #include "coordinator/algorithms/algorithm.h"
 #include "coordinator/algorithms/pareto.h"
 #include "nlohmann/json.hpp"
@@ -41,6 +44,14 @@ absl::Status RestoreGuard(const std::function<absl::Status()>& body);
 // options differ from the instance's: continuing with other options would not continue the
 // same run.
 absl::Status CheckSameOptions(const nlohmann::json& expected, const nlohmann::json& stored);
+
+// The opening every algorithm's Restore shares: checks the checkpoint's "format", "options" and
+// "problem" against the restoring instance (INVALID_ARGUMENT naming what differs) and returns
+// the random engine's stored state. Throws, like the *FromJson readers, on a missing key.
+absl::StatusOr<Random::State> CheckCheckpointHeader(const nlohmann::json& state,
+                                                    std::string_view format,
+                                                    const nlohmann::json& options,
+                                                    const Problem& problem);
 
 }  // namespace sprung::coordinator
 

@@ -455,15 +455,8 @@ std::string BayesianOptimizer::Checkpoint() const {
 absl::Status BayesianOptimizer::Restore(const std::string& bytes) {
   return RestoreGuard([&]() -> absl::Status {
     const json state = json::parse(bytes);
-    if (state.at("format").get<std::string>() != kFormat) {
-      return absl::InvalidArgumentError(absl::StrCat("checkpoint format is \"",
-                                                     state.at("format").get<std::string>(),
-                                                     "\", expected \"", kFormat, "\""));
-    }
-    SPRUNG_RETURN_IF_ERROR(CheckSameOptions(options_.ToJson(), state.at("options")));
-    SPRUNG_RETURN_IF_ERROR(CheckSameOptions(ProblemToJson(problem_), state.at("problem")));
     SPRUNG_ASSIGN_OR_RETURN(Random::State rng,
-                            Random::StateFromHex(state.at("rng").get<std::string>()));
+                            CheckCheckpointHeader(state, kFormat, options_.ToJson(), problem_));
     const int outputs = problem_.num_objectives + problem_.num_constraints;
     const int size = NumHyperparameters(static_cast<int>(problem_.variables.size()));
     std::vector<Eigen::VectorXd> thetas;
