@@ -7,23 +7,17 @@
 #include <cmath>
 #include <numbers>
 
-#include "absl/strings/str_cat.h"
-#include "common/field_error.h"
 #include "common/status_macros.h"
 #include "worker/sim/excitation/parameters.h"
+#include "worker/sim/excitation/road_feature.h"
 #include "worker/sim/excitation/shapes.h"
 
 namespace sprung::sim::excitation_internal {
 namespace {
 
-class Bump final : public Excitation {
+class Bump final : public RoadFeature {
  public:
-  Bump(double height, double length, double distance, double speed, double axle_offset)
-      : height_(height),
-        length_(length),
-        distance_(distance),
-        speed_(speed),
-        axle_offset_(axle_offset) {}
+  using RoadFeature::RoadFeature;
 
   double Displacement(double t) const override {
     const double u = Along(t);
@@ -35,13 +29,6 @@ class Bump final : public Excitation {
     const double k = std::numbers::pi / length_;
     return height_ * k * std::cos(k * u) * speed_;
   }
-
- private:
-  // Distance past the bump's start.
-  double Along(double t) const { return speed_ * t - axle_offset_ - distance_; }
-  bool Inside(double u) const { return u > 0.0 && u < length_; }
-
-  const double height_, length_, distance_, speed_, axle_offset_;
 };
 
 }  // namespace
@@ -59,13 +46,8 @@ TypeInfo BumpType() {
 Result MakeBump(const ExcitationSpec& spec, const Context& context) {
   SPRUNG_ASSIGN_OR_RETURN(Parameters p, Parameters::Parse(spec.parameters, BumpType().parameters,
                                                           "bump", context.field));
-  if (!(context.speed > 0.0)) {
-    return FieldError(context.field, absl::StrCat("type 'bump' is a road profile and needs "
-                                                  "a positive scenario speed (got ",
-                                                  context.speed, " m/s)"));
-  }
-  return std::make_unique<Bump>(p.Get("height"), p.Get("length"), p.Get("distance"), context.speed,
-                                context.axle_offset);
+  SPRUNG_RETURN_IF_ERROR(RequireRoadSpeed("bump", context));
+  return std::make_unique<Bump>(p.Get("height"), p.Get("length"), p.Get("distance"), context);
 }
 
 }  // namespace sprung::sim::excitation_internal

@@ -12,23 +12,17 @@
 // the literal reading.
 #include <cmath>
 
-#include "absl/strings/str_cat.h"
-#include "common/field_error.h"
 #include "common/status_macros.h"
 #include "worker/sim/excitation/parameters.h"
+#include "worker/sim/excitation/road_feature.h"
 #include "worker/sim/excitation/shapes.h"
 
 namespace sprung::sim::excitation_internal {
 namespace {
 
-class Cleat final : public Excitation {
+class Cleat final : public RoadFeature {
  public:
-  Cleat(double height, double length, double distance, double speed, double axle_offset)
-      : height_(height),
-        length_(length),
-        distance_(distance),
-        speed_(speed),
-        axle_offset_(axle_offset) {}
+  using RoadFeature::RoadFeature;
 
   double Displacement(double t) const override {
     const double u = Along(t);
@@ -42,12 +36,6 @@ class Cleat final : public Excitation {
     const double half = 0.5 * length_;
     return u < half ? slope * speed_ : (u > half ? -slope * speed_ : 0.0);
   }
-
- private:
-  double Along(double t) const { return speed_ * t - axle_offset_ - distance_; }
-  bool Inside(double u) const { return u > 0.0 && u < length_; }
-
-  const double height_, length_, distance_, speed_, axle_offset_;
 };
 
 }  // namespace
@@ -68,13 +56,8 @@ TypeInfo CleatType() {
 Result MakeCleat(const ExcitationSpec& spec, const Context& context) {
   SPRUNG_ASSIGN_OR_RETURN(Parameters p, Parameters::Parse(spec.parameters, CleatType().parameters,
                                                           "cleat", context.field));
-  if (!(context.speed > 0.0)) {
-    return FieldError(context.field, absl::StrCat("type 'cleat' is a road profile and needs "
-                                                  "a positive scenario speed (got ",
-                                                  context.speed, " m/s)"));
-  }
-  return std::make_unique<Cleat>(p.Get("height"), p.Get("length"), p.Get("distance"), context.speed,
-                                 context.axle_offset);
+  SPRUNG_RETURN_IF_ERROR(RequireRoadSpeed("cleat", context));
+  return std::make_unique<Cleat>(p.Get("height"), p.Get("length"), p.Get("distance"), context);
 }
 
 }  // namespace sprung::sim::excitation_internal

@@ -19,6 +19,7 @@
 #include "common/field_error.h"
 #include "common/status_macros.h"
 #include "worker/sim/excitation/parameters.h"
+#include "worker/sim/excitation/road_feature.h"
 #include "worker/sim/excitation/random_road.h"
 #include "worker/sim/excitation/shapes.h"
 
@@ -94,11 +95,7 @@ TypeInfo Iso8608Type() {
 Result MakeIso8608(const ExcitationSpec& spec, const Context& context) {
   SPRUNG_ASSIGN_OR_RETURN(Parameters p, Parameters::Parse(spec.parameters, Iso8608Type().parameters,
                                                           "iso8608", context.field));
-  if (!(context.speed > 0.0)) {
-    return FieldError(context.field, absl::StrCat("type 'iso8608' is a road profile and "
-                                                  "needs a positive scenario speed (got ",
-                                                  context.speed, " m/s)"));
-  }
+  SPRUNG_RETURN_IF_ERROR(RequireRoadSpeed("iso8608", context));
   RoadSpectrum spectrum;
   spectrum.gd_n0 = p.Get("gd_n0");
   if (!spec.road_class.empty()) {
