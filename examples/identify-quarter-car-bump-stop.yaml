@@ -1,4 +1,4 @@
-# Identification on synthetic measurements with an undeclared effect: a seed 004 quarter car
+# Identification on synthetic measurements with an undeclared effect: a ref. 004 quarter car
 # whose suspension hits a progressive compression bump stop 12 mm from the ride position
 # (k = 4e7 N/m^2, exponent 2). The record examples/data/quarter-car-bump-stop.csv was made by
 # an independent simulator (examples/data/quarter-car-bump-stop.py, numpy RK4) with 1 % white

@@ -1,4 +1,4 @@
-# Virtual iteration (seed 002): the road under a seed 004 quarter car, reconstructed from the
+# Virtual iteration (ref. 002): the road under a ref. 004 quarter car, reconstructed from the
 # body acceleration it caused. The record examples/data/quarter-car-body-acc.csv was made by
 # an independent simulator (examples/data/quarter-car-body-acc.py, numpy RK4) driven by a
 # known 1-12 Hz road; its road column is left out of the spec and kept for comparison.

@@ -1,5 +1,5 @@
 # A whole sprung.v1.EvaluateRequest (protobuf JSON mapping, written as YAML): the quarter car
-# (seed 004 sports-car corner) over 10 s of ISO 8608 class C road at 72 km/h, with three
+# (ref. 004 sports-car corner) over 10 s of ISO 8608 class C road at 72 km/h, with three
 # damper settings. Run it as it is:
 #
 #   sprung simulate --scenario examples/quarter-car-iso8608.yaml

@@ -1,10 +1,10 @@
 # Multi-island GA (Isight MIGA defaults: 10 islands x 10 individuals x 10 generations) tuning
-# the quarter car of seed 004 for ride comfort on an ISO 8608 class C road at 72 km/h, with
+# the quarter car of ref. 004 for ride comfort on an ISO 8608 class C road at 72 km/h, with
 # the suspension travel kept within 40 mm.
 #   sprung submit examples/quarter-car-miga.yaml --watch
 name: quarter-car-miga
 model:
-  topology: quarter_car        # ms 395 kg, mu 38 kg, kt 290 kN/m, ct 3100 N s/m (seed 004)
+  topology: quarter_car        # ms 395 kg, mu 38 kg, kt 290 kN/m, ct 3100 N s/m (ref. 004)
 variables:
   - {name: ks, lower: 10000, upper: 200000}   # N/m
   - {name: cs, lower: 500, upper: 10000}      # N s/m

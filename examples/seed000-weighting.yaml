@@ -1,4 +1,4 @@
-# Seed 000 (Kaldas et al.): weighting study of the damper top mount on the top-mount quarter
+# Ref. 000 (Kaldas et al.): weighting study of the damper top mount on the top-mount quarter
 # vehicle. Six cost terms, each normalised by the nominal mount (q_i = qbar_i / qn_i):
 #   q1..q3 PSD of body acceleration 0-20, 20-50, 50-80 Hz (ride), q4 PSD of the top-mount
 #   deflection (TMD) 0-80 Hz on an ISO 8608 class C road at 60 km/h; q5 peak-to-peak body
@@ -16,7 +16,7 @@ variables:                                    # the mount (nominal: 5e5, 0, 2e10
   - {name: ke2, lower: -5e7, upper: 5e7}      # N/m^2
   - {name: ke3, lower: 0, upper: 6e10}        # N/m^3
   - {name: ffr_max, lower: 5, upper: 90}      # N
-  - {name: fd, lower: 0.3, upper: 3}          # seed 000's Fd
+  - {name: fd, lower: 0.3, upper: 3}          # ref. 000's Fd
 scenarios:
   - name: road
     duration: 4

@@ -1,4 +1,4 @@
-# Seed 002: the cab of a commercial vehicle on its four air spring-damper units (cab_6dof),
+# Ref. 002: the cab of a commercial vehicle on its four air spring-damper units (cab_6dof),
 # a multi-island GA over the 14 force-law coefficients within +-30 % (the seed's Table 6),
 # minimising the ISO 2631-1 total value a_v at the seat floor on the general road, with
 # roll < 1.5 deg, pitch < 1.2 deg and front travel within 40 mm; then the nominal and the

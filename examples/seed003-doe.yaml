@@ -1,4 +1,4 @@
-# Seed 003: 2^3 full factorial on the quarter car, spring K (18,000 / 26,000 N/m), damping C
+# Ref. 003: 2^3 full factorial on the quarter car, spring K (18,000 / 26,000 N/m), damping C
 # (418 / 673 N s/m), sprung mass M (41 / 81 kg), two replicates as two blocks (the paper's
 # cam speeds), randomised run order; response RMS sprung-mass acceleration over a half-sine
 # bump; the paper's model K, C, M, K*M, C*M, K*C*M; the response optimiser minimises it.

@@ -1,4 +1,4 @@
-# Seed 004: one-at-a-time sweeps of the quarter car (ms 395 kg, mu 38 kg, kt 290 kN/m,
+# Ref. 004: one-at-a-time sweeps of the quarter car (ms 395 kg, mu 38 kg, kt 290 kN/m,
 # ct 3100 N s/m) over a 50 mm step: ks 10,000..200,000 by 10,000 at cs = 1,000, then cs
 # 500..10,000 by 500 at ks = 100,000 (40 evaluations); criteria the maxima of unsprung
 # displacement, sprung displacement, sprung acceleration and unsprung acceleration, all costs

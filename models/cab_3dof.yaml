@@ -1,8 +1,8 @@
-# Seed 001's three-DOF truck cab (bounce, pitch, roll) on four spring-damper mounts
+# Ref. 001's three-DOF truck cab (bounce, pitch, roll) on four spring-damper mounts
 # driven by the frame at each mount, as a definition (docs/models.md, "cab_3dof").
-# Seed 001's signs are ISO 8855's: pitch front down positive, roll left side up.
+# Ref. 001's signs are ISO 8855's: pitch front down positive, roll left side up.
 name: cab_3dof
-description: "Three-DOF truck cab (bounce, pitch, roll) on four spring-damper mounts driven by the frame's vertical motion at each mount (seed 001). Rear mounts see a road input lc1 + lc2 later."
+description: "Three-DOF truck cab (bounce, pitch, roll) on four spring-damper mounts driven by the frame's vertical motion at each mount (ref. 001). Rear mounts see a road input lc1 + lc2 later."
 parameters:
   - {name: m, unit: "kg", default: 865, min: 1, max: 100000, description: "cab system mass (cab, seat, driver)"}
   - {name: Icx, unit: "kg m^2", default: 816, min: 0.01, max: 1000000, description: "roll moment of inertia about the centre of mass"}
@@ -75,10 +75,10 @@ outputs:
   - {name: bounce_disp, point: cab, direction: z, quantity: displacement, description: "centre-of-mass displacement, up positive"}
   - {name: bounce_vel, point: cab, direction: z, quantity: velocity, description: "centre-of-mass velocity"}
   - {name: bounce_acc, point: cab, direction: z, quantity: acceleration, description: "centre-of-mass acceleration"}
-  - {name: pitch_angle, body: cab, direction: pitch, quantity: displacement, description: "pitch angle, front down positive (seed 001)"}
+  - {name: pitch_angle, body: cab, direction: pitch, quantity: displacement, description: "pitch angle, front down positive (ref. 001)"}
   - {name: pitch_rate, body: cab, direction: pitch, quantity: velocity, description: "pitch rate"}
   - {name: pitch_acc, body: cab, direction: pitch, quantity: acceleration, description: "pitch acceleration"}
-  - {name: roll_angle, body: cab, direction: roll, quantity: displacement, description: "roll angle, left side up positive (seed 001)"}
+  - {name: roll_angle, body: cab, direction: roll, quantity: displacement, description: "roll angle, left side up positive (ref. 001)"}
   - {name: roll_rate, body: cab, direction: roll, quantity: velocity, description: "roll rate"}
   - {name: roll_acc, body: cab, direction: roll, quantity: acceleration, description: "roll acceleration"}
   - {name: fl_acc, point: mount_fl, direction: z, quantity: acceleration, description: "cab vertical acceleration above the fl mount"}

@@ -1,8 +1,8 @@
-# Seed 002's six-DOF commercial-vehicle cab on four air spring-damper units and lateral and
+# Ref. 002's six-DOF commercial-vehicle cab on four air spring-damper units and lateral and
 # longitudinal mount bushings, as a definition (docs/models.md, "cab_6dof"). The left and
 # right units of an axle share one set of coefficients, as in the seed.
 name: cab_6dof
-description: "Six-DOF commercial-vehicle cab on four air spring-damper units (seed 002 force laws) and lateral / longitudinal mount bushings; seven frame channels (4 vertical, 2 lateral, 1 longitudinal). Modes near seed 002's roll 0.973, pitch 1.316, vertical 2.181 and lateral 7.827 Hz."
+description: "Six-DOF commercial-vehicle cab on four air spring-damper units (ref. 002 force laws) and lateral / longitudinal mount bushings; seven frame channels (4 vertical, 2 lateral, 1 longitudinal). Modes near ref. 002's roll 0.973, pitch 1.316, vertical 2.181 and lateral 7.827 Hz."
 parameters:
   - {name: m, unit: "kg", default: 440, min: 1, max: 100000, description: "cab mass"}
   - {name: Ixx, unit: "kg m^2", default: 400, min: 0.01, max: 1000000, description: "roll moment of inertia about the centre of mass"}

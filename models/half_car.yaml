@@ -1,9 +1,9 @@
-# The two-DOF bounce-pitch half car (seed 004) as a definition: the compiled half_car, written
+# The two-DOF bounce-pitch half car (ref. 004) as a definition: the compiled half_car, written
 # in the format of docs/models.md. Pitch here is ISO 8855's (positive lowers the nose); the
 # half car reports it nose up positive, hence the scale of -1 on the pitch outputs.
 name: half_car
 description: >-
-  Two-DOF bounce-pitch half car, suspensions acting directly on the road (seed 004);
+  Two-DOF bounce-pitch half car, suspensions acting directly on the road (ref. 004);
   rear input delayed by the wheelbase l1 + l2 over the speed.
 parameters:
   - {name: m, unit: kg, description: body mass, default: 1580, min: 1, max: 1.0e6}

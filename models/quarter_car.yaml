@@ -3,7 +3,7 @@
 name: quarter_car
 description: >-
   Two-DOF quarter car: body on the suspension, wheel on the tyre, road input.
-  Defaults: seed 004 sports car.
+  Defaults: ref. 004 sports car.
 parameters:
   - {name: ms, unit: kg, description: sprung (body) mass of the corner, default: 395, min: 1, max: 1.0e5}
   - {name: mu, unit: kg, description: unsprung (wheel) mass, default: 38, min: 0.1, max: 1.0e4}

@@ -1,8 +1,8 @@
-# Seed 000's quarter vehicle with the nonlinear damper top mount, as a definition
+# Ref. 000's quarter vehicle with the nonlinear damper top mount, as a definition
 # (docs/models.md, "quarter_car_top_mount"). The strut's damper power-law roles (cp, eta, n)
 # stay unbound: they are addressed as strut.cp, strut.eta, strut.n.
 name: quarter_car_top_mount
-description: "Seed 000 quarter vehicle: body on a main spring and a damper in series with a rubber top mount (cubic elastic + Berg friction + Maxwell), wheel on the tyre, road input."
+description: "Ref. 000 quarter vehicle: body on a main spring and a damper in series with a rubber top mount (cubic elastic + Berg friction + Maxwell), wheel on the tyre, road input."
 parameters:
   - {name: mb, unit: "kg", default: 270.8, min: 1, max: 100000, description: "body (sprung) mass of the corner"}
   - {name: mw, unit: "kg", default: 46.5, min: 0.1, max: 10000, description: "wheel (unsprung) mass"}
@@ -17,7 +17,7 @@ parameters:
   - {name: x_fr, unit: "m", default: 0.0002, min: 1e-07, max: 0.1, description: "top mount friction development displacement"}
   - {name: kd, unit: "N/m", default: 200000, min: 0, max: 10000000000, description: "top mount Maxwell spring stiffness"}
   - {name: cd, unit: "N s/m", default: 200, min: 0.001, max: 10000000, description: "top mount Maxwell damping"}
-  - {name: fd, unit: "-", default: 1, min: 0.01, max: 100, description: "scale of the top mount's viscous damping (seed 000's Fd)"}
+  - {name: fd, unit: "-", default: 1, min: 0.01, max: 100, description: "scale of the top mount's viscous damping (ref. 000's Fd)"}
 bodies:
   - {name: body, mass: mb}
   - {name: wheel, mass: mw}

@@ -1,4 +1,4 @@
-// The real `sprung` binary's offline analyses: `doe analyze` on seed 003's Table 3,
+// The real `sprung` binary's offline analyses: `doe analyze` on ref. 003's Table 3,
 // `doe design`, `topsis` on a small matrix, and their usage errors. No server involved.
 #include <unistd.h>
 

@@ -1,4 +1,4 @@
-// The real `sprung iterate` binary offline on the example spec: the road under a seed 004
+// The real `sprung iterate` binary offline on the example spec: the road under a ref. 004
 // quarter car, reconstructed from the body acceleration an independent simulator
 // (examples/data/quarter-car-body-acc.py, numpy RK4) computed for a known 1-12 Hz road. The
 // response error must fall at every iteration and end below 2 %; the reconstructed road must

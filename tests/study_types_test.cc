@@ -75,7 +75,7 @@ json Scenario(const std::string& name, const json& excitation, double seconds) {
           {"excitation", excitation}};
 }
 
-// Seed 000 in miniature: ride (PSD of body acceleration 0-20 Hz), TMD PSD and the cleat's
+// Ref. 000 in miniature: ride (PSD of body acceleration 0-20 Hz), TMD PSD and the cleat's
 // peak-to-peak acceleration, each normalised by the nominal mount; two weight vectors.
 json WeightingSpec(int generations) {
   const json road = {{"type", "iso8608"}, {"road_class", "C"}, {"parameters", {{"seed", 3}}}};
@@ -235,7 +235,7 @@ std::vector<double> LeastSquares(const std::vector<std::vector<double>>& x,
 
 TEST(StudyTypes, DoeStudyEffectsEqualLeastSquaresOnTheStoredResponses) {
   ASSERT_NE(Cluster(), nullptr);
-  // Seed 003 on the simulated quarter car: 2^3 in ks, cs, ms, two replicates as two blocks,
+  // Ref. 003 on the simulated quarter car: 2^3 in ks, cs, ms, two replicates as two blocks,
   // the paper's model (K*C left out), response RMS body acceleration over a half-sine bump.
   const json spec = {
       {"name", "doe"},
@@ -297,7 +297,7 @@ TEST(StudyTypes, DoeStudyEffectsEqualLeastSquaresOnTheStoredResponses) {
 
 TEST(StudyTypes, SweepTopsisDecisionThroughTheCliMatchesAHandComputation) {
   ASSERT_NE(Cluster(), nullptr);
-  // Seed 004's sweeps, coarse: ks at cs = 1000, cs at ks = 100 kN/m; 50 mm step.
+  // Ref. 004's sweeps, coarse: ks at cs = 1000, cs at ks = 100 kN/m; 50 mm step.
   auto metric = [](const std::string& name, const std::string& output) {
     return json{{"name", name}, {"output", output}, {"kind", "max_abs"}};
   };

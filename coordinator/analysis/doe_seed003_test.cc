@@ -1,4 +1,4 @@
-// Seed 003's 2^3 factorial (K, C, M; cam speed as the block; 2 replicates) analysed from its
+// Ref. 003's 2^3 factorial (K, C, M; cam speed as the block; 2 replicates) analysed from its
 // Table 3, against (a) an independent difference-of-means computation, exactly, and (b) the
 // paper's Minitab output (Tables 4 to 6).
 #include <cmath>

@@ -6,7 +6,7 @@
 namespace sprung::analysis {
 namespace {
 
-// Seed 004's two sweeps of the sports-car quarter car.
+// Ref. 004's two sweeps of the sports-car quarter car.
 SweepPlanOptions Seed004Plan() {
   SweepPlanOptions plan;
   plan.nominal = {{"ms", 395}, {"mu", 38}, {"ks", 29300}, {"cs", 3000}, {"kt", 290000}};

@@ -59,7 +59,7 @@ std::vector<Effect> BuildLibrary(const EffectSites& sites, const MotionScales& s
        {{"k", 0.0, 10 * f / x, 0.1 * f / x, true}, {"b", 1e-3 * x, xmax, 0.3 * x}}});
   add({"coulomb_friction", "dry friction F tanh(v / v_eps)", "smooth_coulomb", false, false, false,
        {{"v_eps", v_eps}}, {{"force", 0.0, 2 * f, 0.1 * f, true}}});
-  add({"berg_friction", "rate-independent Berg friction (seed 000)", "berg_friction", false, false,
+  add({"berg_friction", "rate-independent Berg friction (ref. 000)", "berg_friction", false, false,
        false, {}, {{"ffr_max", 0.0, 2 * f, 0.1 * f, true}, {"x_fr", 1e-3 * x, x, 0.05 * x}}});
   add({"asymmetric_damping", "rebound/compression asymmetry d |v|", "asymmetric_damper", false,
        false, false, {{"v_eps", v_eps}}, {{"d", -10 * f / v, 10 * f / v, 0.0, true}}});

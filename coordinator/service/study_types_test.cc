@@ -206,7 +206,7 @@ TEST(StudyTypes, WeightingCheckpointRestoresToTheSameRun) {
 }
 
 TEST(StudyTypes, ValidationReportsNominalAgainstTheBestOnEveryScenarioWithChecks) {
-  // Quarter car (seed 004) on a 10 mm sine; validated on two other sines.
+  // Quarter car (ref. 004) on a 10 mm sine; validated on two other sines.
   auto sine = [](const char* name, double hz) {
     return absl::StrCat(R"({"name": ")", name, R"(", "duration": 3, "sample_rate": 200,
       "excitation": {"type": "sine", "parameters": {"amplitude": 0.01, "frequency": )", hz, "}}}");

@@ -1,4 +1,4 @@
-# Generates examples/data/quarter-car-body-acc.csv: the body acceleration of the seed 004
+# Generates examples/data/quarter-car-body-acc.csv: the body acceleration of the ref. 004
 # linear quarter car driven by a known band-limited road (40 sines, 1-12 Hz, random phases,
 # 8 mm RMS, faded in and out over 1 s), from an independent numpy RK4 simulation. The road is
 # saved as a column the spec does not read, so a test can compare the reconstruction with it.

@@ -1,5 +1,5 @@
 # Generates examples/data/quarter-car-bump-stop.csv: an independent (numpy RK4) simulation of the
-# seed 004 quarter car with a hidden compression bump stop, 1 % white measurement noise.
+# ref. 004 quarter car with a hidden compression bump stop, 1 % white measurement noise.
 import os
 import numpy as np
 rng = np.random.default_rng(4)

@@ -1,4 +1,4 @@
-// cab_3dof (seed 001): modes against an independent 3x3 eigenproblem, symmetry of the bounce
+// cab_3dof (ref. 001): modes against an independent 3x3 eigenproblem, symmetry of the bounce
 // response, static start and the catalogue entry.
 #include <algorithm>
 #include <cmath>
@@ -25,7 +25,7 @@ TEST(Cab3Dof, ModalFrequenciesAreTheEigenvaluesOfMInverseKBuiltFromSeed001Equati
   // Unequal stiffnesses and an asymmetric geometry so that all three DOFs couple.
   const double m = 865, icx = 816, icy = 778, lc1 = 0.7, lc2 = 0.9;
   const double lat[4] = {0.55, 0.6, 0.5, 0.45};      // fl, fr, rl, rr
-  const double k[4] = {25115, 25114, 25614, 25507};  // seed 001 identified means
+  const double k[4] = {25115, 25114, 25614, 25507};  // ref. 001 identified means
   absl::StatusOr<ModalResult> r = ModalAnalysis(Cab({{"lcfr", lat[1]},
                                                      {"lcrr", lat[3]},
                                                      {"k_fl", k[0]},
@@ -33,7 +33,7 @@ TEST(Cab3Dof, ModalFrequenciesAreTheEigenvaluesOfMInverseKBuiltFromSeed001Equati
                                                      {"k_rl", k[2]},
                                                      {"k_rr", k[3]}}));
   ASSERT_TRUE(r.ok()) << r.status();
-  // dz_i / d(z, theta, phi) by seed 001 eqs. 1-4.
+  // dz_i / d(z, theta, phi) by ref. 001 eqs. 1-4.
   const double a[4][3] = {
       {1, -lc1, lat[0]}, {1, -lc1, -lat[1]}, {1, lc2, lat[2]}, {1, lc2, -lat[3]}};
   Eigen::Matrix3d kk = Eigen::Matrix3d::Zero();

@@ -1,4 +1,4 @@
-// cab_6dof (seed 002): modes against the seed's, a run with all seven channels, symmetry and
+// cab_6dof (ref. 002): modes against the seed's, a run with all seven channels, symmetry and
 // the catalogue entry.
 #include <cmath>
 #include <map>
@@ -44,7 +44,7 @@ TEST(Cab6Dof, RollPitchVerticalAndLateralModesLieWithin2PercentOfSeed002Table2) 
     int dof;
     double hz;
   };
-  // Seed 002 Table 2: roll 0.973, pitch 1.316, vertical 2.181, lateral 7.827 Hz. The defaults
+  // Ref. 002 Table 2: roll 0.973, pitch 1.316, vertical 2.181, lateral 7.827 Hz. The defaults
   // give 0.979, 1.317, 2.187, 7.868 Hz (docs/models.md).
   for (Target t : {Target{3, 0.973}, Target{4, 1.316}, Target{2, 2.181}, Target{1, 7.827}}) {
     const Mode* mode = DominatedBy(*r, t.dof, inertia);

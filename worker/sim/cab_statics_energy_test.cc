@@ -59,7 +59,7 @@ std::map<std::string, std::vector<double>> Simulate(EvaluateInput in,
   return out;
 }
 
-// ---- cab_3dof (seed 001)
+// ---- cab_3dof (ref. 001)
 
 const std::map<std::string, double> kCab3Dof = {
     {"m", 865.0},      {"Icx", 816.0},    {"Icy", 778.0},    {"lc1", 0.7},     {"lc2", 0.9},
@@ -109,7 +109,7 @@ TEST(CabEnergy, Cab3DofInFreeDecayAfterAFrameStepNeverGainsEnergy) {
   s.channels["rl"] = Step(0.005, 0.2);
   s.channels["rr"] = Step(0.0, 0.2);
   std::map<std::string, double> bench = kCab3Dof;
-  for (const char* c : {"c_fl", "c_fr", "c_rl", "c_rr"}) bench[c] = 1400.0;  // seed 001's
+  for (const char* c : {"c_fl", "c_fr", "c_rl", "c_rr"}) bench[c] = 1400.0;  // ref. 001's
   EvaluateInput in = Cab3Dof(s);
   in.model.parameters = bench;
   const std::vector<std::string> names = {"bounce_vel", "pitch_rate", "roll_rate", "fl_travel",
@@ -143,7 +143,7 @@ TEST(CabEnergy, Cab3DofInFreeDecayAfterAFrameStepNeverGainsEnergy) {
   RecordProperty("worst_relative_rise", std::to_string(worst_rise));
 }
 
-// ---- cab_6dof (seed 002) on linear air units (the default laws are nonlinear; linear units
+// ---- cab_6dof (ref. 002) on linear air units (the default laws are nonlinear; linear units
 // make the weight share and the potential energy closed forms).
 
 constexpr double kFrontK = 20000.0, kRearK = 30000.0, kUnitC = 3000.0;

@@ -99,7 +99,7 @@ TEST(QuarterCarTopMount, Iso8608RoadRunsThroughPrepareEvaluateAndReportsTmdAndEq
   road.name = "road";
   road.duration = 10.0;
   road.sample_rate = 500.0;
-  road.speed = 60.0 / 3.6;  // seed 000's 60 km/h
+  road.speed = 60.0 / 3.6;  // ref. 000's 60 km/h
   road.excitation.type = "iso8608";
   road.excitation.road_class = "C";
   in.scenarios.push_back(road);
@@ -123,7 +123,7 @@ TEST(QuarterCarTopMount, Iso8608RoadRunsThroughPrepareEvaluateAndReportsTmdAndEq
   EXPECT_LT(tmd, 5e-3);  // but stays a rubber mount's few millimetres
   ASSERT_EQ(r.series.size(), 3u);
   EXPECT_EQ(r.series[0].values, r.series[1].values);
-  // A softer mount deforms more (seed 000's trade-off).
+  // A softer mount deforms more (ref. 000's trade-off).
   CandidateResult soft = (*prepared)->Evaluate({"soft", {{"ke1", 2.5e5}}});
   ASSERT_EQ(soft.status, EvaluationStatus::kOk) << soft.message;
   EXPECT_GT(soft.metrics.at("road/tmd/rms"), tmd);

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Synthetic "measured" records of the seed 004 quarter car with undeclared suspension effects.
+"""Synthetic "measured" records of the ref. 004 quarter car with undeclared suspension effects.
 
 Each case is a quarter car whose suspension (or, in one case, body) carries an effect that the
 nominal linear model (ks*x + cs*v) does not declare. The records exist to check that the
@@ -21,7 +21,7 @@ import time
 import numpy as np
 from scipy.integrate import solve_ivp
 
-# Seed 004 quarter car (SI). ks and cs are the truth values the identification should recover.
+# Ref. 004 quarter car (SI). ks and cs are the truth values the identification should recover.
 MS, MU, KS, CS, KT, CT = 395.0, 38.0, 26000.0, 3000.0, 290000.0, 3100.0
 
 ROAD_RMS = 0.015          # m

@@ -1,4 +1,4 @@
-// Closed-form checks of the seed 002 air spring-damper laws and the digressive damper.
+// Closed-form checks of the ref. 002 air spring-damper laws and the digressive damper.
 #include <cmath>
 #include <memory>
 #include <tuple>

@@ -19,7 +19,7 @@ void AppendAirSpringDamperTypes(std::vector<ElementType>* types) {
   // several orders of magnitude is refused rather than simulated.
   types->push_back(
       {{"polynomial_spring",
-        "Cubic spring F = k1 x + k2 x^2 + k3 x^3 (x: extension, F: tension). Default: seed 002 "
+        "Cubic spring F = k1 x + k2 x^2 + k3 x^3 (x: extension, F: tension). Default: ref. 002 "
         "front air spring converted from mm to m.",
         {{"k1", "N/m", "linear coefficient (stiffness at zero)", S::kFrontK1, -1.0e8, 1.0e8},
          {"k2", "N/m^2", "quadratic coefficient", S::kFrontK2, -1.0e12, 1.0e12},
@@ -30,7 +30,7 @@ void AppendAirSpringDamperTypes(std::vector<ElementType>* types) {
   types->push_back(
       {{"piecewise_spring",
         "Linear spring k x on [a, b] with d (x-b)^2 + e (x-b)^3 added above b and "
-        "f (x-a)^2 + g (x-a)^3 below a (C1-continuous). Default: seed 002 rear air spring in SI, "
+        "f (x-a)^2 + g (x-a)^3 below a (C1-continuous). Default: ref. 002 rear air spring in SI, "
         "preload F0 absorbed by the static equilibrium.",
         {{"k", "N/m", "linear stiffness", S::kRearK, -1.0e8, 1.0e8},
          {"a", "m", "lower end of the linear range (compression side)", S::kRearA, -1.0, 0.0},
@@ -46,7 +46,7 @@ void AppendAirSpringDamperTypes(std::vector<ElementType>* types) {
       {{"power_law_damper",
         "Asymmetric power-law damper F = c [1 + eta sgn(v)] |v|^n, linear below v_eps. "
         "c <= 0 and eta <= -1 (the seed's sign reading) keep it dissipative both ways. Default: "
-        "seed 002 front unit, c converted from mm/s to m/s (c 1000^n).",
+        "ref. 002 front unit, c converted from mm/s to m/s (c 1000^n).",
         {{"c", "N (s/m)^n", "coefficient (the seed's sign: negative)", S::FrontC(), -1.0e7, 0.0},
          {"eta", "1", "asymmetry coefficient (<= -1)", S::kFrontEta, -1.0e4, -1.0},
          {"n", "1", "velocity exponent", S::kFrontN, 0.1, 2.0},

@@ -34,7 +34,7 @@ void AddNonlinearElementTypes(std::vector<ElementType>* types) {
        [](std::span<const double> p) { return std::make_unique<SmoothCoulomb>(p[0], p[1]); }});
   types->push_back(
       {{"berg_friction",
-        "Berg smooth friction (seed 000): rate-independent, reference reset at each reversal; "
+        "Berg smooth friction (ref. 000): rate-independent, reference reset at each reversal; "
         "|F| < ffr_max, F = ffr_max / 2 at x = x_fr from rest.",
         {{"ffr_max", "N", "maximum (sliding) friction force", 50.0, 0.0, 1.0e6},
          {"x_fr", "m", "displacement over which friction develops", 2.0e-4, 1.0e-7, 0.1}}},
@@ -48,7 +48,7 @@ void AddNonlinearElementTypes(std::vector<ElementType>* types) {
          kCp,
          kEta,
          kN,
-         {"fd", "-", "scale of the damping curve (seed 000's Fd)", 1.0, 0.01, 100.0}}},
+         {"fd", "-", "scale of the damping curve (ref. 000's Fd)", 1.0, 0.01, 100.0}}},
        [](std::span<const double> p) {
          return std::make_unique<Maxwell>(p[0], DamperLaw{p[1], p[2], p[3], p[4], p[5]});
        }});
@@ -78,7 +78,7 @@ void AddNonlinearElementTypes(std::vector<ElementType>* types) {
                     }});
   types->push_back(
       {{"series_damper_mount",
-        "Damper in series with a rubber top mount (seed 000): damper c v + cp (1 + eta sgn v) "
+        "Damper in series with a rubber top mount (ref. 000): damper c v + cp (1 + eta sgn v) "
         "|v|^n sgn v between the second point and a massless node, mount (cubic elastic + Berg "
         "friction + Maxwell) between the node and the first point; the node is an internal "
         "state and the mount deflection (TMD) its first state.",
@@ -93,7 +93,7 @@ void AddNonlinearElementTypes(std::vector<ElementType>* types) {
          {"x_fr", "m", "mount friction development displacement", 2.0e-4, 1.0e-7, 0.1},
          {"kd", "N/m", "mount Maxwell spring stiffness", 2.0e5, 0.0, 1.0e10},
          {"cd", "N s/m", "mount Maxwell damping (times fd)", 200.0, 1.0e-3, 1.0e7},
-         {"fd", "-", "scale of the mount's viscous damping (seed 000's Fd)", 1.0, 0.01, 100.0}}},
+         {"fd", "-", "scale of the mount's viscous damping (ref. 000's Fd)", 1.0, 0.01, 100.0}}},
        [](std::span<const double> p) {
          TopMount mount;
          mount.ke1 = p[4];

@@ -42,12 +42,12 @@ class Cleat final : public RoadFeature {
 
 TypeInfo CleatType() {
   return {"cleat",
-          "Triangle cleat z = h (1 - |2 (x - d) / l - 1|) for d < x < d + l (seed 000; road "
+          "Triangle cleat z = h (1 - |2 (x - d) / l - 1|) for d < x < d + l (ref. 000; road "
           "profile, needs speed > 0; x = speed t - axle_offset)",
-          {Param("height", "m", "cleat height h (seed 000: 30 mm; negative: a pothole)", 0.03,
+          {Param("height", "m", "cleat height h (ref. 000: 30 mm; negative: a pothole)", 0.03,
                  -10.0, 10.0),
            Param("length", "m",
-                 "cleat length l along the road (seed 000 reads 0.04 or 0.4; see the docs)", 0.4,
+                 "cleat length l along the road (ref. 000 reads 0.04 or 0.4; see the docs)", 0.4,
                  1e-6, kNoLimit),
            Param("distance", "m", "distance d from the front axle's start to the cleat", 1.0, 0.0,
                  kNoLimit)}};

@@ -18,7 +18,7 @@ ExcitationSpec Cleat(double h, double l, double d) {
 }
 
 TEST(Cleat, ProfileIsTheClosedFormTriangleAtTheScenarioSpeedAndAxleDelay) {
-  // Seed 000: 30 mm high at 60 km/h; 0.4 m long, 2 m ahead; rear axle 2.5 m behind.
+  // Ref. 000: 30 mm high at 60 km/h; 0.4 m long, 2 m ahead; rear axle 2.5 m behind.
   const double h = 0.03, l = 0.4, d = 2.0, v = 60.0 / 3.6, offset = 2.5;
   absl::StatusOr<std::unique_ptr<Excitation>> e =
       MakeExcitation(Cleat(h, l, d), v, 1.0, offset, "scenarios[0].channels.rear");

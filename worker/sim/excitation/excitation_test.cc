@@ -175,7 +175,7 @@ TEST(Sine, TemporalSineHasAnalyticVelocity) {
 }
 
 TEST(Sine, WavelengthGivesSpeedOverWavelengthAndDelaysTheRear) {
-  // Seed 004: 5 m wavelength at 50 km/h is 17.453 rad/s.
+  // Ref. 004: 5 m wavelength at 50 km/h is 17.453 rad/s.
   const double v = 50.0 / 3.6;
   const auto front = Make(Spec("sine", {{"wavelength", 5.0}}), v);
   const auto rear = Make(Spec("sine", {{"wavelength", 5.0}}), v, 2.43);

@@ -39,7 +39,7 @@ TypeInfo SineType() {
           "profile, f = speed / wavelength, needs speed > 0); frequency 1 Hz if neither is set",
           {Param("amplitude", "m", "amplitude A", 0.01, -10.0, 10.0),
            Param("frequency", "Hz", "temporal frequency; excludes wavelength", 1.0, 1e-9, kNoLimit),
-           Param("wavelength", "m", "road wavelength (seed 004: 5 m); excludes frequency", 5.0,
+           Param("wavelength", "m", "road wavelength (ref. 004: 5 m); excludes frequency", 5.0,
                  1e-6, kNoLimit),
            Param("phase", "rad", "phase at t = delay", 0.0, -1e6, 1e6)}};
 }

@@ -23,7 +23,7 @@ class Step final : public Excitation {
 TypeInfo StepType() {
   return {"step",
           "Step of `height` at `time` (temporal; delayed by axle_offset / speed when speed > 0)",
-          {Param("height", "m", "step height (seed 004: 50 mm)", 0.05, -10.0, 10.0),
+          {Param("height", "m", "step height (ref. 004: 50 mm)", 0.05, -10.0, 10.0),
            Param("time", "s", "time of the step at the front axle", 0.0, 0.0, kNoLimit)}};
 }
 

@@ -1,4 +1,4 @@
-// Metric kind isolation_rate (seed 002: eps = 1 - RMS_upper / RMS_lower across a mount) on
+// Metric kind isolation_rate (ref. 002: eps = 1 - RMS_upper / RMS_lower across a mount) on
 // records whose RMS is known exactly: sines over whole periods.
 #include <cmath>
 #include <numbers>

@@ -55,7 +55,7 @@ std::vector<TypeInfo> MetricKinds() {
        "'kx,ky,kz'",
        window},
       {"isolation_rate",
-       "mount isolation rate 1 - RMS(upper) / RMS(lower) of output 'upper,lower' (seed 002); "
+       "mount isolation rate 1 - RMS(upper) / RMS(lower) of output 'upper,lower' (ref. 002); "
        "optional weighting (Wk, Wd, ...) applied to both, unset: unweighted",
        window},
   };

@@ -21,7 +21,7 @@ namespace {
 using Complex = std::complex<double>;
 using testing::BuildModel;
 
-// Seed 004 defaults.
+// Ref. 004 defaults.
 constexpr double kMs = 395.0, kMu = 38.0, kKs = 29300.0, kCs = 3000.0, kKt = 290000.0, kCt = 3100.0;
 
 int Output(const char* name) { return testing::OutputIndex("quarter_car", name); }
@@ -81,7 +81,7 @@ TEST(QuarterCar, SteadyStateSineMatchesAnalyticTransferFunctionWithinHalfPercent
 
 TEST(QuarterCar, StepResponseMatchesMatrixExponentialSolutionAndSettlesToStepHeight) {
   std::unique_ptr<DynamicModel> model = BuildModel(testing::Spec("quarter_car"));
-  constexpr double kHeight = 0.05;  // seed 004: 50 mm
+  constexpr double kHeight = 0.05;  // ref. 004: 50 mm
   testing::TestStep road(kHeight);
   const ChannelDrive drive{&road, 0.0};
   const int outputs[] = {Output("body_disp"), Output("wheel_disp"), Output("susp_travel"),
