@@ -8,15 +8,13 @@
 #include "coordinator/dispatch/in_process/in_process_evaluator.h"
 #include "coordinator/identification/identify.h"
 #include "coordinator/identification/io/result_json.h"
-#include "coordinator/identification/testing/synthetic.h"
+#include "coordinator/identification/testing/quarter_car.h"
 #include "coordinator/identification/testing/virtual_iteration.h"
 #include "gtest/gtest.h"
 #include "worker/sim/model_definition.h"
 
 namespace sprung::coordinator::identification {
 namespace {
-
-constexpr double kRate = 100.0;
 
 std::shared_ptr<const sim::ModelDefinition> Corner() {
   auto d = std::make_shared<sim::ModelDefinition>();
@@ -44,47 +42,19 @@ std::shared_ptr<const sim::ModelDefinition> Corner() {
   return d;
 }
 
-double Value(const Step& step, const std::string& name) {
-  for (const ParameterEstimate& p : step.fit.parameters) {
-    if (p.name == name) return p.value;
-  }
-  ADD_FAILURE() << "no parameter " << name;
-  return 0.0;
-}
-
 TEST(DefinedModelIdentification, FindsTheHiddenBumpStopAtTheUsersOwnSiteAndRecoversTheTruth) {
-  sim::ModelSpec truth;
-  truth.definition = Corner();
-  truth.connections = {
-      {"strut", false,
-       {{"bump_stop", "stop",
-         {{"gap_compression", 0.012}, {"gap_rebound", 10.0}, {"k", 4.0e7}, {"exponent", 2.0}}}}}};
-  SyntheticOptions options;
-  options.sample_rate = kRate;
-  options.noise = 0.01;
-  absl::StatusOr<Record> record = SimulateRecord(
-      truth,
-      {{"ground_motion",
-        BandLimitedNoise(static_cast<int>(5 * kRate), kRate, 0.5, 15.0, 0.015, 3)}},
-      {"chassis_acc", "strut_travel"}, options, "drive");
-  ASSERT_TRUE(record.ok()) << record.status();
-
-  IdentificationProblem p;
-  p.name = "user corner";
-  p.model.definition = Corner();
-  p.records = {*record};
-  p.inputs = {{"ground_motion", "ground_motion"}};
-  p.outputs = {{"chassis_acc", "chassis_acc"}, {"strut_travel", "strut_travel"}};
-  p.parameters = {{"ks", {}, 10000.0, 60000.0, 20000.0}, {"cs", {}, 500.0, 8000.0, 2000.0}};
-  p.fit = {"drive", 0.0, 3.0};
-  p.validation = {"drive", 3.0, 0.0};
-  p.sites.connections = {"strut"};
-  p.sites.deflection_output = "strut_travel";
-  p.sites.force_output = "strut_force";
-  p.sites.damping_parameter = "cs";
-  p.budget.generations = 3;
-  p.budget.lm_iterations = 50;
-
+  testing::QuarterCarNames corner;
+  corner.model.topology.clear();
+  corner.model.definition = Corner();
+  corner.input = "ground_motion";
+  corner.connection = "strut";
+  corner.body_acc = "chassis_acc";
+  corner.travel = "strut_travel";
+  corner.force = "strut_force";
+  const IdentificationProblem p = testing::QuarterCarProblem(
+      {{"bump_stop", "stop",
+        {{"gap_compression", 0.012}, {"gap_rebound", 10.0}, {"k", 4.0e7}, {"exponent", 2.0}}}},
+      corner);
   InProcessEvaluator evaluator(2);
   absl::StatusOr<IdentificationResult> r = Identify(p, evaluator);
   ASSERT_TRUE(r.ok()) << r.status();
@@ -92,8 +62,8 @@ TEST(DefinedModelIdentification, FindsTheHiddenBumpStopAtTheUsersOwnSiteAndRecov
   EXPECT_EQ(r->effects[0], "bump_stop");
   EXPECT_LT(r->final_validation_error, 0.5 * r->initial_validation_error);
   const Step& last = r->steps.back();
-  EXPECT_NEAR(Value(last, "ks"), 29300.0, 0.05 * 29300.0);
-  EXPECT_NEAR(Value(last, "cs"), 3000.0, 0.05 * 3000.0);
+  EXPECT_NEAR(testing::Value(last, "ks"), 29300.0, 0.05 * 29300.0);
+  EXPECT_NEAR(testing::Value(last, "cs"), 3000.0, 0.05 * 3000.0);
   ASSERT_NE(last.model.definition, nullptr);
   EXPECT_EQ(last.model.definition->name, "corner");
   // The stored result keeps the definition, so the identified model can be reused as it is.

@@ -19,29 +19,43 @@
 
 namespace sprung::coordinator::identification::testing {
 
-inline IdentificationProblem QuarterCarProblem(const std::vector<sim::ElementSpec>& hidden) {
+// The names of a quarter-car model; the defaults are the built-in quarter_car's. A user's
+// definition (ModelSpec.definition) names its own, with parameters ks and cs.
+struct QuarterCarNames {
+  sim::ModelSpec model{"quarter_car", {}, {}};
+  std::string input = "road";
+  std::string connection = "suspension";
+  std::string body_acc = "body_acc";
+  std::string travel = "susp_travel";
+  std::string force = "susp_force";
+};
+
+inline IdentificationProblem QuarterCarProblem(const std::vector<sim::ElementSpec>& hidden,
+                                               const QuarterCarNames& names = {}) {
   constexpr double kRate = 100.0;
-  sim::ModelSpec truth{"quarter_car", {}, {{"ks", 29300.0}, {"cs", 3000.0}}};
-  if (!hidden.empty()) truth.connections.push_back({"suspension", false, hidden});
+  sim::ModelSpec truth = names.model;
+  truth.parameters = {{"ks", 29300.0}, {"cs", 3000.0}};
+  if (!hidden.empty()) truth.connections.push_back({names.connection, false, hidden});
   SyntheticOptions options;
   options.sample_rate = kRate;
   options.noise = 0.01;
   absl::StatusOr<Record> record = SimulateRecord(
-      truth, {{"road", BandLimitedNoise(static_cast<int>(5 * kRate), kRate, 0.5, 15.0, 0.015, 3)}},
-      {"body_acc", "susp_travel"}, options, "drive");
+      truth,
+      {{names.input, BandLimitedNoise(static_cast<int>(5 * kRate), kRate, 0.5, 15.0, 0.015, 3)}},
+      {names.body_acc, names.travel}, options, "drive");
   EXPECT_TRUE(record.ok()) << record.status();
   IdentificationProblem p;
   p.name = "quarter car";
-  p.model = {"quarter_car", {}, {}};
+  p.model = names.model;
   if (record.ok()) p.records = {*record};
-  p.inputs = {{"road", "road"}};
-  p.outputs = {{"body_acc", "body_acc"}, {"susp_travel", "susp_travel"}};
+  p.inputs = {{names.input, names.input}};
+  p.outputs = {{names.body_acc, names.body_acc}, {names.travel, names.travel}};
   p.parameters = {{"ks", {}, 10000.0, 60000.0, 20000.0}, {"cs", {}, 500.0, 8000.0, 2000.0}};
   p.fit = {"drive", 0.0, 3.0};
   p.validation = {"drive", 3.0, 0.0};
-  p.sites.connections = {"suspension"};
-  p.sites.deflection_output = "susp_travel";
-  p.sites.force_output = "susp_force";
+  p.sites.connections = {names.connection};
+  p.sites.deflection_output = names.travel;
+  p.sites.force_output = names.force;
   p.sites.damping_parameter = "cs";
   p.budget.generations = 3;
   p.budget.lm_iterations = 50;
