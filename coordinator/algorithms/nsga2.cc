@@ -228,16 +228,7 @@ std::vector<FrontMember> Nsga2::Front() const {
       }
     }
   }
-  std::vector<FrontMember> front;
-  if (candidates.empty()) return front;
-  const std::vector<std::vector<int>> fronts = NonDominatedSort(candidates);
-  for (int i : fronts.front()) {
-    const Individual& ind = candidates[i];
-    front.push_back(FrontMember{ind.id, ind.x, ind.objectives, ind.violations});
-  }
-  std::sort(front.begin(), front.end(),
-            [](const FrontMember& a, const FrontMember& b) { return a.id < b.id; });
-  return front;
+  return NonDominatedFront(candidates);
 }
 
 std::string Nsga2::Checkpoint() const {

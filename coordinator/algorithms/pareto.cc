@@ -107,4 +107,17 @@ RankAndCrowding ComputeRankAndCrowding(const std::vector<Individual>& population
   return out;
 }
 
+std::vector<FrontMember> NonDominatedFront(const std::vector<Individual>& feasible) {
+  std::vector<FrontMember> front;
+  if (feasible.empty()) return front;
+  const std::vector<std::vector<int>> fronts = NonDominatedSort(feasible);
+  for (int i : fronts.front()) {
+    const Individual& ind = feasible[i];
+    front.push_back(FrontMember{ind.id, ind.x, ind.objectives, ind.violations});
+  }
+  std::sort(front.begin(), front.end(),
+            [](const FrontMember& a, const FrontMember& b) { return a.id < b.id; });
+  return front;
+}
+
 }  // namespace sprung::coordinator

@@ -7,6 +7,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "coordinator/algorithms/algorithm.h"
+
 namespace sprung::coordinator {
 
 // One evaluated design as the population algorithms hold it.
@@ -46,6 +48,10 @@ struct RankAndCrowding {
   std::vector<double> crowding;
 };
 RankAndCrowding ComputeRankAndCrowding(const std::vector<Individual>& population);
+
+// The non-dominated members of `feasible` as Algorithm::Front() reports them, in increasing id
+// order. REQUIRES: every member ok and feasible (total_violation 0).
+std::vector<FrontMember> NonDominatedFront(const std::vector<Individual>& feasible);
 
 }  // namespace sprung::coordinator
 

@@ -417,14 +417,7 @@ std::vector<FrontMember> BayesianOptimizer::Front() const {
     front.push_back(FrontMember{b->id, b->x, b->objectives, b->violations});
     return front;
   }
-  const std::vector<std::vector<int>> fronts = NonDominatedSort(feasible);
-  for (int i : fronts.front()) {
-    const Individual& o = feasible[i];
-    front.push_back(FrontMember{o.id, o.x, o.objectives, o.violations});
-  }
-  std::sort(front.begin(), front.end(),
-            [](const FrontMember& a, const FrontMember& b) { return a.id < b.id; });
-  return front;
+  return NonDominatedFront(feasible);
 }
 
 std::string BayesianOptimizer::Checkpoint() const {
