@@ -1,6 +1,7 @@
 # cmake -DSOURCE_DIR=... -DOUT=... -DVERSION=... -DBUILD_TYPE=... -P write_version_info.cmake
 # Writes OUT with the commit of SOURCE_DIR ("unknown" outside a git checkout; "-dirty" when
 # tracked files differ from it), leaving OUT untouched when nothing changed.
+include(${CMAKE_CURRENT_LIST_DIR}/../../cmake/write_if_changed.cmake)
 find_package(Git QUIET)
 set(commit "unknown")
 if(GIT_FOUND)
@@ -26,10 +27,4 @@ extern const char kCommit[] = \"${commit}\";
 extern const char kBuildType[] = \"${BUILD_TYPE}\";
 }  // namespace sprung::version_info
 ")
-set(old "")
-if(EXISTS ${OUT})
-  file(READ ${OUT} old)
-endif()
-if(NOT old STREQUAL text)
-  file(WRITE ${OUT} "${text}")
-endif()
+write_if_changed(${OUT} "${text}")

@@ -9,6 +9,7 @@ add_custom_command(
   COMMAND ${CMAKE_COMMAND} -DOUT=${SPRUNG_BUILTIN_DEFINITIONS} "-DFILES=${SPRUNG_MODEL_FILES}"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_definitions.cmake
   DEPENDS ${SPRUNG_MODEL_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/embed_definitions.cmake
+    ${CMAKE_SOURCE_DIR}/cmake/write_if_changed.cmake
   COMMENT "embedding models/*.yaml"
   VERBATIM)
 target_sources(sprung_sim_models PRIVATE ${SPRUNG_BUILTIN_DEFINITIONS})

@@ -1,6 +1,7 @@
 # cmake -DOUT=... -DFILES="a.yaml;b.yaml" -P embed_definitions.cmake
 # Writes OUT, a C++ source holding each file's text (builtin_definitions.h), rewriting it only
 # when the text changed.
+include(${CMAKE_CURRENT_LIST_DIR}/../../../cmake/write_if_changed.cmake)
 set(entries "")
 foreach(file ${FILES})
   get_filename_component(name ${file} NAME)
@@ -24,10 +25,4 @@ ${entries}  };
 
 }  // namespace sprung::sim
 ")
-set(old "")
-if(EXISTS ${OUT})
-  file(READ ${OUT} old)
-endif()
-if(NOT old STREQUAL text)
-  file(WRITE ${OUT} "${text}")
-endif()
+write_if_changed(${OUT} "${text}")
