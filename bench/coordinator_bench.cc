@@ -9,10 +9,10 @@
 #include "bench/bench_util.h"
 #include "bench/sections.h"
 #include "common/status_macros.h"
-#include "coordinator/algorithms/nsga2.h"
 #include "coordinator/dispatch/grpc/grpc_evaluator.h"
 #include "coordinator/dispatch/in_process/in_process_evaluator.h"
 #include "coordinator/study/study_runner.h"
+#include "coordinator/study/testing/zdt1_plan.h"
 #include "storage/memory/memory_study_store.h"
 #include "storage/postgres/postgres_study_store.h"
 #include "storage/postgres/testing/local_postgres.h"
@@ -28,39 +28,10 @@ constexpr int kVariables = 30;
 
 std::unique_ptr<StudyPlan> Zdt1Plan(const std::string& id, int population, int generations,
                                     int batch) {
-  auto plan = std::make_unique<StudyPlan>();
-  plan->study_id = id;
-  auto input = std::make_shared<sim::EvaluateInput>();
-  input->model.topology = "zdt1";
-  input->model.parameters["n"] = kVariables;
-  for (const char* f : {"f1", "f2"}) {
-    sim::MetricSpec m;
-    m.name = f;
-    m.output = f;
-    m.kind = "value";
-    input->metrics.push_back(m);
-  }
-  plan->input = input;
-  for (int i = 1; i <= kVariables; ++i) {
-    plan->problem.variables.push_back(
-        coordinator::Variable{absl::StrCat("x", i), 0.0, 1.0, false, {}});
-  }
-  plan->problem.num_objectives = 2;
-  plan->objectives = {coordinator::ObjectiveDef{"f1"}, coordinator::ObjectiveDef{"f2"}};
-  plan->reference_point = {11, 11};
-  coordinator::Nsga2Options opt;
-  opt.population_size = population;
-  opt.generations = generations;
-  opt.seed = 7;
-  const coordinator::Problem problem = plan->problem;
-  plan->make_algorithm = [problem,
-                          opt]() -> absl::StatusOr<std::unique_ptr<coordinator::Algorithm>> {
-    SPRUNG_ASSIGN_OR_RETURN(auto a, coordinator::Nsga2::Create(problem, opt));
-    return std::unique_ptr<coordinator::Algorithm>(std::move(a));
-  };
-  plan->evaluations_total = static_cast<int64_t>(population) * generations;
-  plan->batch_size = batch;
-  return plan;
+  return coordinator::testing::Zdt1Plan(id, {.variables = kVariables,
+                                              .population = population,
+                                              .generations = generations,
+                                              .batch_size = batch});
 }
 
 // Evaluations per second of a whole study run by a StudyRunner.

@@ -7,8 +7,8 @@
 #include <atomic>
 #include <memory>
 
-#include "coordinator/algorithms/nsga2.h"
 #include "coordinator/dispatch/in_process/in_process_evaluator.h"
+#include "coordinator/study/testing/zdt1_plan.h"
 #include "storage/memory/memory_study_store.h"
 
 namespace sprung::coordinator {
@@ -16,40 +16,9 @@ namespace {
 
 using storage::StudyState;
 
-// ZDT1 with 6 variables, NSGA-II with 12 individuals for 5 generations.
+// ZDT1 with 6 variables, NSGA-II with 12 individuals for `generations` generations.
 std::unique_ptr<StudyPlan> Zdt1Plan(const std::string& id, int generations = 5) {
-  auto plan = std::make_unique<StudyPlan>();
-  plan->study_id = id;
-  auto input = std::make_shared<sim::EvaluateInput>();
-  input->model.topology = "zdt1";
-  input->model.parameters["n"] = 6;
-  for (const char* f : {"f1", "f2"}) {
-    sim::MetricSpec m;
-    m.name = f;
-    m.output = f;
-    m.kind = "value";
-    input->metrics.push_back(m);
-  }
-  plan->input = input;
-  for (int i = 1; i <= 6; ++i) {
-    plan->problem.variables.push_back(Variable{"x" + std::to_string(i), 0.0, 1.0, false, {}});
-  }
-  plan->problem.num_objectives = 2;
-  plan->objectives = {ObjectiveDef{"f1"}, ObjectiveDef{"f2"}};
-  plan->reference_point = {11, 11};
-  Nsga2Options opt;
-  opt.population_size = 12;
-  opt.generations = generations;
-  opt.seed = 7;
-  const Problem problem = plan->problem;
-  plan->make_algorithm = [problem, opt]() -> absl::StatusOr<std::unique_ptr<Algorithm>> {
-    auto a = Nsga2::Create(problem, opt);
-    if (!a.ok()) return a.status();
-    return std::unique_ptr<Algorithm>(std::move(*a));
-  };
-  plan->evaluations_total = 12 * generations;
-  plan->batch_size = 5;
-  return plan;
+  return testing::Zdt1Plan(id, {.generations = generations, .batch_size = 5});
 }
 
 storage::StudyRecord Record(const std::string& id, int64_t total) {
