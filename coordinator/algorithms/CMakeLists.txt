@@ -1,2 +1,3 @@
 sprung_folder_library(sprung_algorithms LIBS sprung_common sprung_text nlohmann_json::nlohmann_json TEST_LIBS sprung_sim_benchmarks)
 add_subdirectory(bayesian)
+add_subdirectory(factory)

@@ -1,6 +1,6 @@
 // BuildSearch: an NSGA-II or MIGA search study's algorithm and budget.
 #include "common/status_macros.h"
-#include "coordinator/algorithms/factory.h"
+#include "coordinator/algorithms/factory/factory.h"
 #include "coordinator/service/plan_common.h"
 #include "coordinator/service/plan_kinds.h"
 

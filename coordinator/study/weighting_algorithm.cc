@@ -4,7 +4,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "common/status_macros.h"
-#include "coordinator/algorithms/factory.h"
+#include "coordinator/algorithms/factory/factory.h"
 #include "coordinator/algorithms/state_codec.h"
 #include "nlohmann/json.hpp"
 

@@ -2,7 +2,7 @@
 #include <string>
 #include <vector>
 
-#include "coordinator/algorithms/factory.h"
+#include "coordinator/algorithms/factory/factory.h"
 #include "coordinator/algorithms/state_codec.h"
 #include "coordinator/algorithms/test_util.h"
 #include "gtest/gtest.h"
@@ -32,6 +32,16 @@ AlgorithmOptions SmallOptions(const std::string& name, uint64_t seed) {
   o.miga.generations = 12;
   o.miga.migration_interval = 3;
   o.miga.seed = seed;
+  // Small enough to run in a second: the contract does not depend on the model's quality.
+  o.bayesian.max_evaluations = 21;
+  o.bayesian.batch_size = 3;
+  o.bayesian.initial_points = 6;
+  o.bayesian.hyper_starts = 1;
+  o.bayesian.hyper_max_evaluations = 30;
+  o.bayesian.num_candidates = 200;
+  o.bayesian.refine_starts = 1;
+  o.bayesian.refine_max_evaluations = 30;
+  o.bayesian.seed = seed;
   return o;
 }
 
@@ -167,7 +177,9 @@ TEST_P(Determinism, TellRejectsUnknownMissingRepeatedAndMisshapenResults) {
 INSTANTIATE_TEST_SUITE_P(Algorithms, Determinism,
                          ::testing::Values(Setup{"nsga2", "zdt1", 6},
                                            Setup{"nsga2", "binh_korn", 2},
-                                           Setup{"miga", "rastrigin", 5}),
+                                           Setup{"miga", "rastrigin", 5},
+                                           Setup{"bayesian", "rastrigin", 3},
+                                           Setup{"bayesian", "binh_korn", 2}),
                          [](const auto& info) {
                            return info.param.algorithm + "_" + info.param.benchmark;
                          });
@@ -179,7 +191,7 @@ TEST(CreateAlgorithm, RefusesAnUnknownNameListingTheKnownOnes) {
   o.name = "simplex";
   const auto a = CreateAlgorithm(p, o);
   ASSERT_FALSE(a.ok());
-  EXPECT_NE(a.status().message().find("nsga2, miga"), std::string::npos) << a.status();
+  EXPECT_NE(a.status().message().find("nsga2, miga, bayesian"), std::string::npos) << a.status();
   o.name = "nsga";
   EXPECT_NE(CreateAlgorithm(p, o).status().message().find("did you mean 'nsga2'?"),
             std::string::npos);

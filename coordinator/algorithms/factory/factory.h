@@ -6,8 +6,8 @@
 //   options.name = "miga";
 //   options.miga.generations = 40;
 //   SPRUNG_ASSIGN_OR_RETURN(std::unique_ptr<Algorithm> a, CreateAlgorithm(problem, options));
-#ifndef SPRUNG_COORDINATOR_ALGORITHMS_FACTORY_H_
-#define SPRUNG_COORDINATOR_ALGORITHMS_FACTORY_H_
+#ifndef SPRUNG_COORDINATOR_ALGORITHMS_FACTORY_FACTORY_H_
+#define SPRUNG_COORDINATOR_ALGORITHMS_FACTORY_FACTORY_H_
 
 #include <memory>
 #include <string>
@@ -15,6 +15,7 @@
 
 #include "absl/status/statusor.h"
 #include "coordinator/algorithms/algorithm.h"
+#include "coordinator/algorithms/bayesian/bayesian.h"
 #include "coordinator/algorithms/miga.h"
 #include "coordinator/algorithms/nsga2.h"
 
@@ -24,9 +25,10 @@ struct AlgorithmOptions {
   std::string name = "nsga2";  // one of AlgorithmNames()
   Nsga2Options nsga2;          // used when name == "nsga2"
   MigaOptions miga;            // used when name == "miga"
+  BayesianOptions bayesian;    // used when name == "bayesian"
 };
 
-// "nsga2", "miga".
+// "nsga2", "miga", "bayesian".
 std::vector<std::string> AlgorithmNames();
 
 // INVALID_ARGUMENT for an unknown name (the message lists the known ones), invalid options
@@ -36,4 +38,4 @@ absl::StatusOr<std::unique_ptr<Algorithm>> CreateAlgorithm(const Problem& proble
 
 }  // namespace sprung::coordinator
 
-#endif  // SPRUNG_COORDINATOR_ALGORITHMS_FACTORY_H_
+#endif  // SPRUNG_COORDINATOR_ALGORITHMS_FACTORY_FACTORY_H_

@@ -1,4 +1,4 @@
-#include "coordinator/algorithms/factory.h"
+#include "coordinator/algorithms/factory/factory.h"
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
@@ -7,7 +7,7 @@
 
 namespace sprung::coordinator {
 
-std::vector<std::string> AlgorithmNames() { return {"nsga2", "miga"}; }
+std::vector<std::string> AlgorithmNames() { return {"nsga2", "miga", "bayesian"}; }
 
 absl::StatusOr<std::unique_ptr<Algorithm>> CreateAlgorithm(const Problem& problem,
                                                            const AlgorithmOptions& options) {
@@ -17,6 +17,11 @@ absl::StatusOr<std::unique_ptr<Algorithm>> CreateAlgorithm(const Problem& proble
   }
   if (options.name == "miga") {
     SPRUNG_ASSIGN_OR_RETURN(std::unique_ptr<Miga> a, Miga::Create(problem, options.miga));
+    return std::unique_ptr<Algorithm>(std::move(a));
+  }
+  if (options.name == "bayesian") {
+    SPRUNG_ASSIGN_OR_RETURN(std::unique_ptr<BayesianOptimizer> a,
+                            BayesianOptimizer::Create(problem, options.bayesian));
     return std::unique_ptr<Algorithm>(std::move(a));
   }
   return absl::InvalidArgumentError(absl::StrCat("unknown algorithm '", options.name, "' ",
