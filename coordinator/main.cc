@@ -71,6 +71,7 @@ int main(int argc, char** argv) {
   std::string db = Env("SPRUNG_DB");
   std::string workers = Env("SPRUNG_WORKERS");
   int batch_in_flight = 2;
+  int parallel_evaluations = 0;  // 0: one per listed worker target
   double call_timeout_s = 60.0;
   // Defaults are GrpcEvaluatorOptions' and RunnerOptions'; the flags exist so fault tests
   // (tests/reliability_*_test.cc) and impatient operators can shorten them.
@@ -88,6 +89,10 @@ int main(int argc, char** argv) {
                  "worker targets: host:port[,host:port...] or dns:///host:port (env SPRUNG_WORKERS)");
   app.add_option("--in-flight", batch_in_flight, "batches in flight per worker (default 2)")
       ->check(CLI::Range(1, 1024));
+  app.add_option("--parallel-evaluations", parallel_evaluations,
+                 "points a Bayesian study proposes at once when its spec sets no batch_size "
+                 "(default: the number of listed worker targets)")
+      ->check(CLI::Range(1, 4096));
   app.add_option("--call-timeout", call_timeout_s,
                  "deadline of one worker call in seconds (default 60)")
       ->check(CLI::PositiveNumber);
@@ -226,7 +231,11 @@ int main(int argc, char** argv) {
   runner_options.store_retry_initial =
       std::min(runner_options.store_retry_initial, runner_options.store_retry_max);
   sprung::coordinator::StudyManager manager(store, evaluator->get(), runner_options);
-  sprung::coordinator::StudiesService service(store, &manager);
+  sprung::coordinator::StudiesServiceOptions service_options;
+  service_options.parallel_evaluations =
+      parallel_evaluations > 0 ? parallel_evaluations
+                               : static_cast<int>(eval_options.targets.size());
+  sprung::coordinator::StudiesService service(store, &manager, service_options);
   sprung::http::RegisterDispatchMetrics(&registry, evaluator->get());
   sprung::http::RegisterStudyMetrics(&registry, store);
 

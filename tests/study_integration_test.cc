@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <fstream>
 #include <sstream>
+#include <cstdio>
 #include <map>
 #include <memory>
 #include <set>
@@ -198,6 +199,50 @@ TEST(StudyIntegration, MigaOnTheQuarterCarKeepsTheBestDesignWithinTheTravelConst
     }
   }
   ExpectStoredStudyIsConsistent(db, *done);
+}
+
+// The same quarter-car study as above in 60 evaluations: the coordinator sizes the batch to its
+// two workers and stores that in the spec; the best design keeps the travel limit, no feasible
+// evaluation beats it, and it comes within 1 % of the best comfort MIGA's 1,000 evaluations
+// find (the test above).
+TEST(StudyIntegration, BayesianInSixtyEvaluationsComesWithinOnePercentOfMigasThousandOnTheQuarterCar) {
+  const std::string db = FreshDatabase();
+  auto coordinator = StartCoordinator(db);
+  ASSERT_NE(coordinator, nullptr);
+  StudiesClient client(coordinator->address());
+  double miga_best = 0.0;
+  for (const char* example : {"quarter-car-miga.yaml", "quarter-car-bayesian.yaml"}) {
+    auto study = client.Create(LoadExample(example));
+    ASSERT_TRUE(study.ok()) << study.status();
+    auto events = client.Watch(study->id(), absl::Minutes(10));
+    ASSERT_TRUE(events.ok()) << events.status();
+    ASSERT_FALSE(events->empty());
+    ASSERT_EQ(events->back().state(), v1::COMPLETED) << events->back().message();
+    auto front = client.Front(study->id());
+    ASSERT_TRUE(front.ok()) << front.status();
+    ASSERT_EQ(front->points_size(), 1);
+    const double best = front->points(0).metrics().at("comfort");
+    if (std::string(example) == "quarter-car-miga.yaml") {
+      miga_best = best;
+      continue;
+    }
+    auto done = client.Get(study->id());
+    ASSERT_TRUE(done.ok());
+    EXPECT_EQ(done->spec().algorithm().bayesian().batch_size(), 2);
+    EXPECT_EQ(done->evaluations_done(), 60);
+    EXPECT_LE(front->points(0).metrics().at("travel"), 0.04);
+    auto evals = client.Evaluations(study->id());
+    ASSERT_TRUE(evals.ok());
+    for (const auto& e : *evals) {
+      if (e.status() == "ok" && e.metrics().at("travel") <= 0.04) {
+        EXPECT_GE(e.metrics().at("comfort"), best);
+      }
+    }
+    std::printf("comfort: MIGA-1000 %.6f m/s^2, Bayesian-60 %.6f m/s^2 (%+.3f %%)\n", miga_best,
+                best, 100.0 * (best / miga_best - 1.0));
+    EXPECT_LE(best, 1.01 * miga_best);
+    ExpectStoredStudyIsConsistent(db, *done);
+  }
 }
 
 // The final front as (id, objectives) pairs, for exact comparison between runs.

@@ -46,6 +46,29 @@ TEST(PlanBudget, ABudgetWithinTheLimitIsAcceptedAndCapsTheGenerations) {
   EXPECT_EQ((*plain)->evaluations_total, 24);
 }
 
+// algorithm.bayesian: max_evaluations caps the budget; bad options are refused under the spec's
+// own field names; the algorithm built is the Bayesian optimiser (a 2-objective study does not
+// fall back to NSGA-II).
+TEST(PlanBayesian, TheBudgetIsCappedAndBadOptionsAreRefusedNamingTheSpecField) {
+  auto plan = BuildStudyPlan(Spec(R"({"bayesian": {"evaluations": 80, "batch_size": 2}},
+    "max_evaluations": 30)"), "s");
+  ASSERT_TRUE(plan.ok()) << plan.status();
+  EXPECT_EQ((*plan)->evaluations_total, 30);
+  auto algorithm = (*plan)->make_algorithm();
+  ASSERT_TRUE(algorithm.ok()) << algorithm.status();
+  const std::vector<CandidatePoint> first = (*algorithm)->Ask();
+  EXPECT_EQ(first.size(), 5u);  // the Latin hypercube of 2 d + 1 points
+  const auto bad_budget = BuildStudyPlan(Spec(R"({"bayesian": {"evaluations": 0}})"), "s");
+  EXPECT_EQ(bad_budget.status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_THAT(std::string(bad_budget.status().message()),
+              HasSubstr("algorithm.bayesian.evaluations"));
+  const auto bad_cap = BuildStudyPlan(Spec(R"({"bayesian": {"max_gp_points": 3}})"), "s");
+  EXPECT_THAT(std::string(bad_cap.status().message()), HasSubstr("algorithm.bayesian.max_gp_points"));
+  const auto big_batch = BuildStudyPlan(Spec(R"({"bayesian": {"batch_size": 100000}})"), "s");
+  EXPECT_THAT(std::string(big_batch.status().message()),
+              HasSubstr("algorithm.bayesian.batch_size"));
+}
+
 // Building simulates nothing: a nominal design the model refuses (a negative mass) is found
 // only by CheckNominalDesign, which names the model.
 TEST(PlanNominal, BuildingAcceptsWhatOnlyTheNominalSimulationRefuses) {

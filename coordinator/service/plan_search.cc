@@ -1,17 +1,64 @@
-// BuildSearch: an NSGA-II or MIGA search study's algorithm and budget.
+// BuildSearch: an NSGA-II, MIGA or Bayesian search study's algorithm and budget.
+#include <algorithm>
+#include <string>
+
+#include "absl/strings/str_replace.h"
 #include "common/status_macros.h"
 #include "coordinator/algorithms/factory/factory.h"
 #include "coordinator/service/plan_common.h"
 #include "coordinator/service/plan_kinds.h"
 
 namespace sprung::coordinator {
+namespace {
+
+absl::StatusOr<BayesianOptions> BayesianFromSpec(const v1::StudySpec& spec,
+                                                 const SpecLimits& limits) {
+  const v1::BayesianOptions& o = spec.algorithm().bayesian();
+  BayesianOptions opt;
+  if (o.has_evaluations()) opt.max_evaluations = o.evaluations();
+  if (spec.max_evaluations() > 0) {
+    opt.max_evaluations = static_cast<int>(std::min<int64_t>(opt.max_evaluations,
+                                                             spec.max_evaluations()));
+  }
+  if (o.has_batch_size()) opt.batch_size = o.batch_size();
+  if (o.has_initial_points()) opt.initial_points = o.initial_points();
+  if (o.has_max_gp_points()) opt.max_gp_points = o.max_gp_points();
+  if (o.has_refit_interval()) opt.refit_interval = o.refit_interval();
+  if (o.has_hyper_starts()) opt.hyper_starts = o.hyper_starts();
+  if (o.has_num_candidates()) opt.num_candidates = o.num_candidates();
+  if (o.has_refine_starts()) opt.refine_starts = o.refine_starts();
+  if (o.has_mc_samples()) opt.mc_samples = o.mc_samples();
+  opt.seed = spec.seed();
+  if (opt.batch_size > limits.max_batch_size) {
+    return FieldError("algorithm.bayesian.batch_size",
+                      absl::StrCat(opt.batch_size, " is over the limit of ",
+                                   limits.max_batch_size));
+  }
+  // BayesianOptions names its fields as the C++ struct does; the spec's differ for two.
+  absl::Status s = opt.Validate();
+  if (!s.ok()) {
+    std::string message(s.message());
+    absl::StrReplaceAll({{"BayesianOptions.max_evaluations", "algorithm.bayesian.evaluations"},
+                         {"BayesianOptions.", "algorithm.bayesian."}},
+                        &message);
+    return absl::InvalidArgumentError(message);
+  }
+  return opt;
+}
+
+}  // namespace
 
 absl::Status BuildSearch(const v1::StudySpec& spec, const SpecLimits& limits, StudyPlan* plan) {
   const uint64_t seed = spec.seed();
   AlgorithmOptions options;
   const bool use_nsga2 = spec.algorithm().has_nsga2() ||
-                         (!spec.algorithm().has_miga() && spec.objectives_size() > 1);
-  if (use_nsga2) {
+                         (!spec.algorithm().has_miga() && !spec.algorithm().has_bayesian() &&
+                          spec.objectives_size() > 1);
+  if (spec.algorithm().has_bayesian()) {
+    SPRUNG_ASSIGN_OR_RETURN(options.bayesian, BayesianFromSpec(spec, limits));
+    plan->evaluations_total = options.bayesian.max_evaluations;
+    options.name = "bayesian";
+  } else if (use_nsga2) {
     const v1::Nsga2Options& o = spec.algorithm().nsga2();
     Nsga2Options opt;
     if (o.has_population_size()) opt.population_size = o.population_size();

@@ -1,5 +1,6 @@
 #include "coordinator/service/studies_service.h"
 
+#include <algorithm>
 #include <random>
 #include <set>
 #include <utility>
@@ -51,8 +52,13 @@ grpc::ServerUnaryReactor* StudiesService::Offload(grpc::CallbackServerContext* c
   return reactor;
 }
 
-absl::StatusOr<v1::Study> StudiesService::DoCreate(const v1::StudySpec& spec,
+absl::StatusOr<v1::Study> StudiesService::DoCreate(const v1::StudySpec& given,
                                                    const std::string& owner) {
+  v1::StudySpec spec = given;
+  if (spec.algorithm().has_bayesian() && !spec.algorithm().bayesian().has_batch_size()) {
+    spec.mutable_algorithm()->mutable_bayesian()->set_batch_size(
+        std::clamp(options_.parallel_evaluations, 1, options_.limits.max_batch_size));
+  }
   const std::string id = NewStudyId();
   SPRUNG_ASSIGN_OR_RETURN(auto plan, BuildStudyPlan(spec, id, options_.limits));
   SPRUNG_RETURN_IF_ERROR(CheckNominalDesign(*plan));

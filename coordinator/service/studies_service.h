@@ -26,6 +26,9 @@ struct StudiesServiceOptions {
   int threads = 4;                    // pool for blocking handler work
   std::string default_owner = "local";
   SpecLimits limits;
+  // Evaluations the worker pool runs at once: a Bayesian study that sets no batch_size gets
+  // this many points per proposal (stored in its spec at creation).
+  int parallel_evaluations = 1;
 };
 
 class StudiesService final : public v1::Studies::CallbackService {

@@ -29,6 +29,8 @@ const char* AlgorithmName(const v1::AlgorithmSpec& a) {
       return "sweep";
     case v1::AlgorithmSpec::kIdentification:
       return "identification";
+    case v1::AlgorithmSpec::kBayesian:
+      return "bayesian";
     default:
       return "";
   }
