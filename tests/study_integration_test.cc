@@ -245,6 +245,78 @@ TEST(StudyIntegration, BayesianInSixtyEvaluationsComesWithinOnePercentOfMigasTho
   }
 }
 
+// Runs `spec` to the end and returns the finished study.
+v1::Study RunToCompletion(StudiesClient& client, const v1::StudySpec& spec) {
+  auto study = client.Create(spec);
+  EXPECT_TRUE(study.ok()) << study.status();
+  if (!study.ok()) return {};
+  auto events = client.Watch(study->id(), absl::Minutes(10));
+  EXPECT_TRUE(events.ok()) << events.status();
+  EXPECT_TRUE(events.ok() && !events->empty() && events->back().state() == v1::COMPLETED);
+  auto done = client.Get(study->id());
+  EXPECT_TRUE(done.ok()) << done.status();
+  return done.ok() ? *done : v1::Study{};
+}
+
+// Warm start through the service: a study given a finished study's 20 evaluations skips its
+// Latin hypercube (its first generation is one batch of 2 points, where the cold study's was
+// 2 d + 1 = 5). A warm start from an unknown study, an unfinished one or one without these
+// variables is refused naming the entry, and nothing is stored.
+TEST(StudyIntegration, ABayesianWarmStartTakesAFinishedStudysEvaluationsAndRefusesBadSources) {
+  const std::string db = FreshDatabase();
+  auto coordinator = StartCoordinator(db);
+  ASSERT_NE(coordinator, nullptr);
+  StudiesClient client(coordinator->address());
+  auto first_generation = [&](const std::string& id) {
+    auto evals = client.Evaluations(id);
+    EXPECT_TRUE(evals.ok()) << evals.status();
+    int n = 0;
+    for (const auto& e : *evals) n += e.generation() == 0;
+    return n;
+  };
+  v1::StudySpec cold = LoadExample("quarter-car-bayesian.yaml");
+  cold.mutable_algorithm()->mutable_bayesian()->set_evaluations(20);
+  const v1::Study earlier = RunToCompletion(client, cold);
+  ASSERT_EQ(earlier.evaluations_done(), 20);
+  EXPECT_EQ(first_generation(earlier.id()), 5);
+
+  v1::StudySpec warm = cold;
+  warm.mutable_algorithm()->mutable_bayesian()->set_evaluations(6);
+  warm.mutable_algorithm()->mutable_bayesian()->add_warm_start(earlier.id());
+  const v1::Study seeded = RunToCompletion(client, warm);
+  EXPECT_EQ(seeded.evaluations_done(), 6);
+  EXPECT_EQ(first_generation(seeded.id()), 2);
+  auto front = client.Front(seeded.id());
+  ASSERT_TRUE(front.ok()) << front.status();
+  ASSERT_EQ(front->points_size(), 1);  // its own evaluations only
+  EXPECT_LE(front->points(0).metrics().at("travel"), 0.04);
+
+  auto unfinished = client.Create(LoadExample("seed002-cab-miga.yaml"));
+  ASSERT_TRUE(unfinished.ok()) << unfinished.status();
+  auto listed = client.List();
+  ASSERT_TRUE(listed.ok());
+  const size_t studies = listed->size();
+  const auto refused = [&](v1::StudySpec spec, const std::string& source,
+                           const std::string& why) {
+    spec.mutable_algorithm()->mutable_bayesian()->clear_warm_start();
+    spec.mutable_algorithm()->mutable_bayesian()->add_warm_start(source);
+    auto s = client.Create(spec);
+    EXPECT_EQ(s.status().code(), absl::StatusCode::kInvalidArgument) << source;
+    EXPECT_NE(s.status().message().find("algorithm.bayesian.warm_start[0]: "), std::string::npos)
+        << s.status();
+    EXPECT_NE(s.status().message().find(why), std::string::npos) << s.status();
+  };
+  refused(warm, "no-such-study", "no study 'no-such-study'");
+  refused(warm, unfinished->id(), "a warm start reads finished studies only");
+  v1::StudySpec other = LoadExample("zdt1-nsga2.yaml");
+  other.mutable_algorithm()->mutable_bayesian();
+  refused(other, earlier.id(), "has no variable 'x1'");
+  listed = client.List();
+  ASSERT_TRUE(listed.ok());
+  EXPECT_EQ(listed->size(), studies);
+  EXPECT_TRUE(client.Cancel(unfinished->id()).ok());
+}
+
 // The final front as (id, objectives) pairs, for exact comparison between runs.
 std::vector<std::pair<int64_t, std::vector<double>>> FrontOf(StudiesClient& client,
                                                              const std::string& id) {

@@ -15,6 +15,7 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "absl/status/status.h"
@@ -87,6 +88,15 @@ class Algorithm {
   // with the same options continues exactly as this one would.
   virtual std::string Checkpoint() const = 0;
   virtual absl::Status Restore(const std::string& state) = 0;
+
+  // Warm start: points evaluated elsewhere (an earlier study of the same variables; x in this
+  // problem's variable order, results as Tell takes them), given before the first Ask.
+  // UNIMPLEMENTED for an algorithm that cannot use them (the default); an implementation says
+  // what it does with them.
+  virtual absl::Status Seed(
+      const std::vector<std::pair<std::vector<double>, PointResult>>& /*prior*/) {
+    return absl::UnimplementedError("this algorithm takes no warm start");
+  }
 };
 
 }  // namespace sprung::coordinator

@@ -58,6 +58,8 @@ absl::Status BuildSearch(const v1::StudySpec& spec, const SpecLimits& limits, St
     SPRUNG_ASSIGN_OR_RETURN(options.bayesian, BayesianFromSpec(spec, limits));
     plan->evaluations_total = options.bayesian.max_evaluations;
     options.name = "bayesian";
+    const auto& ids = spec.algorithm().bayesian().warm_start();
+    plan->kind = SearchDef{std::vector<std::string>(ids.begin(), ids.end())};
   } else if (use_nsga2) {
     const v1::Nsga2Options& o = spec.algorithm().nsga2();
     Nsga2Options opt;

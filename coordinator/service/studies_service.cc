@@ -12,6 +12,7 @@
 #include "common/status_macros.h"
 #include "coordinator/service/plan_decision.h"
 #include "coordinator/service/study_convert.h"
+#include "coordinator/service/warm_start_check.h"
 #include "coordinator/study/decision.h"
 #include "coordinator/study/study_finish.h"
 #include "coordinator/service/watch_reactors.h"
@@ -62,6 +63,8 @@ absl::StatusOr<v1::Study> StudiesService::DoCreate(const v1::StudySpec& given,
   const std::string id = NewStudyId();
   SPRUNG_ASSIGN_OR_RETURN(auto plan, BuildStudyPlan(spec, id, options_.limits));
   SPRUNG_RETURN_IF_ERROR(CheckNominalDesign(*plan));
+  SPRUNG_RETURN_IF_ERROR(CheckWarmStart(
+      spec, [&](const std::string& earlier) { return LookupStudy(earlier, owner); }));
 
   storage::StudyRecord record;
   record.id = id;

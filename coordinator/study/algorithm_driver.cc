@@ -10,7 +10,9 @@
 #include "absl/strings/str_cat.h"
 #include "common/status_macros.h"
 #include "coordinator/algorithms/hypervolume.h"
+#include "coordinator/study/scoring.h"
 #include "coordinator/study/study_finish.h"
+#include "coordinator/study/warm_start.h"
 
 namespace sprung::coordinator {
 namespace {
@@ -52,50 +54,26 @@ std::vector<double> DeriveReference(const std::vector<PointResult>& results, int
   return ref;
 }
 
-// One candidate's evaluation as the algorithm sees it and as the store keeps it: objectives
-// and constraints must all be finite, or the candidate counts as failed.
+// One candidate's evaluation as the algorithm sees it (scoring.h) and as the store keeps it.
 PointResult Score(const StudyPlan& plan, const ObjectiveScaling& scaling,
                   const sim::CandidateResult& r, storage::EvaluationRecord& rec) {
-  PointResult pr;
   rec.metrics = r.metrics;
   rec.sim_ms = r.sim_seconds * 1000.0;
   rec.status = StatusText(r.status);
   rec.error = r.message;
-  pr.ok = r.status == sim::EvaluationStatus::kOk;
-  if (!pr.ok) return pr;
-  const int m = plan.problem.num_objectives;
-  const int c = plan.problem.num_constraints;
-  for (int j = 0; j < m && pr.ok; ++j) {
-    auto it = r.metrics.find(plan.objectives[j].name);
-    if (it == r.metrics.end() || !std::isfinite(it->second)) {
-      pr.ok = false;
-      rec.status = "failed";
-      rec.error = absl::StrCat("objective ", plan.objectives[j].name, " is not finite");
-      break;
-    }
-    pr.objectives.push_back(scaling.ToAlgorithm(j, it->second));
-    rec.objectives.push_back(it->second);
+  if (r.status != sim::EvaluationStatus::kOk) {
+    PointResult failed;
+    failed.ok = false;
+    return failed;
   }
-  for (int k = 0; k < c && pr.ok; ++k) {
-    auto it = r.metrics.find(plan.constraints[k].name);
-    if (it == r.metrics.end() || !std::isfinite(it->second)) {
-      pr.ok = false;
-      rec.status = "failed";
-      rec.error = absl::StrCat("constraint ", plan.constraints[k].name, " is not finite");
-      break;
-    }
-    const ConstraintDef& cd = plan.constraints[k];
-    pr.violations.push_back(cd.less_equal ? std::max(0.0, it->second - cd.bound)
-                                          : std::max(0.0, cd.bound - it->second));
-    rec.constraints.push_back(it->second);
+  Scored scored = ScoreMetrics(plan, scaling, r.metrics);
+  if (!scored.result.ok) {
+    rec.status = "failed";
+    rec.error = scored.error;
   }
-  if (!pr.ok) {
-    pr.objectives.clear();
-    pr.violations.clear();
-    rec.objectives.clear();
-    rec.constraints.clear();
-  }
-  return pr;
+  rec.objectives = std::move(scored.objectives);
+  rec.constraints = std::move(scored.constraints);
+  return scored.result;
 }
 
 }  // namespace
@@ -112,6 +90,7 @@ absl::Status AlgorithmDriver::Resume(StudyRun& run) {
   if (checkpoint.has_value()) {
     SPRUNG_ASSIGN_OR_RETURN(envelope_, DecodeCheckpoint(checkpoint->state));
     SPRUNG_RETURN_IF_ERROR(algorithm_->Restore(envelope_.algorithm_state));
+    restored_ = true;
     run.counters().generation = algorithm_->Generation() - 1;
   }
   if (envelope_.reference_point.empty()) envelope_.reference_point = plan.reference_point;
@@ -158,6 +137,12 @@ absl::Status AlgorithmDriver::Run(StudyRun& run) {
                   [](const ObjectiveDef& o) { return o.normalize_by_nominal; });
   if (needs_nominal && envelope_.nominal.empty()) SPRUNG_RETURN_IF_ERROR(EvaluateNominal(run));
   scaling_ = ObjectiveScaling(plan.objectives, envelope_.nominal);
+  // A restored algorithm holds its prior points in its checkpoint already.
+  if (!restored_ && plan.search() != nullptr && !plan.search()->warm_start.empty()) {
+    SPRUNG_ASSIGN_OR_RETURN(PriorPoints prior, LoadWarmStart(run.store(), plan,
+                                                             plan.search()->warm_start, scaling_));
+    SPRUNG_RETURN_IF_ERROR(algorithm_->Seed(prior));
+  }
 
   const EvaluateControl control = run.Control(plan.batch_size);
   while (!algorithm_->Done() && !run.Stopping()) {

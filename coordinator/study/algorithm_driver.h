@@ -31,6 +31,7 @@ class AlgorithmDriver : public StudyDriver {
                              const EvaluateControl& control);
 
   std::unique_ptr<Algorithm> algorithm_;
+  bool restored_ = false;  // from a checkpoint
   CheckpointEnvelope envelope_;
   ObjectiveScaling scaling_;
 };

@@ -34,8 +34,11 @@ struct ConstraintDef {
 
 using AlgorithmFactory = std::function<absl::StatusOr<std::unique_ptr<Algorithm>>()>;
 
-// An NSGA-II or MIGA search: the algorithm is all it needs.
-struct SearchDef {};
+// An NSGA-II, MIGA or Bayesian search. warm_start: finished studies of the same variables
+// whose stored evaluations are given to the algorithm (Algorithm::Seed) before its first Ask.
+struct SearchDef {
+  std::vector<std::string> warm_start;
+};
 
 // An identification study (docs/identification.md): the runner runs the identification loop
 // instead of an algorithm; the plan's input, problem and goals stay empty.
@@ -70,6 +73,7 @@ struct StudyPlan {
   std::optional<ValidationDef> validation;
 
   // The kind's definition, or null when the study is of another kind.
+  const SearchDef* search() const { return std::get_if<SearchDef>(&kind); }
   const WeightingDef* weighting() const { return std::get_if<WeightingDef>(&kind); }
   const DoeDef* doe() const { return std::get_if<DoeDef>(&kind); }
   const SweepDef* sweep() const { return std::get_if<SweepDef>(&kind); }

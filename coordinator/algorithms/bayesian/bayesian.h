@@ -133,7 +133,8 @@ class BayesianOptimizer final : public Algorithm {
   // FAILED_PRECONDITION after the first Ask; INVALID_ARGUMENT (naming the entry) when an x has
   // the wrong size or a non-finite value, or a successful result has the wrong number of
   // objectives or violations or a negative violation. Nothing is added on error.
-  absl::Status Seed(const std::vector<std::pair<std::vector<double>, PointResult>>& prior);
+  absl::Status Seed(
+      const std::vector<std::pair<std::vector<double>, PointResult>>& prior) override;
 
   // Ask returns the outstanding batch again if it has not been told yet, and an empty batch
   // once Done(). The first Ask is the initial design, later ones batch_size points (fewer at
