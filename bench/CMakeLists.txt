@@ -7,14 +7,15 @@ target_link_libraries(sprung_bench PRIVATE sprung_worker_service sprung_test_sup
 add_dependencies(sprung_bench sprung-worker)
 
 # sprung_bench_suite: the figures of docs/performance.md (simulation, service overhead,
-# coordinator limit, storage against Optuna).
+# coordinator limit, storage against Optuna, optimisers at small budgets).
 add_executable(sprung_bench_suite suite_main.cc bench_util.cc sim_bench.cc accuracy_bench.cc
   service_bench.cc
-  coordinator_bench.cc storage_bench.cc)
+  coordinator_bench.cc storage_bench.cc optimiser_bench.cc)
 target_link_libraries(sprung_bench_suite PRIVATE sprung_worker_service sprung_grpc_evaluator
   sprung_in_process_evaluator sprung_study sprung_storage_postgres sprung_storage_memory
   sprung_pg_testing sprung_test_support
-  sprung_cli_client nlohmann_json::nlohmann_json)
+  sprung_cli_client sprung_coordinator_service sprung_bayesian GTest::gtest
+  nlohmann_json::nlohmann_json)
 target_compile_definitions(sprung_bench_suite PRIVATE
   SPRUNG_BENCH_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 add_dependencies(sprung_bench_suite sprung-worker)

@@ -114,4 +114,19 @@ v1::EvaluateRequest RoadRequest(const std::string& topology, double duration, do
 
 void Progress(const std::string& line) { std::cerr << "[bench] " << line << std::endl; }
 
+absl::StatusOr<nlohmann::json> RunJsonCommand(const std::string& command) {
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return absl::InternalError("cannot run " + command);
+  std::string out;
+  char buffer[4096];
+  while (size_t n = fread(buffer, 1, sizeof(buffer), pipe)) out.append(buffer, n);
+  const int rc = pclose(pipe);
+  if (rc != 0) return absl::InternalError(absl::StrCat(command, " exited with ", rc));
+  try {
+    return nlohmann::json::parse(out);
+  } catch (const std::exception& e) {
+    return absl::InternalError(absl::StrCat("output of ", command, " '", out, "': ", e.what()));
+  }
+}
+
 }  // namespace sprung::bench

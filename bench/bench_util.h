@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "absl/status/statusor.h"
+#include "nlohmann/json.hpp"
 #include "sprung/v1/simulator.pb.h"
 
 namespace sprung::bench {
@@ -48,6 +50,10 @@ std::string Fixed(double value, int decimals);
 v1::EvaluateRequest RoadRequest(const std::string& topology, double duration, double rate,
                                 int candidates, const std::string& output = "",
                                 const std::vector<std::string>& vary = {});
+
+// Runs a shell command and parses what it prints as JSON (the Python comparisons print one
+// document). INTERNAL when it cannot run, exits non-zero or prints something else.
+absl::StatusOr<nlohmann::json> RunJsonCommand(const std::string& command);
 
 // One line a human reads while the suite runs (stderr, so stdout stays Markdown).
 void Progress(const std::string& line);

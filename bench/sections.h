@@ -18,6 +18,7 @@ v1::EvaluateRequest AccuracyTargetRequest(const std::string& topology, double se
 void RunServiceSection(const SuiteOptions& options);
 void RunCoordinatorSection(const SuiteOptions& options);
 void RunStorageSection(const SuiteOptions& options);
+void RunOptimiserSection(const SuiteOptions& options);
 
 // A recorded target: met when measured >= threshold (higher_is_better) or <= threshold.
 void RecordTarget(const std::string& what, const std::string& target, double measured,

@@ -85,18 +85,7 @@ absl::StatusOr<nlohmann::json> RunOptuna(const std::string& url, int trials) {
   const std::string script = std::string(SPRUNG_BENCH_SOURCE_DIR) + "/optuna_trials.py";
   const std::string command = absl::StrCat("/usr/bin/python3 ", script, " '", url, "' ", trials,
                                            " ", kParams, " ", kMetrics);
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return absl::InternalError("cannot run " + command);
-  std::string out;
-  char buffer[4096];
-  while (size_t n = fread(buffer, 1, sizeof(buffer), pipe)) out.append(buffer, n);
-  const int rc = pclose(pipe);
-  if (rc != 0) return absl::InternalError(absl::StrCat(command, " exited with ", rc));
-  try {
-    return nlohmann::json::parse(out);
-  } catch (const std::exception& e) {
-    return absl::InternalError(absl::StrCat("optuna output '", out, "': ", e.what()));
-  }
+  return RunJsonCommand(command);
 }
 
 }  // namespace
