@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "absl/strings/str_cat.h"
 #include "gmock/gmock.h"
 #include "google/protobuf/util/json_util.h"
 #include "gtest/gtest.h"
@@ -67,6 +68,29 @@ TEST(PlanBayesian, TheBudgetIsCappedAndBadOptionsAreRefusedNamingTheSpecField) {
   const auto big_batch = BuildStudyPlan(Spec(R"({"bayesian": {"batch_size": 100000}})"), "s");
   EXPECT_THAT(std::string(big_batch.status().message()),
               HasSubstr("algorithm.bayesian.batch_size"));
+}
+
+// algorithm.bayesian.enqueue: designs by variable name open the first Ask; a missing, unknown
+// or out-of-bounds value is refused naming the entry.
+TEST(PlanBayesian, EnqueuedDesignsOpenTheFirstAskAndBadOnesAreRefusedNamingTheEntry) {
+  auto plan = BuildStudyPlan(
+      Spec(R"({"bayesian": {"enqueue": [{"values": {"x2": 0.25, "x1": 0.75}}]}})"), "s");
+  ASSERT_TRUE(plan.ok()) << plan.status();
+  auto algorithm = (*plan)->make_algorithm();
+  ASSERT_TRUE(algorithm.ok()) << algorithm.status();
+  const std::vector<CandidatePoint> first = (*algorithm)->Ask();
+  ASSERT_EQ(first.size(), 5u);
+  EXPECT_EQ(first[0].x, (std::vector<double>{0.75, 0.25}));  // in the spec's variable order
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {R"({"x1": 0.5})", "enqueue[0].values: no value for 'x2'"},
+      {R"({"x1": 0.5, "x2": 0.5, "x3": 1})", "enqueue[0].values: 'x3' is not a variable"},
+      {R"({"x1": 1.5, "x2": 0.5})", "enqueue[0].values: x1 = 1.5 is outside [0, 1]"}};
+  for (const auto& [values, why] : bad) {
+    auto refused = BuildStudyPlan(
+        Spec(absl::StrCat(R"({"bayesian": {"enqueue": [{"values": )", values, "}]}}")), "s");
+    EXPECT_EQ(refused.status().code(), absl::StatusCode::kInvalidArgument) << values;
+    EXPECT_THAT(std::string(refused.status().message()), HasSubstr("algorithm.bayesian." + why));
+  }
 }
 
 // Building simulates nothing: a nominal design the model refuses (a negative mass) is found

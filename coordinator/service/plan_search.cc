@@ -11,6 +11,31 @@
 namespace sprung::coordinator {
 namespace {
 
+// A design given by name as x in the spec's variable order: every variable once, within its
+// bounds, and no other name.
+absl::StatusOr<std::vector<double>> DesignFromValues(
+    const v1::StudySpec& spec, const google::protobuf::Map<std::string, double>& values,
+    const std::string& field) {
+  std::vector<double> x;
+  for (const auto& v : spec.variables()) {
+    const auto it = values.find(v.name());
+    if (it == values.end()) return FieldError(field, absl::StrCat("no value for '", v.name(), "'"));
+    if (!(it->second >= v.lower() && it->second <= v.upper())) {
+      return FieldError(field, absl::StrCat(v.name(), " = ", it->second, " is outside [",
+                                            v.lower(), ", ", v.upper(), "]"));
+    }
+    x.push_back(it->second);
+  }
+  if (static_cast<int>(values.size()) != spec.variables_size()) {
+    for (const auto& [name, value] : values) {
+      const bool known = std::any_of(spec.variables().begin(), spec.variables().end(),
+                                     [&](const auto& v) { return v.name() == name; });
+      if (!known) return FieldError(field, absl::StrCat("'", name, "' is not a variable"));
+    }
+  }
+  return x;
+}
+
 absl::StatusOr<BayesianOptions> BayesianFromSpec(const v1::StudySpec& spec,
                                                  const SpecLimits& limits) {
   const v1::BayesianOptions& o = spec.algorithm().bayesian();
@@ -28,6 +53,13 @@ absl::StatusOr<BayesianOptions> BayesianFromSpec(const v1::StudySpec& spec,
   if (o.has_num_candidates()) opt.num_candidates = o.num_candidates();
   if (o.has_refine_starts()) opt.refine_starts = o.refine_starts();
   if (o.has_mc_samples()) opt.mc_samples = o.mc_samples();
+  for (int i = 0; i < o.enqueue_size(); ++i) {
+    SPRUNG_ASSIGN_OR_RETURN(
+        std::vector<double> x,
+        DesignFromValues(spec, o.enqueue(i).values(),
+                         absl::StrCat("algorithm.bayesian.enqueue[", i, "].values")));
+    opt.enqueue.push_back(std::move(x));
+  }
   opt.seed = spec.seed();
   if (opt.batch_size > limits.max_batch_size) {
     return FieldError("algorithm.bayesian.batch_size",

@@ -87,6 +87,7 @@ json BayesianOptions::ToJson() const {
       {"refine_starts", refine_starts},
       {"refine_max_evaluations", refine_max_evaluations},
       {"mc_samples", mc_samples},
+      {"enqueue", enqueue},
       {"seed", seed}};
 }
 
@@ -94,6 +95,21 @@ absl::StatusOr<std::unique_ptr<BayesianOptimizer>> BayesianOptimizer::Create(
     const Problem& problem, const BayesianOptions& options) {
   SPRUNG_RETURN_IF_ERROR(options.Validate());
   SPRUNG_RETURN_IF_ERROR(ValidateProblem(problem));
+  for (size_t i = 0; i < options.enqueue.size(); ++i) {
+    const std::vector<double>& x = options.enqueue[i];
+    const std::string field = absl::StrCat("enqueue[", i, "]");
+    if (x.size() != problem.variables.size()) {
+      return Invalid(field, absl::StrCat("has ", x.size(), " values, the problem has ",
+                                         problem.variables.size(), " variables"));
+    }
+    for (size_t v = 0; v < x.size(); ++v) {
+      const Variable& var = problem.variables[v];
+      if (!(x[v] >= var.lower && x[v] <= var.upper)) {
+        return Invalid(field, absl::StrCat(var.name, " = ", x[v], " is outside [", var.lower,
+                                           ", ", var.upper, "]"));
+      }
+    }
+  }
   if (problem.num_objectives > 3) {
     return FieldError("Problem.num_objectives",
                       absl::StrCat("is ", problem.num_objectives,
@@ -157,9 +173,16 @@ std::vector<CandidatePoint> BayesianOptimizer::Ask() {
   if (generation_ == 0) {
     const int ok_prior = static_cast<int>(
         std::count_if(prior_.begin(), prior_.end(), [](const Individual& p) { return p.ok; }));
-    const int design = std::min(remaining, std::max(0, initial_points_ - ok_prior));
-    if (design > 0) {
-      pending_ = InitialDesign(design);
+    const int enqueued = std::min(remaining, static_cast<int>(options_.enqueue.size()));
+    const int design =
+        std::min(remaining - enqueued, std::max(0, initial_points_ - ok_prior - enqueued));
+    if (enqueued + design > 0) {
+      for (int i = 0; i < enqueued; ++i) {
+        pending_.push_back(CandidatePoint{next_id_++, generation_, 0, options_.enqueue[i]});
+      }
+      if (design > 0) {
+        for (CandidatePoint& c : InitialDesign(design)) pending_.push_back(std::move(c));
+      }
       return pending_;
     }
   }

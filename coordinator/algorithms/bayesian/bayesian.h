@@ -110,6 +110,12 @@ struct BayesianOptions {
   // 1 / sqrt(mc_samples) of the improvement's spread. >= 1.
   int mc_samples = 128;
 
+  // Designs to evaluate first (x in the problem's variable order, within its bounds), for
+  // example the current design and its known variants. They open the first Ask, in the order
+  // given, and count as part of the initial design and of max_evaluations; the Latin
+  // hypercube fills what is left of initial_points.
+  std::vector<std::vector<double>> enqueue;
+
   uint64_t seed = 0;
 
   // OK, or INVALID_ARGUMENT "BayesianOptions.FIELD: ..." naming the offending field.
@@ -120,8 +126,9 @@ struct BayesianOptions {
 
 class BayesianOptimizer final : public Algorithm {
  public:
-  // INVALID_ARGUMENT when the options or the problem are invalid (ValidateProblem), or the
-  // problem has more than 3 objectives.
+  // INVALID_ARGUMENT when the options or the problem are invalid (ValidateProblem), the
+  // problem has more than 3 objectives, or an enqueued design does not fit the problem
+  // ("BayesianOptions.enqueue[1]: ...").
   static absl::StatusOr<std::unique_ptr<BayesianOptimizer>> Create(const Problem& problem,
                                                                    const BayesianOptions& options);
 

@@ -113,6 +113,38 @@ TEST(BayesianOptimizer, FirstAskIsALatinHypercubeOfTwoDPlusOnePoints) {
   EXPECT_EQ(bo->Ask().size(), 1u);  // then batch_size points
 }
 
+// Enqueued designs open the first Ask as given; the Latin hypercube fills the rest of the
+// 2 d + 1 initial points, and more enqueued designs than that are all evaluated first.
+TEST(BayesianOptimizer, EnqueuedDesignsOpenTheFirstAskAndTheHypercubeFillsTheRest) {
+  const TestProblem p = BraninProblem();
+  BayesianOptions options = FastOptions(20);
+  options.enqueue = {{1.0, 2.0}, {-5.0, 15.0}};
+  auto bo = Make(p.problem, options);
+  const std::vector<CandidatePoint> first = bo->Ask();
+  ASSERT_EQ(first.size(), 5u);
+  EXPECT_EQ(first[0].x, options.enqueue[0]);
+  EXPECT_EQ(first[1].x, options.enqueue[1]);
+  EXPECT_EQ(first[0].id, 0);
+  EXPECT_EQ(first[4].id, 4);
+  options.enqueue.assign(7, {2.5, 7.5});
+  EXPECT_EQ(Make(p.problem, options)->Ask().size(), 7u);
+  options.max_evaluations = 3;
+  EXPECT_EQ(Make(p.problem, options)->Ask().size(), 3u);  // trimmed to the budget
+}
+
+TEST(BayesianOptimizer, CreateRefusesEnqueuedDesignsThatDoNotFitTheProblem) {
+  const Problem p = BraninProblem().problem;  // x1 in [-5, 10], x2 in [0, 15]
+  BayesianOptions options;
+  options.enqueue = {{1.0, 2.0}, {1.0}};
+  auto short_one = BayesianOptimizer::Create(p, options);
+  EXPECT_THAT(std::string(short_one.status().message()),
+              HasSubstr("BayesianOptions.enqueue[1]: has 1 values, the problem has 2 variables"));
+  options.enqueue = {{11.0, 2.0}};
+  auto outside = BayesianOptimizer::Create(p, options);
+  EXPECT_THAT(std::string(outside.status().message()),
+              HasSubstr("BayesianOptions.enqueue[0]: x1 = 11 is outside [-5, 10]"));
+}
+
 TEST(BayesianOptimizer, TellRefusesUnknownAndMissingIds) {
   const TestProblem p = BraninProblem();
   auto bo = Make(p.problem, FastOptions(20));
