@@ -68,6 +68,13 @@ TEST(PlanBayesian, TheBudgetIsCappedAndBadOptionsAreRefusedNamingTheSpecField) {
   const auto big_batch = BuildStudyPlan(Spec(R"({"bayesian": {"batch_size": 100000}})"), "s");
   EXPECT_THAT(std::string(big_batch.status().message()),
               HasSubstr("algorithm.bayesian.batch_size"));
+  const auto big_screen =
+      BuildStudyPlan(Spec(R"({"bayesian": {"num_candidates": 2147483647}})"), "s");
+  EXPECT_THAT(std::string(big_screen.status().message()),
+              HasSubstr("algorithm.bayesian.num_candidates: 2147483647 is over the limit"));
+  const auto big_budget = BuildStudyPlan(Spec(R"({"bayesian": {"evaluations": 20000}})"), "s");
+  EXPECT_THAT(std::string(big_budget.status().message()),
+              HasSubstr("algorithm.bayesian.evaluations: 20000 is over the limit of 10000"));
 }
 
 // algorithm.bayesian.enqueue: designs by variable name open the first Ask; a missing, unknown

@@ -11,6 +11,10 @@
 namespace sprung::coordinator {
 namespace {
 
+// Beyond this budget a population method is the better tool: the GPs are capped at
+// max_gp_points anyway, and every Ask costs tens of milliseconds or more.
+constexpr int64_t kMaxBayesianEvaluations = 10'000;
+
 // A design given by name as x in the spec's variable order: every variable once, within its
 // bounds, and no other name.
 absl::StatusOr<std::vector<double>> DesignFromValues(
@@ -61,6 +65,27 @@ absl::StatusOr<BayesianOptions> BayesianFromSpec(const v1::StudySpec& spec,
     opt.enqueue.push_back(std::move(x));
   }
   opt.seed = spec.seed();
+  if (spec.objectives_size() > 3) {
+    return FieldError("objectives", absl::StrCat(spec.objectives_size(),
+                                                 " objectives; Bayesian optimisation takes 1 to 3"));
+  }
+  // Each cost knob's ceiling keeps one Ask within memory and minutes (docs/studies.md).
+  const struct {
+    const char* field;
+    int64_t value, most;
+  } caps[] = {{"evaluations", opt.max_evaluations, kMaxBayesianEvaluations},
+              {"initial_points", opt.initial_points.value_or(0), kMaxBayesianEvaluations},
+              {"max_gp_points", opt.max_gp_points, 5000},
+              {"hyper_starts", opt.hyper_starts, 100},
+              {"num_candidates", opt.num_candidates, 100000},
+              {"refine_starts", opt.refine_starts, 100},
+              {"mc_samples", opt.mc_samples, 10000}};
+  for (const auto& cap : caps) {
+    if (cap.value > cap.most) {
+      return FieldError(absl::StrCat("algorithm.bayesian.", cap.field),
+                        absl::StrCat(cap.value, " is over the limit of ", cap.most));
+    }
+  }
   if (opt.batch_size > limits.max_batch_size) {
     return FieldError("algorithm.bayesian.batch_size",
                       absl::StrCat(opt.batch_size, " is over the limit of ",
@@ -137,7 +162,8 @@ absl::Status BuildSearch(const v1::StudySpec& spec, const SpecLimits& limits, St
   // The budget limit holds whether it is given or implied by the generations.
   if (plan->evaluations_total > limits.max_evaluations) {
     return FieldError(
-        absl::StrCat("algorithm.", options.name, ".generations"),
+        absl::StrCat("algorithm.", options.name,
+                     options.name == "bayesian" ? ".evaluations" : ".generations"),
         absl::StrCat("imply ", plan->evaluations_total, " evaluations, over the limit of ",
                      limits.max_evaluations, " (lower them or set max_evaluations)"));
   }

@@ -11,6 +11,7 @@ absl::Status CheckWarmStart(const v1::StudySpec& spec, const StudyLookup& lookup
   if (!spec.algorithm().has_bayesian()) return absl::OkStatus();
   const auto& ids = spec.algorithm().bayesian().warm_start();
   std::set<std::string> seen;
+  int64_t evaluations = 0;
   for (int i = 0; i < ids.size(); ++i) {
     const std::string field = absl::StrCat("algorithm.bayesian.warm_start[", i, "]");
     const std::string& id = ids[i];
@@ -26,6 +27,12 @@ absl::Status CheckWarmStart(const v1::StudySpec& spec, const StudyLookup& lookup
         state != storage::StudyState::kFailed) {
       return FieldError(field, absl::StrCat("study '", id, "' is ", StudyStateName(state),
                                             "; a warm start reads finished studies only"));
+    }
+    evaluations += record->evaluations_done;
+    if (evaluations > kMaxWarmStartEvaluations) {
+      return FieldError(field, absl::StrCat("the studies listed so far hold ", evaluations,
+                                            " evaluations, over the limit of ",
+                                            kMaxWarmStartEvaluations));
     }
     v1::StudySpec earlier;
     if (!earlier.ParseFromString(record->spec)) {

@@ -139,9 +139,18 @@ absl::Status AlgorithmDriver::Run(StudyRun& run) {
   scaling_ = ObjectiveScaling(plan.objectives, envelope_.nominal);
   // A restored algorithm holds its prior points in its checkpoint already.
   if (!restored_ && plan.search() != nullptr && !plan.search()->warm_start.empty()) {
-    SPRUNG_ASSIGN_OR_RETURN(PriorPoints prior, LoadWarmStart(run.store(), plan,
-                                                             plan.search()->warm_start, scaling_));
+    PriorPoints prior;
+    absl::Status read = run.Store([&]() -> absl::Status {
+      SPRUNG_ASSIGN_OR_RETURN(prior, LoadWarmStart(run.store(), plan, plan.search()->warm_start,
+                                                   scaling_));
+      return absl::OkStatus();
+    });
+    if (!read.ok()) {
+      return absl::Status(read.code(),
+                          absl::StrCat("algorithm.bayesian.warm_start: ", read.message()));
+    }
     SPRUNG_RETURN_IF_ERROR(algorithm_->Seed(prior));
+    for (const auto& [x, result] : prior) prior_results_.push_back(result);
   }
 
   const EvaluateControl control = run.Control(plan.batch_size);
@@ -208,7 +217,10 @@ absl::Status AlgorithmDriver::RunGeneration(StudyRun& run,
   RunCounters& counters = run.counters();
   counters.generation = algorithm_->Generation() - 1;
   if (m >= 2 && envelope_.reference_point.empty()) {
-    envelope_.reference_point = DeriveReference(results, m);
+    // A warm-started first generation may be one point: the prior spans the region too.
+    std::vector<PointResult> spread = prior_results_;
+    spread.insert(spread.end(), results.begin(), results.end());
+    envelope_.reference_point = DeriveReference(spread, m);
   }
 
   std::vector<FrontMember> front = algorithm_->Front();

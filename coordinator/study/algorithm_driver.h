@@ -32,6 +32,8 @@ class AlgorithmDriver : public StudyDriver {
 
   std::unique_ptr<Algorithm> algorithm_;
   bool restored_ = false;  // from a checkpoint
+  // The warm start's results (algorithm space), for the hypervolume reference point.
+  std::vector<PointResult> prior_results_;
   CheckpointEnvelope envelope_;
   ObjectiveScaling scaling_;
 };

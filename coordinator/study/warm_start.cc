@@ -20,7 +20,7 @@ absl::StatusOr<PriorPoints> LoadWarmStart(storage::StudyStore& store, const Stud
       std::vector<double> x;
       for (const Variable& v : plan.problem.variables) {
         const auto it = rec.params.find(v.name);
-        if (it == rec.params.end()) break;
+        if (it == rec.params.end() || !(it->second >= v.lower && it->second <= v.upper)) break;
         x.push_back(it->second);
       }
       if (x.size() != plan.problem.variables.size()) continue;

@@ -2,8 +2,8 @@
 // earlier studies as prior points for Algorithm::Seed. Each evaluation's x is read by this
 // plan's variable names and its result scored from its stored metrics by this plan's
 // objectives and constraints (scoring.h), so an earlier study may have had other objectives,
-// as long as it recorded these as metrics. Evaluations that miss one of the variables are left
-// out; stored failures stay failures. Order: studies as listed, then by evaluation id, so a
+// as long as it recorded these as metrics. Evaluations that miss one of the variables, or
+// lie outside this plan's bounds, are left out; stored failures stay failures. Order: studies as listed, then by evaluation id, so a
 // resumed study reads the same points (the coordinator accepts only finished studies).
 #ifndef SPRUNG_COORDINATOR_STUDY_WARM_START_H_
 #define SPRUNG_COORDINATOR_STUDY_WARM_START_H_

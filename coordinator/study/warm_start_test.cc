@@ -30,13 +30,14 @@ TEST(WarmStart, StoredEvaluationsArePriorPointsInThisPlansVariableOrderAndObject
   storage::GenerationCommit commit;
   commit.study_id = "earlier";
   // Stored out of id order; one failure; one without the variable "b"; one whose objective
-  // metric is not finite.
+  // metric is not finite; one outside this plan's bounds (a in [0, 1]).
   commit.evaluations = {
       Evaluation(3, {{"a", 0.3}, {"b", 3.0}}, {{"gain", 2.0}, {"travel", 0.05}}),
       Evaluation(1, {{"a", 0.1}, {"b", 1.0}}, {{"gain", 4.0}, {"travel", 0.01}, {"x", 9}}),
       Evaluation(2, {{"a", 0.2}, {"b", 2.0}}, {}, "failed"),
       Evaluation(4, {{"a", 0.4}}, {{"gain", 1.0}, {"travel", 0.0}}),
-      Evaluation(5, {{"a", 0.5}, {"b", 5.0}}, {{"gain", NAN}, {"travel", 0.0}})};
+      Evaluation(5, {{"a", 0.5}, {"b", 5.0}}, {{"gain", NAN}, {"travel", 0.0}}),
+      Evaluation(6, {{"a", 1.5}, {"b", 5.0}}, {{"gain", 9.0}, {"travel", 0.0}})};
   ASSERT_TRUE(store.CommitGeneration(commit).ok());
 
   StudyPlan plan;
@@ -49,7 +50,7 @@ TEST(WarmStart, StoredEvaluationsArePriorPointsInThisPlansVariableOrderAndObject
 
   absl::StatusOr<PriorPoints> prior = LoadWarmStart(store, plan, {"earlier"}, scaling);
   ASSERT_TRUE(prior.ok()) << prior.status();
-  ASSERT_EQ(prior->size(), 4u);  // id 4 lacks "b"
+  ASSERT_EQ(prior->size(), 4u);  // id 4 lacks "b", id 6 is out of bounds
   EXPECT_EQ((*prior)[0].first, (std::vector<double>{1.0, 0.1}));
   ASSERT_TRUE((*prior)[0].second.ok);
   EXPECT_EQ((*prior)[0].second.objectives, std::vector<double>{-4.0});  // maximised: negated
