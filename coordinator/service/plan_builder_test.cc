@@ -92,6 +92,12 @@ TEST(PlanBayesian, EnqueuedDesignsOpenTheFirstAskAndBadOnesAreRefusedNamingTheEn
       {R"({"x1": 0.5})", "enqueue[0].values: no value for 'x2'"},
       {R"({"x1": 0.5, "x2": 0.5, "x3": 1})", "enqueue[0].values: 'x3' is not a variable"},
       {R"({"x1": 1.5, "x2": 0.5})", "enqueue[0].values: x1 = 1.5 is outside [0, 1]"}};
+  const auto over_budget = BuildStudyPlan(
+      Spec(R"({"bayesian": {"evaluations": 1, "enqueue": [{"values": {"x1": 0, "x2": 0}},
+                                                          {"values": {"x1": 1, "x2": 1}}]}})"),
+      "s");
+  EXPECT_THAT(std::string(over_budget.status().message()),
+              HasSubstr("algorithm.bayesian.enqueue: 2 designs, more than the budget of 1"));
   for (const auto& [values, why] : bad) {
     auto refused = BuildStudyPlan(
         Spec(absl::StrCat(R"({"bayesian": {"enqueue": [{"values": )", values, "}]}}")), "s");

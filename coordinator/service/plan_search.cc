@@ -57,6 +57,11 @@ absl::StatusOr<BayesianOptions> BayesianFromSpec(const v1::StudySpec& spec,
   if (o.has_num_candidates()) opt.num_candidates = o.num_candidates();
   if (o.has_refine_starts()) opt.refine_starts = o.refine_starts();
   if (o.has_mc_samples()) opt.mc_samples = o.mc_samples();
+  if (o.enqueue_size() > opt.max_evaluations) {
+    return FieldError("algorithm.bayesian.enqueue",
+                      absl::StrCat(o.enqueue_size(), " designs, more than the budget of ",
+                                   opt.max_evaluations, " evaluations"));
+  }
   for (int i = 0; i < o.enqueue_size(); ++i) {
     SPRUNG_ASSIGN_OR_RETURN(
         std::vector<double> x,
