@@ -1,6 +1,7 @@
 // sprung report ID --out report.html: one self-contained HTML file with a study's progress,
-// convergence plot, Pareto front (scatter and parallel coordinates), TOPSIS ranking,
-// evaluations and stored analyses, the same views as the dashboard (docs/dashboard.md).
+// convergence plot, surrogate forecasts (bayesian), Pareto front (scatter and parallel
+// coordinates), TOPSIS ranking, evaluations and stored analyses, the same views as the
+// dashboard (docs/dashboard.md).
 // Chart.js, the dashboard script and the data are inlined, so the file opens anywhere,
 // offline, and can be handed on.
 //
@@ -22,6 +23,7 @@
 #include "common/status_macros.h"
 #include "coordinator/http/view/http_fetch.h"
 #include "coordinator/http/view/study_bundle.h"
+#include "coordinator/http/view/surrogate_view.h"
 #include "coordinator/http/view/web_assets.h"
 
 namespace sprung::cli {
@@ -54,7 +56,12 @@ absl::StatusOr<nlohmann::json> BundleFromStudiesApi(const ReportFlags& f, Progre
     progress.Update("reading evaluations", read, stored, "rows");
   }));
   view::ConvergenceAccumulator convergence(data.study.spec());
-  for (const auto& e : evaluations) convergence.Add(e);
+  view::SurrogateAccumulator surrogate(data.study.spec());
+  for (const auto& e : evaluations) {
+    convergence.Add(e);
+    surrogate.Add(e);
+  }
+  data.surrogate = surrogate.ToJson();
   std::map<int, double> hypervolumes;
   const std::vector<int> generations =
       view::HypervolumeSampleGenerations(data.study.generation(), kMaxHypervolumeFronts);

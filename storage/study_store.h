@@ -42,6 +42,13 @@ struct StudyRecord {
   int generation = -1;             // last committed generation (-1: none)
 };
 
+// What a surrogate model forecast for an evaluation's objectives when it proposed the point,
+// in the objectives' raw units (as `objectives`): one mean and one standard deviation each.
+struct PredictionRecord {
+  std::vector<double> mean;
+  std::vector<double> sd;
+};
+
 struct EvaluationRecord {
   int64_t eval_id = 0;
   int generation = 0;
@@ -57,6 +64,8 @@ struct EvaluationRecord {
   std::string worker;
   double sim_ms = 0.0;
   int64_t created_at_ms = 0;  // filled by the store
+  // Set only for points a model-based algorithm (bayesian) chose.
+  std::optional<PredictionRecord> prediction;
 };
 
 struct FrontRecord {

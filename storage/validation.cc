@@ -1,12 +1,40 @@
 #include "storage/validation.h"
 
 #include <algorithm>
+#include <cmath>
+#include <string>
 #include <vector>
 
 #include "absl/strings/str_cat.h"
+#include "common/status_macros.h"
 #include "common/text/suggest.h"
 
 namespace sprung::storage {
+
+namespace {
+
+// A prediction has one finite mean and one finite sd >= 0 per value; its size is the
+// study's objective count, which a store does not know, so only the two must agree.
+absl::Status ValidatePrediction(const EvaluationRecord& e, size_t index) {
+  if (!e.prediction.has_value()) return absl::OkStatus();
+  const PredictionRecord& p = *e.prediction;
+  const std::string where = absl::StrCat("GenerationCommit.evaluations[", index, "].prediction");
+  if (p.mean.empty() || p.mean.size() != p.sd.size()) {
+    return absl::InvalidArgumentError(absl::StrCat(where, ": needs one sd per mean, has ",
+                                                   p.mean.size(), " means and ", p.sd.size(),
+                                                   " sds"));
+  }
+  for (size_t j = 0; j < p.mean.size(); ++j) {
+    if (!std::isfinite(p.mean[j]) || !std::isfinite(p.sd[j]) || p.sd[j] < 0.0) {
+      return absl::InvalidArgumentError(absl::StrCat(where, "[", j, "]: mean ", p.mean[j],
+                                                     " and sd ", p.sd[j],
+                                                     " must be finite, the sd >= 0"));
+    }
+  }
+  return absl::OkStatus();
+}
+
+}  // namespace
 
 absl::Status ValidateNewStudy(const StudyRecord& study) {
   if (study.id.empty()) return absl::InvalidArgumentError("study id must not be empty");
@@ -30,6 +58,9 @@ absl::Status ValidateGenerationCommit(const GenerationCommit& commit) {
     return absl::InvalidArgumentError(
         absl::StrCat("GenerationCommit.checkpoint.generation (", commit.checkpoint->generation,
                      ") differs from GenerationCommit.generation (", commit.generation, ")"));
+  }
+  for (size_t i = 0; i < commit.evaluations.size(); ++i) {
+    SPRUNG_RETURN_IF_ERROR(ValidatePrediction(commit.evaluations[i], i));
   }
   std::vector<int64_t> ids;
   ids.reserve(commit.evaluations.size());

@@ -698,6 +698,102 @@ TEST_F(DashboardTest, AnIdentificationStudyShowsItsStepsChartsAndParametersNotIt
   EXPECT_LE(LongestNumberRun(*partial_dom), 50);
 }
 
+// A bayesian study stores the model's forecast with every point it chose; the dashboard and
+// both kinds of report show them beside the results. The second objective is maximised and
+// normalised by the nominal design, so a forecast left in the algorithm's space (negative, of
+// order 1) would show: tyre force RMS is hundreds of newtons.
+TEST_F(DashboardTest, ABayesianStudyShowsEachForecastBesideItsResult) {
+  v1::StudySpec spec;
+  auto src = testing::SourceDir();
+  ASSERT_TRUE(src.ok()) << src.status();
+  ASSERT_TRUE(cli::ReadMessageFile(*src + "/examples/quarter-car-bayesian.yaml", &spec).ok());
+  spec.mutable_algorithm()->mutable_bayesian()->set_evaluations(20);
+  v1::Objective* grip = spec.add_objectives();
+  *grip = spec.objectives(0);
+  grip->set_name("tyre_load");
+  grip->mutable_metric()->set_output("tyre_force");
+  grip->set_sense(v1::Objective::MAXIMIZE);
+  grip->set_normalize_by_nominal(true);
+  auto study = cluster_->client().Create(spec);
+  ASSERT_TRUE(study.ok()) << study.status();
+  auto done = testing::WaitUntilFinished(cluster_->client(), study->id(), absl::Minutes(3));
+  ASSERT_TRUE(done.ok()) << done.status();
+  ASSERT_EQ(done->state(), v1::COMPLETED) << done->message();
+
+  // Stored: every point after the 5-point Latin hypercube has a forecast of both objectives.
+  auto evaluations = cluster_->client().Evaluations(study->id());
+  ASSERT_TRUE(evaluations.ok()) << evaluations.status();
+  ASSERT_EQ(evaluations->size(), 20u);
+  std::map<int64_t, v1::StoredEvaluation> forecast;
+  for (const v1::StoredEvaluation& e : *evaluations) {
+    if (!e.has_prediction()) {
+      EXPECT_EQ(e.generation(), 0) << e.eval_id();
+      continue;
+    }
+    ASSERT_EQ(e.prediction().mean_size(), 2);
+    ASSERT_EQ(e.prediction().sd_size(), 2);
+    EXPECT_GT(e.prediction().mean(1), 100.0) << "tyre force forecast in N, eval " << e.eval_id();
+    EXPECT_GE(e.prediction().sd(0), 0.0);
+    forecast[e.eval_id()] = e;
+  }
+  ASSERT_EQ(forecast.size(), 15u);
+
+  // The API's surrogate view is those forecasts, each beside its result.
+  auto reply = HttpGet(*http_, absl::StrCat("/api/studies/", study->id(), "/surrogate"));
+  ASSERT_TRUE(reply.ok()) << reply.status();
+  ASSERT_EQ(reply->status, 200) << reply->body;
+  const nlohmann::json surrogate = nlohmann::json::parse(reply->body)["surrogate"];
+  ASSERT_EQ(surrogate["points"].size(), forecast.size());
+  for (const auto& point : surrogate["points"]) {
+    const v1::StoredEvaluation& e = forecast.at(point["eval_id"].get<int64_t>());
+    for (int j = 0; j < 2; ++j) {
+      EXPECT_EQ(point["mean"][j].get<double>(), e.prediction().mean(j));
+      EXPECT_EQ(point["sd"][j].get<double>(), e.prediction().sd(j));
+      if (e.status() == "ok") {
+        EXPECT_EQ(point["observed"][j].get<double>(), e.objectives(j));
+      }
+    }
+  }
+  ASSERT_EQ(surrogate["calibration"].size(), 2u);
+  EXPECT_EQ(surrogate["calibration"][1]["name"], "tyre_load");
+  const int within = surrogate["calibration"][0]["within_95"].get<int>();
+  std::cout << "surrogate: " << within << " of " << surrogate["calibration"][0]["forecasts"]
+            << " comfort results within the 95 % interval\n";
+
+  // The dashboard, a report over HTTP and one over gRPC all draw it.
+  const auto expect_view = [&](const std::string& dom, const std::string& where) {
+    SCOPED_TRACE(where);
+    EXPECT_EQ(Attribute(dom, "surrogate", "data-forecasts"), "15") << dom.substr(0, 3000);
+    const std::string table = Element(dom, "table", "surrogate-calibration");
+    EXPECT_EQ(TableRows(table), 2) << table;
+    EXPECT_THAT(table, HasSubstr(absl::StrCat("<td>", within, "</td>")));
+    EXPECT_TRUE(ChartDrawn(dom, "surrogate-chart-0"));
+    EXPECT_TRUE(ChartDrawn(dom, "surrogate-chart-1"));
+  };
+  const std::string url = absl::StrCat("http://", *http_, "/#/study/", study->id());
+  auto dom = Chromium(url, "--dump-dom", 3000);
+  ASSERT_TRUE(dom.ok()) << dom.status();
+  expect_view(*dom, "dashboard");
+  const std::string shot = ArtifactDir() + "/dashboard-bayesian.png";
+  fs::remove(shot);
+  ASSERT_TRUE(Chromium(url, "--screenshot=" + shot, 3000).ok());
+  std::cout << "bayesian screenshot: " << shot << "\n";
+  for (const bool over_http : {true, false}) {
+    const std::string out =
+        ArtifactDir() + (over_http ? "/report-bayesian.html" : "/report-bayesian-grpc.html");
+    fs::remove(out);
+    std::vector<std::string> args = {"report", study->id(), "--out", out, "--coordinator",
+                                     cluster_->coordinator()->address()};
+    if (over_http) args.insert(args.end(), {"--http", *http_});
+    auto run = testing::RunSprung(args);
+    ASSERT_TRUE(run.ok()) << run.status();
+    ASSERT_TRUE(run->exit.success()) << run->stderr_text;
+    auto report = Chromium("file://" + out, "--dump-dom", 3000);
+    ASSERT_TRUE(report.ok()) << report.status();
+    expect_view(*report, over_http ? "report over HTTP" : "report over gRPC");
+  }
+}
+
 TEST_F(DashboardTest, ReportRefusesAnUnknownStudyAndWritesNothing) {
   const std::string out = ArtifactDir() + "/no-report.html";
   fs::remove(out);

@@ -14,6 +14,7 @@
 #define SPRUNG_COORDINATOR_ALGORITHMS_ALGORITHM_H_
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -41,11 +42,20 @@ struct Problem {
   int num_constraints = 0;
 };
 
+// A surrogate model's forecast of a candidate's objectives, made when it was proposed, in the
+// algorithm's (minimised) space: what the dashboard sets beside the evaluation's result.
+struct Prediction {
+  std::vector<double> mean;  // per objective
+  std::vector<double> sd;    // per objective, >= 0 (the latent function's, noise excluded)
+};
+
 struct CandidatePoint {
   int64_t id = 0;          // unique within the study, assigned in order of creation
   int generation = 0;
   int island = 0;
   std::vector<double> x;   // one value per variable, inside its bounds and on its levels
+  // Set only by model-based algorithms (bayesian), for points their model chose.
+  std::optional<Prediction> prediction = std::nullopt;
 };
 
 struct PointResult {

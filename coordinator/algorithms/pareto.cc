@@ -107,6 +107,18 @@ RankAndCrowding ComputeRankAndCrowding(const std::vector<Individual>& population
   return out;
 }
 
+std::vector<std::vector<double>> NonDominated(const std::vector<std::vector<double>>& points) {
+  std::vector<std::vector<double>> out;
+  for (size_t i = 0; i < points.size(); ++i) {
+    bool dominated = false;
+    for (size_t j = 0; j < points.size() && !dominated; ++j) {
+      dominated = j != i && ParetoDominates(points[j], points[i]);
+    }
+    if (!dominated) out.push_back(points[i]);
+  }
+  return out;
+}
+
 std::vector<FrontMember> NonDominatedFront(const std::vector<Individual>& feasible) {
   std::vector<FrontMember> front;
   if (feasible.empty()) return front;

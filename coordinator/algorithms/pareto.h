@@ -26,6 +26,10 @@ struct Individual {
 // REQUIRES: a.size() == b.size().
 bool ParetoDominates(const std::vector<double>& a, const std::vector<double>& b);
 
+// The objective vectors of `points` dominated by no other (duplicates all kept), in their
+// order. O(M N^2).
+std::vector<std::vector<double>> NonDominated(const std::vector<std::vector<double>>& points);
+
 // Deb's constrained domination: a successful evaluation beats a failed one; a feasible one
 // beats an infeasible one; of two infeasible ones the lower total violation wins; of two
 // feasible ones Pareto domination decides. Failed evaluations never dominate each other.

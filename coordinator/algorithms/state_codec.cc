@@ -60,8 +60,13 @@ Individual IndividualFromJson(const json& j) {
 }
 
 json CandidateToJson(const CandidatePoint& c) {
-  return json{
-      {"id", c.id}, {"generation", c.generation}, {"island", c.island}, {"x", DoublesToJson(c.x)}};
+  json j{{"id", c.id}, {"generation", c.generation}, {"island", c.island}, {"x", DoublesToJson(c.x)}};
+  // Only model-based proposals have one; other algorithms' checkpoints keep their exact bytes.
+  if (c.prediction.has_value()) {
+    j["prediction"] = json{{"mean", DoublesToJson(c.prediction->mean)},
+                           {"sd", DoublesToJson(c.prediction->sd)}};
+  }
+  return j;
 }
 
 CandidatePoint CandidateFromJson(const json& j) {
@@ -70,6 +75,10 @@ CandidatePoint CandidateFromJson(const json& j) {
   c.generation = j.at("generation").get<int>();
   c.island = j.at("island").get<int>();
   c.x = DoublesFromJson(j.at("x"));
+  if (j.contains("prediction")) {
+    c.prediction = Prediction{DoublesFromJson(j.at("prediction").at("mean")),
+                              DoublesFromJson(j.at("prediction").at("sd"))};
+  }
   return c;
 }
 

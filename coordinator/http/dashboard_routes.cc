@@ -211,6 +211,7 @@ absl::Status DashboardRoutes::Refresh(const v1::Study& study, Followed& f) {
   const std::string& id = study.id();
   if (f.convergence == nullptr) {
     f.convergence = std::make_unique<view::ConvergenceAccumulator>(study.spec());
+    f.surrogate = std::make_unique<view::SurrogateAccumulator>(study.spec());
   }
   // The front before the rows: every row it names is then stored, so it is either a previous
   // front's or among the rows read below (read the other way round, a commit in between
@@ -226,6 +227,7 @@ absl::Status DashboardRoutes::Refresh(const v1::Study& study, Followed& f) {
     for (const auto& r : page) {
       v1::StoredEvaluation e = coordinator::ToProto(r);
       f.convergence->Add(e);
+      f.surrogate->Add(e);
       ++f.evaluations_total;
       f.after_eval_id = std::max(f.after_eval_id, r.eval_id);
       f.newest.push_back(e);
@@ -249,6 +251,7 @@ absl::Status DashboardRoutes::Refresh(const v1::Study& study, Followed& f) {
   data.newest_evaluations.assign(f.newest.begin(), f.newest.end());
   data.evaluations_total = f.evaluations_total;
   data.convergence = f.convergence->ToJson(f.hypervolumes);
+  data.surrogate = f.surrogate->ToJson();
   SPRUNG_ASSIGN_OR_RETURN(auto analyses, store_->ListAnalyses(id));
   data.analyses = std::move(analyses);
   SPRUNG_ASSIGN_OR_RETURN(auto decisions, store_->ListDecisions(id));
@@ -351,7 +354,7 @@ absl::StatusOr<HttpResponse> DashboardRoutes::Api(const HttpRequest& request,
     if (static_cast<int64_t>(rows.size()) == filter.limit) body["next_after"] = rows.back().eval_id;
     return Json(200, body);
   }
-  if (what == "convergence" || what == "topsis" || what == "analyses") {
+  if (what == "convergence" || what == "surrogate" || what == "topsis" || what == "analyses") {
     SPRUNG_ASSIGN_OR_RETURN(auto b, Bundle(id));
     if (what == "analyses") {
       return Json(200, {{"analyses", b["analyses"]}, {"decisions", b["decisions"]}});

@@ -8,6 +8,7 @@
 //   GET /api/studies/ID/front[?generation=G]
 //   GET /api/studies/ID/evaluations[?generation=G&status=S&after=EVAL_ID&limit=N]
 //   GET /api/studies/ID/convergence
+//   GET /api/studies/ID/surrogate         forecasts beside results (surrogate_view.h)
 //   GET /api/studies/ID/topsis
 //   GET /api/studies/ID/analyses          {"analyses": [...], "decisions": [...]}
 //   GET /api/studies/ID/bundle            everything the dashboard draws (study_bundle.h)
@@ -37,6 +38,7 @@
 #include "coordinator/http/http_server.h"
 #include "coordinator/http/readiness.h"
 #include "coordinator/http/view/study_bundle.h"
+#include "coordinator/http/view/surrogate_view.h"
 #include "coordinator/metrics/registry.h"
 #include "coordinator/service/studies_service.h"
 #include "nlohmann/json.hpp"
@@ -68,6 +70,7 @@ class DashboardRoutes {
   struct Followed {
     absl::Mutex mu;  // one refresh at a time per study
     std::unique_ptr<view::ConvergenceAccumulator> convergence ABSL_GUARDED_BY(mu);
+    std::unique_ptr<view::SurrogateAccumulator> surrogate ABSL_GUARDED_BY(mu);
     int64_t after_eval_id ABSL_GUARDED_BY(mu) = -1;
     int64_t evaluations_total ABSL_GUARDED_BY(mu) = 0;
     std::deque<v1::StoredEvaluation> newest ABSL_GUARDED_BY(mu);

@@ -72,6 +72,10 @@ v1::StoredEvaluation ToProto(const storage::EvaluationRecord& r) {
   e.set_error(r.error);
   e.set_worker(r.worker);
   e.set_sim_ms(r.sim_ms);
+  if (r.prediction.has_value()) {
+    for (double v : r.prediction->mean) e.mutable_prediction()->add_mean(v);
+    for (double v : r.prediction->sd) e.mutable_prediction()->add_sd(v);
+  }
   return e;
 }
 

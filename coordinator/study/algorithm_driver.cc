@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -74,6 +75,26 @@ PointResult Score(const StudyPlan& plan, const ObjectiveScaling& scaling,
   rec.objectives = std::move(scored.objectives);
   rec.constraints = std::move(scored.constraints);
   return scored.result;
+}
+
+// A model's forecast in the stored (raw) units; unset when there is none, or it does not give
+// one finite value per objective (a forecast is a view, never a reason to lose a generation).
+std::optional<storage::PredictionRecord> PredictionToRaw(const ObjectiveScaling& scaling,
+                                                         const std::optional<Prediction>& p,
+                                                         int num_objectives) {
+  if (!p.has_value() || static_cast<int>(p->mean.size()) != num_objectives ||
+      p->sd.size() != p->mean.size()) {
+    return std::nullopt;
+  }
+  storage::PredictionRecord raw;
+  for (size_t j = 0; j < p->mean.size(); ++j) {
+    raw.mean.push_back(scaling.ToRaw(j, p->mean[j]));
+    raw.sd.push_back(scaling.SpreadToRaw(j, p->sd[j]));
+    if (!std::isfinite(raw.mean[j]) || !std::isfinite(raw.sd[j]) || raw.sd[j] < 0.0) {
+      return std::nullopt;
+    }
+  }
+  return raw;
 }
 
 }  // namespace
@@ -211,6 +232,7 @@ absl::Status AlgorithmDriver::RunGeneration(StudyRun& run,
     rec.worker = outcomes[i].worker;
     results[i] = Score(plan, scaling_, outcomes[i].result, rec);
     results[i].id = points[i].id;
+    rec.prediction = PredictionToRaw(scaling_, points[i].prediction, m);
     if (!results[i].ok) ++generation_failed;
   }
   SPRUNG_RETURN_IF_ERROR(algorithm_->Tell(results));

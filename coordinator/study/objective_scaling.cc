@@ -27,4 +27,9 @@ double ObjectiveScaling::ToRaw(size_t i, double v) const {
   return r.maximize ? -v : v;
 }
 
+double ObjectiveScaling::SpreadToRaw(size_t i, double spread) const {
+  const Rule& r = rules_[i];
+  return r.normalize ? spread * std::fabs(r.nominal) : spread;
+}
+
 }  // namespace sprung::coordinator

@@ -23,6 +23,9 @@ class ObjectiveScaling {
   // REQUIRES: i < the number of objectives.
   double ToAlgorithm(size_t i, double raw) const;
   double ToRaw(size_t i, double algorithm_value) const;
+  // A spread (a standard deviation) in the algorithm's space, in raw units: the map is
+  // linear, so only the normalisation's scale applies.
+  double SpreadToRaw(size_t i, double algorithm_spread) const;
 
  private:
   struct Rule {

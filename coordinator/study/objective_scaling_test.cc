@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace sprung::coordinator {
 namespace {
 
@@ -24,6 +26,18 @@ TEST(ObjectiveScalingTest, ToRawUndoesToAlgorithm) {
   for (size_t i = 0; i < 4; ++i) {
     for (double raw : {-2.5, 0.0, 1.25, 96.0}) EXPECT_EQ(s.ToRaw(i, s.ToAlgorithm(i, raw)), raw);
   }
+}
+
+// A spread is the distance between two raw values, whatever the sense.
+TEST(ObjectiveScalingTest, SpreadToRawIsTheRawDistanceOfAnAlgorithmSpaceSpread) {
+  const ObjectiveScaling s(FourKinds(), {7.0, 7.0, -4.0, 2.0});
+  for (size_t i = 0; i < 4; ++i) {
+    const double centre = 0.375;
+    const double spread = 0.25;
+    EXPECT_EQ(s.SpreadToRaw(i, spread),
+              std::fabs(s.ToRaw(i, centre + spread) - s.ToRaw(i, centre)));
+  }
+  EXPECT_EQ(s.SpreadToRaw(2, 0.25), 1.0);
 }
 
 TEST(ObjectiveScalingTest, MissingNominalValuesCountAsOne) {

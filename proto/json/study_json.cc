@@ -70,6 +70,13 @@ nlohmann::json EvaluationToJson(const v1::StoredEvaluation& e) {
                         {"sim_ms", Number(e.sim_ms())}};
   // Only identification studies have one; other evaluations keep their exact old JSON.
   if (e.has_step()) out["step"] = e.step();
+  if (e.has_prediction()) {
+    nlohmann::json mean = nlohmann::json::array();
+    for (double v : e.prediction().mean()) mean.push_back(Number(v));
+    nlohmann::json sd = nlohmann::json::array();
+    for (double v : e.prediction().sd()) sd.push_back(Number(v));
+    out["prediction"] = {{"mean", mean}, {"sd", sd}};
+  }
   return out;
 }
 

@@ -27,7 +27,8 @@ nlohmann::json ProgressToJson(const v1::ProgressEvent& event);
 //  "params", "objectives", "metrics"}]}
 nlohmann::json FrontToJson(const v1::ParetoFront& front);
 // {"eval_id", "generation", "island", "params", "objectives", "constraints", "metrics",
-//  "status", "error", "worker", "sim_ms"}, and "step" when set (identification studies).
+//  "status", "error", "worker", "sim_ms"}, and "step" when set (identification studies),
+//  "prediction": {"mean", "sd"} when set (points a bayesian study's model chose).
 nlohmann::json EvaluationToJson(const v1::StoredEvaluation& evaluation);
 
 }  // namespace sprung::study_json

@@ -26,5 +26,17 @@ TEST(EvaluationToJson, HasAStepOnlyWhenTheEvaluationHasOne) {
   EXPECT_EQ(EvaluationToJson(e)["step"], 3);
 }
 
+TEST(EvaluationToJson, HasAPredictionOnlyWhenTheModelMadeOne) {
+  v1::StoredEvaluation e;
+  e.set_status("ok");
+  e.add_objectives(0.75);
+  EXPECT_FALSE(EvaluationToJson(e).contains("prediction"));
+  e.mutable_prediction()->add_mean(0.5);
+  e.mutable_prediction()->add_sd(0.125);
+  const nlohmann::json j = EvaluationToJson(e);
+  ASSERT_TRUE(j.contains("prediction")) << j.dump();
+  EXPECT_EQ(j["prediction"], nlohmann::json::parse(R"({"mean": [0.5], "sd": [0.125]})"));
+}
+
 }  // namespace
 }  // namespace sprung::study_json

@@ -27,7 +27,7 @@ absl::StatusOr<std::vector<Param>> EncodeBatch(const std::string& study_id,
   std::vector<int64_t> islands;
   std::vector<double> sim_ms;
   std::vector<std::optional<std::string>> params, objectives, constraints, metrics, status, error,
-      worker, steps;  // steps: a NULL element for an evaluation without one
+      worker, steps, predicted_mean, predicted_sd;  // NULL elements where there is none
   for (size_t i = begin; i < end; ++i) {
     const EvaluationRecord& e = all[i];
     ids.push_back(e.eval_id);
@@ -45,6 +45,13 @@ absl::StatusOr<std::vector<Param>> EncodeBatch(const std::string& study_id,
     worker.emplace_back(e.worker);
     steps.push_back(e.step.has_value() ? std::optional<std::string>(absl::StrCat(*e.step))
                                        : std::nullopt);
+    if (e.prediction.has_value()) {
+      predicted_mean.emplace_back(pg::Float8ArrayLiteral(e.prediction->mean));
+      predicted_sd.emplace_back(pg::Float8ArrayLiteral(e.prediction->sd));
+    } else {
+      predicted_mean.emplace_back(std::nullopt);
+      predicted_sd.emplace_back(std::nullopt);
+    }
   }
   return std::vector<Param>{
       Param::Text(study_id),
@@ -60,6 +67,8 @@ absl::StatusOr<std::vector<Param>> EncodeBatch(const std::string& study_id,
       Param::Text(pg::TextArrayLiteral(worker)),
       Param::Text(pg::Float8ArrayLiteral(sim_ms)),
       Param::Text(pg::TextArrayLiteral(steps)),  // '{"3",NULL}' reads as integer[] too
+      Param::Text(pg::TextArrayLiteral(predicted_mean)),
+      Param::Text(pg::TextArrayLiteral(predicted_sd)),
   };
 }
 

@@ -185,5 +185,46 @@ TEST_F(Migration002Test, AppliesToAnEmptyDatabaseAndAddsANullableStep) {
   EXPECT_EQ(column->Text(0, 0), "integer YES");
 }
 
+// 003 adds the forecast columns: rows stored before it read without a prediction, and the
+// same database then keeps one for a new row.
+TEST_F(Migration002Test, Migration003LeavesOldRowsWithoutAPredictionAndStoresNewOnes) {
+  MigrateTo001();
+  ASSERT_TRUE(conn_->ExecScript("rows before 002", kRowsBefore002).ok());
+  auto store = PostgresStudyStore::Connect(conninfo_, {});
+  ASSERT_TRUE(store.ok()) << store.status();
+  auto before = (*store)->ListEvaluations("search", {});
+  ASSERT_TRUE(before.ok()) << before.status();
+  ASSERT_EQ(before->size(), 4u);
+  for (const EvaluationRecord& e : *before) EXPECT_FALSE(e.prediction.has_value()) << e.eval_id;
+
+  GenerationCommit commit;
+  commit.study_id = "search";
+  commit.generation = 2;
+  EvaluationRecord e;
+  e.eval_id = 4;
+  e.generation = 2;
+  e.objectives = {1.5, 1.5};
+  e.status = "ok";
+  e.prediction = PredictionRecord{{1.25, 1.75}, {0.5, 0.25}};
+  commit.evaluations.push_back(e);
+  ASSERT_TRUE((*store)->CommitGeneration(commit).ok());
+  auto after = (*store)->ListEvaluations("search", {});
+  ASSERT_TRUE(after.ok()) << after.status();
+  ASSERT_EQ(after->size(), 5u);
+  ASSERT_TRUE(after->back().prediction.has_value());
+  EXPECT_EQ(after->back().prediction->mean, (std::vector<double>{1.25, 1.75}));
+  EXPECT_EQ(after->back().prediction->sd, (std::vector<double>{0.5, 0.25}));
+
+  absl::StatusOr<pg::PgResult> columns = conn_->Exec(
+      {"prediction_columns",
+       "SELECT column_name || ' ' || data_type || ' ' || is_nullable FROM"
+       " information_schema.columns WHERE table_name = 'evaluations' AND column_name LIKE"
+       " 'predicted_%' ORDER BY column_name"});
+  ASSERT_TRUE(columns.ok()) << columns.status();
+  ASSERT_EQ(columns->rows(), 2);
+  EXPECT_EQ(columns->Text(0, 0), "predicted_mean ARRAY YES");
+  EXPECT_EQ(columns->Text(1, 0), "predicted_sd ARRAY YES");
+}
+
 }  // namespace
 }  // namespace sprung::storage

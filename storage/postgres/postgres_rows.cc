@@ -39,6 +39,12 @@ absl::StatusOr<EvaluationRecord> EvaluationFromRow(const PgResult& r, int row) {
   e.sim_ms = r.Double(row, 10);
   e.created_at_ms = r.Int(row, 11);
   if (!r.IsNull(row, 12)) e.step = static_cast<int>(r.Int(row, 12));
+  if (!r.IsNull(row, 13)) {
+    PredictionRecord p;
+    SPRUNG_ASSIGN_OR_RETURN(p.mean, ParseFloat8Array(r.Text(row, 13)));
+    SPRUNG_ASSIGN_OR_RETURN(p.sd, ParseFloat8Array(r.Text(row, 14)));
+    e.prediction = std::move(p);
+  }
   return e;
 }
 

@@ -77,19 +77,21 @@ inline constexpr Query kLockStudy{"lock_study",
 // Many evaluations in one statement: one array per column, unnest()ed into rows. Rows already
 // stored are skipped (a retried commit), and the study's counters grow by what was inserted.
 // Per-row arrays and maps travel as text inside a text[] and are cast per row. $13 holds NULL
-// for rows without a step.
+// for rows without a step, $14 / $15 for rows without a prediction.
 inline constexpr Query kInsertEvaluations{"insert_evaluations", R"sql(
 WITH input AS (
   SELECT * FROM unnest($2::bigint[], $3::integer[], $4::integer[], $5::text[], $6::text[],
                        $7::text[], $8::text[], $9::text[], $10::text[], $11::text[],
-                       $12::float8[], $13::integer[])
+                       $12::float8[], $13::integer[], $14::text[], $15::text[])
     AS t(eval_id, generation, island, params, objectives, constraints, metrics, status,
-         error, worker, sim_ms, step)
+         error, worker, sim_ms, step, predicted_mean, predicted_sd)
 ), inserted AS (
   INSERT INTO evaluations (study_id, eval_id, generation, island, params, objectives,
-                           constraints, metrics, status, error, worker, sim_ms, step)
+                           constraints, metrics, status, error, worker, sim_ms, step,
+                           predicted_mean, predicted_sd)
   SELECT $1::text, eval_id, generation, island, params::jsonb, objectives::float8[],
-         constraints::float8[], metrics::jsonb, status, error, worker, sim_ms, step
+         constraints::float8[], metrics::jsonb, status, error, worker, sim_ms, step,
+         predicted_mean::float8[], predicted_sd::float8[]
   FROM input ORDER BY eval_id
   ON CONFLICT (study_id, eval_id) DO NOTHING
   RETURNING status
@@ -122,7 +124,8 @@ inline constexpr Query kLatestCheckpoint{
 inline constexpr Query kListEvaluations{"list_evaluations", R"sql(
 SELECT eval_id, generation, island, params::text, objectives::text, constraints::text,
        metrics::text, status, error, worker, sim_ms,
-       (extract(epoch FROM created_at) * 1000)::bigint, step
+       (extract(epoch FROM created_at) * 1000)::bigint, step, predicted_mean::text,
+       predicted_sd::text
 FROM evaluations
 WHERE study_id = $1::text
   AND ($2::integer IS NULL OR generation = $2::integer)

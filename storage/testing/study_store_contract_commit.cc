@@ -5,6 +5,7 @@
 #include <limits>
 #include <thread>
 
+#include "gmock/gmock.h"
 #include "storage/testing/study_store_contract.h"
 
 namespace sprung::storage::contract {
@@ -163,6 +164,34 @@ TEST_P(StudyStoreContract, AnEvaluationsStepRoundTripsAndIsUnsetUnlessGiven) {
   page.after_eval_id = 1;
   page.limit = 1;
   EXPECT_EQ(store_->ListEvaluations("s1", page)->at(0).step, std::optional<int>(3));
+}
+
+// Values chosen to need all 17 significant digits, a negative mean (a maximised objective)
+// and a zero sd (a model certain at a point it knows).
+TEST_P(StudyStoreContract, AnEvaluationsPredictionRoundTripsExactlyAndIsUnsetUnlessGiven) {
+  ASSERT_TRUE(store_->CreateStudy(MakeStudy("s1")).ok());
+  GenerationCommit commit = MakeCommit("s1", 0, 1, 3);
+  commit.evaluations[0].prediction = PredictionRecord{{0.1 + 0.2, -1.0 / 3.0}, {1e-300, 0.0}};
+  commit.evaluations[2].prediction = PredictionRecord{{12345.678901234567}, {2.5}};
+  ASSERT_TRUE(store_->CommitGeneration(commit).ok());
+  absl::StatusOr<std::vector<EvaluationRecord>> stored = store_->ListEvaluations("s1", {});
+  ASSERT_TRUE(stored.ok()) << stored.status();
+  ASSERT_EQ(stored->size(), 3u);
+  ASSERT_TRUE((*stored)[0].prediction.has_value());
+  EXPECT_EQ((*stored)[0].prediction->mean, commit.evaluations[0].prediction->mean);
+  EXPECT_EQ((*stored)[0].prediction->sd, commit.evaluations[0].prediction->sd);
+  EXPECT_FALSE((*stored)[1].prediction.has_value());
+  ASSERT_TRUE((*stored)[2].prediction.has_value());
+  EXPECT_EQ((*stored)[2].prediction->mean, commit.evaluations[2].prediction->mean);
+  EXPECT_EQ((*stored)[2].prediction->sd, commit.evaluations[2].prediction->sd);
+
+  // A malformed one is refused naming the entry, and nothing of its commit is stored.
+  GenerationCommit bad = MakeCommit("s1", 1, 10, 2);
+  bad.evaluations[1].prediction = PredictionRecord{{1.0}, {-0.5}};
+  const absl::Status refused = store_->CommitGeneration(bad);
+  EXPECT_EQ(refused.code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_THAT(refused.message(), ::testing::HasSubstr("evaluations[1].prediction[0]"));
+  EXPECT_EQ(store_->ListEvaluations("s1", {})->size(), 3u);
 }
 
 TEST_P(StudyStoreContract, FrontIsReturnedByGenerationOrTheLatest) {

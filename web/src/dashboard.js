@@ -1,8 +1,9 @@
 // The Sprung dashboard: the studies of a coordinator with live progress, and one study's
-// convergence, Pareto front (scatter and parallel coordinates), TOPSIS ranking, evaluations
-// and stored analyses. Charts are Chart.js (installed from npm, web/package.json); this file
-// only arranges data. Live mode polls the coordinator's JSON API (docs/dashboard.md); report
-// mode (`sprung report`) renders the bundle inlined as window.SPRUNG_REPORT, with no network.
+// convergence, surrogate forecasts (bayesian), Pareto front (scatter and parallel
+// coordinates), TOPSIS ranking, evaluations and stored analyses. Charts are Chart.js
+// (installed from npm, web/package.json); this file only arranges data. Live mode polls the
+// coordinator's JSON API (docs/dashboard.md); report mode (`sprung report`) renders the bundle
+// inlined as window.SPRUNG_REPORT, with no network.
 (function () {
   'use strict';
   const POLL_MS = 1500;
@@ -128,6 +129,44 @@
       }) }));
     chart('front-parallel', { type: 'line', data: { labels: axes.map((a) => a.name), datasets },
       options: { plugins: { legend: { display: false } }, scales: { y: { min: 0, max: 1, title: { display: true, text: 'scaled over the front' } } } } });
+  }
+
+  // ---- surrogate forecasts (bayesian studies, docs/dashboard.md) ----------------------
+  // Every point the model chose carries the Gaussian process's forecast made when it was
+  // proposed; the section sets it beside what the evaluation gave, per objective.
+  const Z95 = 1.959963984540054;
+  function surrogateOf(bundle) {
+    const s = bundle.surrogate;
+    return (s && Array.isArray(s.points) && s.points.length > 0) ? s : null;
+  }
+  function coverageText(c) {
+    return c.coverage === null ? '—' : (100 * c.coverage).toFixed(1) + ' %';
+  }
+  function surrogateSection(s) {
+    const rows = s.calibration.map((c) => [esc(c.name), fmt(c.forecasts), fmt(c.within_95), coverageText(c),
+      fmt(c.rmse), fmt(c.rms_sd)]);
+    return '<section id="surrogate" data-forecasts="' + s.points.length + '"><h2>Surrogate: forecast and result</h2>' +
+      '<p class="muted">Each point the model chose, in evaluation order: the Gaussian process\'s mean and 95 % interval ' +
+      '(mean ± 1.96 sd) when it proposed the point, and what the evaluation gave. A model that knows its error covers ' +
+      'about 95 % of the results, with an RMSE near its RMS sd; a much lower coverage means it is overconfident.</p>' +
+      '<div class="scroll">' + table(['objective', 'forecasts', 'within 95 %', 'coverage', 'RMSE of the mean', 'RMS sd'],
+        rows, ' id="surrogate-calibration"') + '</div>' +
+      '<div class="grid">' + s.calibration.map((c, j) => '<div><h3>' + esc(c.name) + '</h3><div class="chart">' +
+        '<canvas id="surrogate-chart-' + j + '"></canvas></div></div>').join('') + '</div></section>';
+  }
+  function drawSurrogate(s) {
+    s.calibration.forEach((c, j) => {
+      const interval = s.points.map((p) => ({ x: p.eval_id, y: [p.mean[j] - Z95 * p.sd[j], p.mean[j] + Z95 * p.sd[j]] }));
+      const mean = s.points.map((p) => ({ x: p.eval_id, y: p.mean[j] }));
+      const observed = s.points.filter((p) => p.observed !== null).map((p) => ({ x: p.eval_id, y: p.observed[j] }));
+      chart('surrogate-chart-' + j, { type: 'bar', data: { datasets: [
+        { type: 'bar', label: '95 % interval', data: interval, backgroundColor: PALETTE[0] + '44', barThickness: 5 },
+        { type: 'scatter', label: 'forecast mean', data: mean, backgroundColor: PALETTE[0], pointStyle: 'line', pointRadius: 5,
+          borderColor: PALETTE[0], borderWidth: 2 },
+        { type: 'scatter', label: 'result', data: observed, backgroundColor: PALETTE[1], pointRadius: 3 }] },
+        options: { parsing: true, scales: { x: { type: 'linear', title: { display: true, text: 'evaluation' } },
+          y: { title: { display: true, text: c.name } } } } });
+    });
   }
 
   // ---- generic JSON (stored analyses of any kind) -------------------------------------
@@ -366,6 +405,7 @@
     const p = bundle.progress;
     const front = bundle.front;
     const ident = identificationOf(bundle);
+    const surrogate = surrogateOf(bundle);
     const cols = studyColumns(bundle, ident);
     const objectives = cols.objectives;
     const variables = cols.variables;
@@ -407,6 +447,7 @@
         (objectives.length >= 2 ? '<section><h2>Pareto front</h2><div class="chart"><canvas id="front-scatter"></canvas></div></section>' : '') +
         '<section><h2>Parallel coordinates</h2><div class="chart"><canvas id="front-parallel"></canvas></div></section>' +
         '</div>') +
+      (surrogate ? surrogateSection(surrogate) : '') +
       (ident ? identificationSection(ident, p.state) : '') +
       '<section id="front" data-generation="' + front.generation + '" data-points="' + front.points.length + '"><h2>' + frontTitle + '</h2><div class="scroll">' +
       table(['eval'].concat(objectives, cols.metrics, variables), frontRows) + '</div></section>' +
@@ -418,6 +459,7 @@
       drawConvergence(bundle);
       drawFront(bundle);
     }
+    if (surrogate) drawSurrogate(surrogate);
     if (ident) drawIdentification(ident);
   }
 

@@ -42,19 +42,6 @@ double OutputValue(const Individual& ind, int k, int num_objectives) {
   return k < num_objectives ? ind.objectives[k] : ind.violations[k - num_objectives];
 }
 
-// The points of `points` dominated by no other (duplicates all kept), in their order.
-std::vector<std::vector<double>> NonDominated(const std::vector<std::vector<double>>& points) {
-  std::vector<std::vector<double>> out;
-  for (size_t i = 0; i < points.size(); ++i) {
-    bool dominated = false;
-    for (size_t j = 0; j < points.size() && !dominated; ++j) {
-      dominated = j != i && ParetoDominates(points[j], points[i]);
-    }
-    if (!dominated) out.push_back(points[i]);
-  }
-  return out;
-}
-
 }  // namespace
 
 absl::Status BayesianOptions::Validate() const {
@@ -373,6 +360,10 @@ std::vector<CandidatePoint> BayesianOptimizer::ModelBatch(int count) {
 
   const AcquisitionSearchOptions search{options_.num_candidates, options_.refine_starts,
                                         options_.refine_max_evaluations};
+  // The forecast stored with each proposal comes from the model as fitted, not from the
+  // believer's: a believed point leaves the posterior mean where it was but shrinks the
+  // variance around it, which is no real knowledge.
+  const std::vector<GaussianProcess> fitted_objectives(gps.begin(), gps.begin() + m);
   std::vector<Eigen::VectorXd> taken;  // training and chosen points, for the duplicate check
   for (int r = 0; r < n; ++r) taken.push_back(x.row(r).transpose());
   std::vector<CandidatePoint> batch;
@@ -391,7 +382,13 @@ std::vector<CandidatePoint> BayesianOptimizer::ModelBatch(int count) {
       u = ToUnit(vars, point);
     }
     taken.push_back(u);
-    batch.push_back(CandidatePoint{next_id_++, generation_, 0, std::move(point)});
+    Prediction forecast;
+    for (const GaussianProcess& gp : fitted_objectives) {
+      const GpPrediction p = gp.Predict(u);
+      forecast.mean.push_back(p.mean);
+      forecast.sd.push_back(std::sqrt(p.variance));
+    }
+    batch.push_back(CandidatePoint{next_id_++, generation_, 0, std::move(point), std::move(forecast)});
     if (q + 1 == count) break;
     // Kriging believer: every GP takes its own posterior mean at u as an observation.
     std::vector<double> believed(outputs);

@@ -22,7 +22,9 @@
 // Kriging believer (Ginsbourger, Le Riche and Carraro 2010): each chosen point is added to every
 // GP at its posterior mean (same hyperparameters) before the next is chosen, and joins the
 // incumbent or front if its predicted violations are all <= 0. Acquisitions are maximised by
-// acquisition_search.h; integer and level variables are snapped before scoring.
+// acquisition_search.h; integer and level variables are snapped before scoring. Every point
+// the model chose carries its Prediction: each objective GP's posterior mean and sd there,
+// from the fitted model (before any believer point), so it can be set beside the result.
 //
 // Decisions:
 //   - A failed evaluation (ok == false, or a non-finite output) enters every GP at the worst

@@ -9,8 +9,10 @@
 #include <set>
 #include <string>
 
+#include "coordinator/algorithms/bayesian/gaussian_process.h"
 #include "coordinator/algorithms/bayesian/latin_hypercube.h"
 #include "coordinator/algorithms/bayesian/test_problems.h"
+#include "coordinator/algorithms/bayesian/unit_box.h"
 #include "coordinator/algorithms/pareto.h"
 #include "coordinator/algorithms/test_util.h"
 #include "gmock/gmock.h"
@@ -59,6 +61,11 @@ void ExpectSameCandidates(const std::vector<CandidatePoint>& a,
     EXPECT_EQ(a[i].id, b[i].id);
     EXPECT_EQ(a[i].generation, b[i].generation);
     EXPECT_EQ(a[i].x, b[i].x) << "candidate " << a[i].id;  // bit for bit
+    ASSERT_EQ(a[i].prediction.has_value(), b[i].prediction.has_value()) << a[i].id;
+    if (a[i].prediction.has_value()) {
+      EXPECT_EQ(a[i].prediction->mean, b[i].prediction->mean) << "candidate " << a[i].id;
+      EXPECT_EQ(a[i].prediction->sd, b[i].prediction->sd) << "candidate " << a[i].id;
+    }
   }
 }
 
@@ -187,6 +194,49 @@ TEST(BayesianOptimizer, ResultsToldInAnyOrderGiveTheSameCandidates) {
     ASSERT_TRUE(shuffled->Tell(results).ok());
   }
   EXPECT_EQ(in_order->Checkpoint(), shuffled->Checkpoint());
+}
+
+// The forecast stored with a proposal is the fitted GP's posterior there, recomputed here
+// from the observations and the reported hyperparameters (R&W eq. 2.25-2.26). For the second
+// and third points of a batch the Kriging believer's GP would give a smaller sd; the forecast
+// must not be that one.
+TEST(BayesianOptimizer, ModelChosenPointsCarryTheFittedGpsForecastAndTheDesignNone) {
+  const TestProblem p = BraninProblem();
+  BayesianOptions o = FastOptions(20);
+  o.batch_size = 3;
+  auto bo = Make(p.problem, o);
+  const std::vector<CandidatePoint> design = bo->Ask();
+  for (const CandidatePoint& c : design) EXPECT_FALSE(c.prediction.has_value()) << c.id;
+  ASSERT_TRUE(bo->Tell(EvaluateBatch(p, design)).ok());
+  ASSERT_TRUE(bo->Tell(EvaluateBatch(p, bo->Ask())).ok());
+
+  const std::vector<CandidatePoint> batch = bo->Ask();
+  ASSERT_EQ(batch.size(), 3u);
+  const std::vector<Individual>& seen = bo->Observations();
+  Eigen::MatrixXd x(seen.size(), 2);
+  Eigen::VectorXd y(seen.size());
+  for (size_t r = 0; r < seen.size(); ++r) {
+    x.row(r) = ToUnit(p.problem.variables, seen[r].x).transpose();
+    y[r] = seen[r].objectives[0];
+  }
+  ASSERT_EQ(bo->Hyperparameters().size(), 1u);
+  const GaussianProcess gp(x, y, bo->Hyperparameters()[0]);
+  GaussianProcess believer = gp;  // the GP the batch's later points were chosen with
+  for (const CandidatePoint& c : batch) {
+    ASSERT_TRUE(c.prediction.has_value()) << c.id;
+    ASSERT_EQ(c.prediction->mean.size(), 1u);
+    ASSERT_EQ(c.prediction->sd.size(), 1u);
+    const Eigen::VectorXd u = ToUnit(p.problem.variables, c.x);
+    const GpPrediction expected = gp.Predict(u);
+    const double sd = std::sqrt(expected.variance);
+    EXPECT_NEAR(c.prediction->mean[0], expected.mean, 1e-9 * (1.0 + std::abs(expected.mean)));
+    EXPECT_NEAR(c.prediction->sd[0], sd, 1e-9 * (1.0 + sd));
+    EXPECT_GT(c.prediction->sd[0], 0.0);
+    if (c.id != batch.front().id) {  // the believed points shrank the believer's sd here
+      EXPECT_LT(std::sqrt(believer.Predict(u).variance), (1.0 - 1e-6) * sd) << c.id;
+    }
+    believer.AddPoint(u, believer.Predict(u).mean);
+  }
 }
 
 TEST(BayesianOptimizer, RestoreOnAFreshInstanceContinuesBitIdentically) {

@@ -2,6 +2,7 @@
 // problems, each with a bound that a working Bayesian optimiser meets at the budget and random
 // search of the same budget does not (checked here too, over several seeds, so the bound is
 // known to discriminate).
+#include <cmath>
 #include <cstdio>
 #include <limits>
 
@@ -127,6 +128,42 @@ TEST(BayesianOptimisation, Zdt1HypervolumeAfterOneHundredEvaluationsAbove120) {
     std::printf("zdt1 seed %d: hypervolume %.4f\n", static_cast<int>(seed), hv);
     EXPECT_GT(hv, 120.0) << "seed " << seed;
   }
+}
+
+// Coverage of the forecasts' 95 % intervals, over the model-chosen points of 10 seeds.
+struct Calibration {
+  int forecasts = 0;
+  int within_95 = 0;
+};
+
+Calibration ForecastCoverage(const TestProblem& p, int evaluations) {
+  Calibration c;
+  for (uint64_t seed = 1; seed <= 10; ++seed) {
+    auto bo = BayesianOptimizer::Create(p.problem, TestOptions(evaluations, seed));
+    EXPECT_TRUE(bo.ok()) << bo.status();
+    while (!(*bo)->Done()) {
+      std::vector<PointResult> results;
+      for (const CandidatePoint& point : (*bo)->Ask()) {
+        results.push_back(EvaluateCandidate(p, point));
+        if (!point.prediction.has_value()) continue;
+        ++c.forecasts;
+        const double error = results.back().objectives[0] - point.prediction->mean[0];
+        if (std::abs(error) <= 1.96 * point.prediction->sd[0]) ++c.within_95;
+      }
+      EXPECT_TRUE((*bo)->Tell(results).ok());
+    }
+  }
+  std::printf("%d forecasts, %d within their 95 %% interval\n", c.forecasts, c.within_95);
+  return c;
+}
+
+// The forecasts the dashboard shows are honest about their error on a smooth function: over
+// 10 seeds of Branin at 60 evaluations, 96.4 % of the results fell within the 95 % interval
+// (Hartmann-6, rougher at this budget, 74 %: docs/algorithms.md).
+TEST(BayesianForecasts, BraninResultsFallWithinThe95PercentIntervalAsOftenAsClaimed) {
+  const Calibration c = ForecastCoverage(BraninProblem(), 60);
+  ASSERT_EQ(c.forecasts, 550);  // 10 seeds x (60 - 5 design points)
+  EXPECT_GE(c.within_95, 0.9 * c.forecasts);
 }
 
 }  // namespace

@@ -196,6 +196,7 @@ nlohmann::json StudyBundle(const StudyData& data) {
                                                           : ProgressFromStudy(data.study))},
           {"front", study_json::FrontToJson(data.front)},
           {"convergence", data.convergence},
+          {"surrogate", data.surrogate},
           {"topsis", TopsisOfFront(data.study.spec(), data.front)},
           {"evaluations",
            {{"total", data.evaluations_total}, {"shown", rows.size()}, {"rows", rows}}},

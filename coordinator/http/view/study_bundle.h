@@ -5,6 +5,7 @@
 //    "progress": ProgressToJson (live when the study runs in this coordinator, else from the
 //              stored record),
 //    "front": FrontToJson, "convergence": ConvergenceAccumulator's, "topsis": TopsisOfFront,
+//    "surrogate": SurrogateAccumulator's (surrogate_view.h), or null when not computed,
 //    "evaluations": {"total", "shown", "rows": [EvaluationToJson]} (the newest rows),
 //    "analyses": [{"kind", "result"}], "decisions": [{"method", "spec", "ranking"}]}
 //
@@ -56,6 +57,7 @@ struct StudyData {
   std::vector<v1::StoredEvaluation> newest_evaluations;  // in eval_id order
   int64_t evaluations_total = 0;
   nlohmann::json convergence = nlohmann::json::array();  // ConvergenceAccumulator::ToJson
+  nlohmann::json surrogate;                               // SurrogateAccumulator::ToJson
   std::vector<std::pair<std::string, std::string>> analyses;  // (kind, result JSON text)
   struct Decision {
     std::string method;        // "topsis", ...

@@ -161,8 +161,12 @@ absl::Status LocalPostgres::InitDb() {
 }
 
 absl::Status LocalPostgres::StartServer(bool may_change_port) {
-  constexpr int kPortAttempts = 5;
-  for (int attempt = 0; attempt < kPortAttempts; ++attempt) {
+  // Retried until start_timeout: on a loaded machine the backends of a killed server can hold
+  // its shared memory for seconds, longer than a fixed handful of short retries.
+  const auto give_up = std::chrono::steady_clock::now() + options_.start_timeout;
+  int attempts = 0;
+  for (int attempt = 0; attempt == 0 || std::chrono::steady_clock::now() < give_up; ++attempt) {
+    attempts = attempt + 1;
     if (port_ == 0 || (attempt > 0 && may_change_port)) {
       SPRUNG_ASSIGN_OR_RETURN(int port, FreeLoopbackPort());
       port_ = port;
@@ -203,8 +207,9 @@ absl::Status LocalPostgres::StartServer(bool may_change_port) {
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(200));
   }
-  return absl::UnavailableError(absl::StrCat("postgres could not start after ", kPortAttempts,
-                                             " attempts; log:\n", LogTail()));
+  return absl::UnavailableError(absl::StrCat("postgres could not start after ", attempts,
+                                             " attempts in ", options_.start_timeout.count(),
+                                             " s; log:\n", LogTail()));
 }
 
 absl::StatusOr<std::string> LocalPostgres::CreateDatabase(const std::string& name) {
