@@ -8,7 +8,8 @@ add_dependencies(sprung_bench sprung-worker)
 
 # sprung_bench_suite: the figures of docs/performance.md (simulation, service overhead,
 # coordinator limit, storage against Optuna, optimisers at small budgets).
-add_executable(sprung_bench_suite suite_main.cc bench_util.cc sim_bench.cc accuracy_bench.cc
+add_executable(sprung_bench_suite suite_main.cc bench_util.cc line_process.cc sim_bench.cc
+  accuracy_bench.cc
   service_bench.cc
   coordinator_bench.cc storage_bench.cc optimiser_bench.cc)
 target_link_libraries(sprung_bench_suite PRIVATE sprung_worker_service sprung_grpc_evaluator
