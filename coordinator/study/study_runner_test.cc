@@ -4,12 +4,18 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <memory>
 
+#include "absl/strings/str_cat.h"
+#include "common/random.h"
+#include "coordinator/algorithms/bayesian/bayesian.h"
 #include "coordinator/dispatch/in_process/in_process_evaluator.h"
 #include "coordinator/study/testing/zdt1_plan.h"
 #include "storage/memory/memory_study_store.h"
+#include "worker/sim/benchmarks/problems.h"
 
 namespace sprung::coordinator {
 namespace {
@@ -128,6 +134,78 @@ TEST(StudyRunner, ResumedFromItsCheckpointEndsWithTheSameFrontAsAnUninterruptedR
   EXPECT_EQ(store.GetStudy("r")->state, StudyState::kRunning);  // left resumable
   EXPECT_EQ(RunToEnd(store, evaluator, *plan), reference);
   EXPECT_EQ(store.ListEvaluations("r", {})->size(), 60u);
+}
+
+// A plan without a fixed reference point takes it from its first generation, which after a
+// warm start may be one point: the prior's results count too. Here 20 stored ZDT1 points
+// replace the 13-point initial design, the first generation is one model-chosen point, and the
+// stored hypervolume must be that point's box up to the worst value of prior and point plus
+// 10 % of their range (from the point alone it would be the 1 x 1 box).
+TEST(StudyRunner, AWarmStartedStudysReferencePointSpansItsPriorPoints) {
+  storage::MemoryStudyStore store;
+  ASSERT_TRUE(store.CreateStudy(Record("earlier", 20)).ok());
+  const sim::BenchmarkProblem* zdt1 = sim::FindBenchmarkProblem("zdt1");
+  ASSERT_NE(zdt1, nullptr);
+  storage::GenerationCommit earlier;
+  earlier.study_id = "earlier";
+  std::vector<std::vector<double>> values;  // every objective vector, prior and new
+  Random rng(3);
+  for (int k = 0; k < 20; ++k) {
+    storage::EvaluationRecord e;
+    e.eval_id = k;
+    e.status = "ok";
+    std::vector<double> x;
+    for (int i = 1; i <= 6; ++i) {
+      x.push_back(rng.UniformReal());
+      e.params[absl::StrCat("x", i)] = x.back();
+    }
+    std::vector<double> f(2);
+    zdt1->evaluate(x, f);
+    e.metrics = {{"f1", f[0]}, {"f2", f[1]}};
+    values.push_back(f);
+    earlier.evaluations.push_back(e);
+  }
+  ASSERT_TRUE(store.CommitGeneration(earlier).ok());
+
+  auto plan = Zdt1Plan("warm");
+  plan->reference_point.clear();
+  plan->kind = SearchDef{{"earlier"}};
+  plan->evaluations_total = 1;
+  BayesianOptions o;
+  o.max_evaluations = 1;
+  o.seed = 5;
+  o.num_candidates = 200;
+  o.refine_starts = 1;
+  const Problem problem = plan->problem;
+  plan->make_algorithm = [problem, o]() -> absl::StatusOr<std::unique_ptr<Algorithm>> {
+    SPRUNG_ASSIGN_OR_RETURN(std::unique_ptr<BayesianOptimizer> a,
+                            BayesianOptimizer::Create(problem, o));
+    return std::unique_ptr<Algorithm>(std::move(a));
+  };
+  ASSERT_TRUE(store.CreateStudy(Record("warm", 1)).ok());
+  InProcessEvaluator evaluator(1);
+  RunToEnd(store, evaluator, *plan);
+
+  auto stored = store.ListEvaluations("warm", {});
+  ASSERT_TRUE(stored.ok());
+  ASSERT_EQ(stored->size(), 1u);
+  const std::vector<double> point = (*stored)[0].objectives;
+  ASSERT_EQ(point.size(), 2u);
+  values.push_back(point);
+  std::vector<double> reference(2);
+  for (int j = 0; j < 2; ++j) {
+    double lo = values[0][j], hi = values[0][j];
+    for (const auto& v : values) {
+      lo = std::min(lo, v[j]);
+      hi = std::max(hi, v[j]);
+    }
+    reference[j] = hi + 0.1 * (hi - lo);
+  }
+  auto front = store.GetFront("warm", 0);
+  ASSERT_TRUE(front.ok() && front->has_value());
+  const double expected = (reference[0] - point[0]) * (reference[1] - point[1]);
+  EXPECT_NEAR((*front)->hypervolume, expected, 1e-12 * expected);
+  EXPECT_GT(std::abs((*front)->hypervolume - 1.0), 0.1);  // not the point's own 1 x 1 box
 }
 
 TEST(StudyRunner, CancelStopsTheStudyAndMarksItCancelled) {
