@@ -8,6 +8,7 @@
 #ifndef SPRUNG_STORAGE_STUDY_STORE_H_
 #define SPRUNG_STORAGE_STUDY_STORE_H_
 
+#include <chrono>
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -79,6 +80,17 @@ struct CheckpointRecord {
   std::string state;        // Algorithm::Checkpoint() bytes
 };
 
+// The right to run a study, for coordinators sharing one database (docs/storage.md,
+// "Leases"). At most one holder at a time; `epoch` is the fencing token: it grows by one each
+// time the study changes holder, so a write carrying an older epoch comes from a holder that
+// lost the study and is refused, even if that holder never noticed (paused, partitioned).
+struct Lease {
+  std::string study_id;
+  std::string holder;         // the coordinator replica's id
+  int64_t epoch = 0;          // >= 1
+  int64_t expires_at_ms = 0;  // unix ms, by the store's clock (the database's, for PostgreSQL)
+};
+
 // Everything one generation produced, written in one transaction.
 struct GenerationCommit {
   std::string study_id;
@@ -96,6 +108,10 @@ struct GenerationCommit {
     std::string message;
   };
   std::optional<StateChange> state;
+  // When set, the commit is fenced: it is stored only while the study's lease still has this
+  // holder and epoch (expired or not: only a new holder ends the right), else
+  // FAILED_PRECONDITION naming who holds it now, and nothing is stored.
+  std::optional<Lease> lease;
 };
 
 // A stored decision: the method ("topsis"), what was asked and the ranking, both JSON.
@@ -140,6 +156,22 @@ class StudyStore {
   // The front of `generation`, or the latest when nullopt; nullopt when none stored.
   virtual absl::StatusOr<std::optional<FrontRecord>> GetFront(
       const std::string& study_id, std::optional<int> generation) = 0;
+
+  // Leases (see Lease). AcquireLease gives `holder` the study for `ttl` when it has no lease,
+  // when its lease has expired (a new epoch) or when `holder` holds it already (renewed, the
+  // same epoch). FAILED_PRECONDITION "... leased to B until T" while another holder's lease
+  // runs; NOT_FOUND for an unknown study; INVALID_ARGUMENT for an empty holder or ttl <= 0.
+  virtual absl::StatusOr<Lease> AcquireLease(const std::string& study_id,
+                                             const std::string& holder,
+                                             std::chrono::milliseconds ttl) = 0;
+  // Extends `lease` by `ttl` from now, as long as nobody took the study over (even after it
+  // expired); FAILED_PRECONDITION "lease lost: ..." naming the new holder otherwise.
+  virtual absl::StatusOr<Lease> RenewLease(const Lease& lease, std::chrono::milliseconds ttl) = 0;
+  // Ends `lease` now, so another holder may take the study at once; the epoch is kept. A lease
+  // already lost is left as it is (OK).
+  virtual absl::Status ReleaseLease(const Lease& lease) = 0;
+  // Every lease stored, expired ones included, by study id.
+  virtual absl::StatusOr<std::vector<Lease>> ListLeases() = 0;
 
   // A decision (TOPSIS pick, ...) or an analysis (DOE table, identification report) as JSON.
   virtual absl::Status SaveDecision(const std::string& study_id, const std::string& method,

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "absl/strings/str_cat.h"
+#include "absl/time/time.h"
 #include "common/status_macros.h"
 #include "common/text/suggest.h"
 
@@ -82,6 +83,38 @@ absl::Status ValidateEvaluationFilter(const EvaluationFilter& filter) {
   return absl::InvalidArgumentError(absl::StrCat("status: unknown evaluation status '",
                                                  *filter.status, "' ",
                                                  text::KnownNamesHint(*filter.status, known)));
+}
+
+absl::Status ValidateLeaseRequest(const std::string& holder, std::chrono::milliseconds ttl) {
+  if (holder.empty()) return absl::InvalidArgumentError("lease holder must not be empty");
+  if (ttl.count() <= 0) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("lease ttl must be > 0 ms, is ", ttl.count(), " ms"));
+  }
+  return absl::OkStatus();
+}
+
+absl::Status LeaseHeldError(const Lease& current) {
+  return absl::FailedPreconditionError(absl::StrCat(
+      "study ", current.study_id, " is leased to ", current.holder, " (epoch ", current.epoch,
+      ") until ",
+      absl::FormatTime("%Y-%m-%dT%H:%M:%E3SZ", absl::FromUnixMillis(current.expires_at_ms),
+                       absl::UTCTimeZone())));
+}
+
+bool SameLease(const Lease& mine, const std::optional<Lease>& stored) {
+  return stored.has_value() && stored->study_id == mine.study_id &&
+         stored->holder == mine.holder && stored->epoch == mine.epoch;
+}
+
+absl::Status LeaseLostError(const Lease& mine, const std::optional<Lease>& stored) {
+  const std::string now =
+      stored.has_value()
+          ? absl::StrCat("is now leased to ", stored->holder, " (epoch ", stored->epoch, ")")
+          : "has no lease";
+  return absl::FailedPreconditionError(absl::StrCat("lease lost: study ", mine.study_id, " ",
+                                                    now, "; this holder ", mine.holder,
+                                                    " had epoch ", mine.epoch));
 }
 
 }  // namespace sprung::storage

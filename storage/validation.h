@@ -3,6 +3,10 @@
 #ifndef SPRUNG_STORAGE_VALIDATION_H_
 #define SPRUNG_STORAGE_VALIDATION_H_
 
+#include <chrono>
+#include <optional>
+#include <string>
+
 #include "absl/status/status.h"
 #include "storage/study_store.h"
 
@@ -20,6 +24,17 @@ absl::Status ValidateGenerationCommit(const GenerationCommit& commit);
 // "failed" (with the nearest of them), so a misspelt filter is refused rather than matching
 // nothing.
 absl::Status ValidateEvaluationFilter(const EvaluationFilter& filter);
+
+// Leases: the checks and the errors both stores give.
+// INVALID_ARGUMENT for an empty holder or a ttl <= 0.
+absl::Status ValidateLeaseRequest(const std::string& holder, std::chrono::milliseconds ttl);
+// FAILED_PRECONDITION "study S is leased to B (epoch N) until 2026-...Z".
+absl::Status LeaseHeldError(const Lease& current);
+// True when `stored` is `mine`: the same study, holder and epoch.
+bool SameLease(const Lease& mine, const std::optional<Lease>& stored);
+// FAILED_PRECONDITION "lease lost: study S is now leased to B (epoch N); this holder A had
+// epoch M", or "... has no lease" when `stored` is unset.
+absl::Status LeaseLostError(const Lease& mine, const std::optional<Lease>& stored);
 
 }  // namespace sprung::storage
 

@@ -145,4 +145,23 @@ absl::StatusOr<std::vector<storage::DecisionRecord>> MeteredStudyStore::ListDeci
   return inner_->ListDecisions(study_id);
 }
 
+absl::StatusOr<storage::Lease> MeteredStudyStore::AcquireLease(const std::string& study_id,
+                                                               const std::string& holder,
+                                                               std::chrono::milliseconds ttl) {
+  return inner_->AcquireLease(study_id, holder, ttl);
+}
+
+absl::StatusOr<storage::Lease> MeteredStudyStore::RenewLease(const storage::Lease& lease,
+                                                             std::chrono::milliseconds ttl) {
+  return inner_->RenewLease(lease, ttl);
+}
+
+absl::Status MeteredStudyStore::ReleaseLease(const storage::Lease& lease) {
+  return inner_->ReleaseLease(lease);
+}
+
+absl::StatusOr<std::vector<storage::Lease>> MeteredStudyStore::ListLeases() {
+  return inner_->ListLeases();
+}
+
 }  // namespace sprung::coordinator

@@ -45,6 +45,14 @@ class MeteredStudyStore : public storage::StudyStore {
       const std::string& study_id) override;
   absl::StatusOr<std::vector<storage::DecisionRecord>> ListDecisions(
       const std::string& study_id) override;
+  // Leases pass through: they are small, and their outcome is logged where they are used.
+  absl::StatusOr<storage::Lease> AcquireLease(const std::string& study_id,
+                                              const std::string& holder,
+                                              std::chrono::milliseconds ttl) override;
+  absl::StatusOr<storage::Lease> RenewLease(const storage::Lease& lease,
+                                            std::chrono::milliseconds ttl) override;
+  absl::Status ReleaseLease(const storage::Lease& lease) override;
+  absl::StatusOr<std::vector<storage::Lease>> ListLeases() override;
 
  private:
   struct WriteMetrics {

@@ -119,7 +119,11 @@ absl::Status MemoryStudyStore::CommitGeneration(const GenerationCommit& commit) 
   absl::MutexLock lock(&mu_);
   Study* study = Find(commit.study_id);
   if (study == nullptr) return NotFound(commit.study_id);
-  // Validation above is the only way to fail, so from here on everything is applied: all or
+  if (commit.lease.has_value()) {
+    const std::optional<Lease> stored = StoredLease(commit.study_id);
+    if (!SameLease(*commit.lease, stored)) return LeaseLostError(*commit.lease, stored);
+  }
+  // Validation and the lease above are the only ways to fail, so from here on everything is applied: all or
   // nothing, as in one transaction.
   const int64_t now = NowMs();
   for (const EvaluationRecord& e : commit.evaluations) {
@@ -134,6 +138,55 @@ absl::Status MemoryStudyStore::CommitGeneration(const GenerationCommit& commit) 
   study->record.generation = std::max(study->record.generation, commit.generation);
   if (commit.state.has_value()) SetState(study->record, commit.state->state, commit.state->message);
   return absl::OkStatus();
+}
+
+absl::StatusOr<Lease> MemoryStudyStore::AcquireLease(const std::string& study_id,
+                                                     const std::string& holder,
+                                                     std::chrono::milliseconds ttl) {
+  SPRUNG_RETURN_IF_ERROR(ValidateLeaseRequest(holder, ttl));
+  absl::MutexLock lock(&mu_);
+  if (Find(study_id) == nullptr) return NotFound(study_id);
+  const int64_t now = NowMs();
+  auto [it, fresh] = leases_.try_emplace(study_id, Lease{study_id, holder, 1, 0});
+  Lease& lease = it->second;
+  if (!fresh && lease.holder != holder) {
+    if (lease.expires_at_ms > now) return LeaseHeldError(lease);
+    lease.holder = holder;
+    ++lease.epoch;
+  }
+  lease.expires_at_ms = now + ttl.count();
+  return lease;
+}
+
+absl::StatusOr<Lease> MemoryStudyStore::RenewLease(const Lease& mine,
+                                                   std::chrono::milliseconds ttl) {
+  SPRUNG_RETURN_IF_ERROR(ValidateLeaseRequest(mine.holder, ttl));
+  absl::MutexLock lock(&mu_);
+  const std::optional<Lease> stored = StoredLease(mine.study_id);
+  if (!SameLease(mine, stored)) return LeaseLostError(mine, stored);
+  Lease& lease = leases_.at(mine.study_id);
+  lease.expires_at_ms = NowMs() + ttl.count();
+  return lease;
+}
+
+absl::Status MemoryStudyStore::ReleaseLease(const Lease& mine) {
+  absl::MutexLock lock(&mu_);
+  if (!SameLease(mine, StoredLease(mine.study_id))) return absl::OkStatus();
+  Lease& lease = leases_.at(mine.study_id);
+  lease.expires_at_ms = std::min(lease.expires_at_ms, NowMs());
+  return absl::OkStatus();
+}
+
+absl::StatusOr<std::vector<Lease>> MemoryStudyStore::ListLeases() {
+  absl::MutexLock lock(&mu_);
+  std::vector<Lease> out;
+  for (const auto& [id, lease] : leases_) out.push_back(lease);
+  return out;
+}
+
+std::optional<Lease> MemoryStudyStore::StoredLease(const std::string& study_id) const {
+  auto it = leases_.find(study_id);
+  return it == leases_.end() ? std::nullopt : std::optional<Lease>(it->second);
 }
 
 absl::StatusOr<std::optional<CheckpointRecord>> MemoryStudyStore::LatestCheckpoint(

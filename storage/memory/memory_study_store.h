@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -46,6 +47,11 @@ class MemoryStudyStore final : public StudyStore {
   absl::StatusOr<std::vector<std::pair<std::string, std::string>>> ListAnalyses(
       const std::string& study_id) override;
   absl::StatusOr<std::vector<DecisionRecord>> ListDecisions(const std::string& study_id) override;
+  absl::StatusOr<Lease> AcquireLease(const std::string& study_id, const std::string& holder,
+                                     std::chrono::milliseconds ttl) override;
+  absl::StatusOr<Lease> RenewLease(const Lease& lease, std::chrono::milliseconds ttl) override;
+  absl::Status ReleaseLease(const Lease& lease) override;
+  absl::StatusOr<std::vector<Lease>> ListLeases() override;
 
  private:
   struct Study {
@@ -59,12 +65,15 @@ class MemoryStudyStore final : public StudyStore {
   };
 
   Study* Find(const std::string& id) ABSL_EXCLUSIVE_LOCKS_REQUIRED(mu_);
+  std::optional<Lease> StoredLease(const std::string& study_id) const
+      ABSL_SHARED_LOCKS_REQUIRED(mu_);
   std::vector<StudyRecord> SortedBySeq(bool newest_first, bool unfinished_only,
                                        const std::string& owner) const
       ABSL_SHARED_LOCKS_REQUIRED(mu_);
 
   absl::Mutex mu_;
   std::map<std::string, Study> studies_ ABSL_GUARDED_BY(mu_);
+  std::map<std::string, Lease> leases_ ABSL_GUARDED_BY(mu_);
   int64_t next_seq_ ABSL_GUARDED_BY(mu_) = 0;
 };
 

@@ -7,6 +7,7 @@
 #include "common/status_macros.h"
 #include "storage/postgres/pg_codec.h"
 #include "storage/postgres/pg_transaction.h"
+#include "storage/postgres/postgres_rows.h"
 #include "storage/postgres/postgres_study_store.h"
 #include "storage/postgres/queries.h"
 #include "storage/validation.h"
@@ -95,6 +96,13 @@ absl::Status PostgresStudyStore::CommitGeneration(const GenerationCommit& commit
                             conn.Exec(pg::kLockStudy, {Param::Text(commit.study_id)}));
     if (locked.rows() == 0) {
       return absl::NotFoundError(absl::StrCat("no study \"", commit.study_id, "\""));
+    }
+    if (commit.lease.has_value()) {
+      SPRUNG_ASSIGN_OR_RETURN(pg::PgResult held,
+                              conn.Exec(pg::kLeaseForCommit, {Param::Text(commit.study_id)}));
+      const std::optional<Lease> stored =
+          held.rows() == 1 ? std::optional<Lease>(pg::LeaseFromRow(held, 0)) : std::nullopt;
+      if (!SameLease(*commit.lease, stored)) return LeaseLostError(*commit.lease, stored);
     }
     for (const std::vector<Param>& params : batches) {
       SPRUNG_RETURN_IF_ERROR(conn.Exec(pg::kInsertEvaluations, params).status());

@@ -56,4 +56,9 @@ absl::StatusOr<FrontRecord> FrontFromRow(const PgResult& r, int row) {
   return front;
 }
 
+Lease LeaseFromRow(const PgResult& r, int row) {
+  return Lease{std::string(r.Text(row, 0)), std::string(r.Text(row, 1)), r.Int(row, 2),
+               r.Int(row, 3)};
+}
+
 }  // namespace sprung::storage::pg

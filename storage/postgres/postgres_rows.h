@@ -14,6 +14,8 @@ absl::StatusOr<StudyRecord> StudyFromRow(const PgResult& result, int row);
 absl::StatusOr<EvaluationRecord> EvaluationFromRow(const PgResult& result, int row);
 // kLatestFront / kFrontOfGeneration.
 absl::StatusOr<FrontRecord> FrontFromRow(const PgResult& result, int row);
+// SPRUNG_LEASE_COLUMNS (the lease queries).
+Lease LeaseFromRow(const PgResult& result, int row);
 
 }  // namespace sprung::storage::pg
 

@@ -90,6 +90,11 @@ class PostgresStudyStore final : public StudyStore {
   absl::StatusOr<std::vector<std::pair<std::string, std::string>>> ListAnalyses(
       const std::string& study_id) override;
   absl::StatusOr<std::vector<DecisionRecord>> ListDecisions(const std::string& study_id) override;
+  absl::StatusOr<Lease> AcquireLease(const std::string& study_id, const std::string& holder,
+                                     std::chrono::milliseconds ttl) override;
+  absl::StatusOr<Lease> RenewLease(const Lease& lease, std::chrono::milliseconds ttl) override;
+  absl::Status ReleaseLease(const Lease& lease) override;
+  absl::StatusOr<std::vector<Lease>> ListLeases() override;
 
  private:
   PostgresStudyStore(const std::string& conninfo, Options options);

@@ -115,6 +115,38 @@ VALUES ($1::text, $2::integer, $3::bytea)
 ON CONFLICT (study_id, generation) DO UPDATE
   SET state = EXCLUDED.state, created_at = now())sql"};
 
+// --- Leases (docs/storage.md) -----------------------------------------------------------------
+// Expiry is by the database's clock, so replicas' clocks never need to agree. A lease is taken
+// when there is none, it has expired, or the holder already has it (then only renewed).
+#define SPRUNG_LEASE_COLUMNS \
+  "study_id, holder, epoch, (extract(epoch FROM expires_at) * 1000)::bigint"
+inline constexpr Query kAcquireLease{"acquire_lease", R"sql(
+INSERT INTO study_leases AS l (study_id, holder, epoch, expires_at)
+VALUES ($1::text, $2::text, 1, now() + $3::bigint * interval '1 millisecond')
+ON CONFLICT (study_id) DO UPDATE SET
+  epoch = CASE WHEN l.holder = EXCLUDED.holder THEN l.epoch ELSE l.epoch + 1 END,
+  holder = EXCLUDED.holder,
+  expires_at = EXCLUDED.expires_at
+WHERE l.holder = EXCLUDED.holder OR l.expires_at <= now()
+RETURNING )sql" SPRUNG_LEASE_COLUMNS};
+inline constexpr Query kRenewLease{"renew_lease", R"sql(
+UPDATE study_leases SET expires_at = now() + $4::bigint * interval '1 millisecond'
+WHERE study_id = $1::text AND holder = $2::text AND epoch = $3::bigint
+RETURNING )sql" SPRUNG_LEASE_COLUMNS};
+inline constexpr Query kReleaseLease{"release_lease", R"sql(
+UPDATE study_leases SET expires_at = least(expires_at, now())
+WHERE study_id = $1::text AND holder = $2::text AND epoch = $3::bigint)sql"};
+inline constexpr Query kGetLease{
+    "get_lease", "SELECT " SPRUNG_LEASE_COLUMNS " FROM study_leases WHERE study_id = $1::text"};
+// Inside CommitGeneration: the row is held FOR SHARE until the commit ends, so a takeover
+// (which updates it) waits for the commit, and its holder then reads what was committed.
+inline constexpr Query kLeaseForCommit{
+    "lease_for_commit", "SELECT " SPRUNG_LEASE_COLUMNS
+                        " FROM study_leases WHERE study_id = $1::text FOR SHARE"};
+inline constexpr Query kListLeases{
+    "list_leases", "SELECT " SPRUNG_LEASE_COLUMNS " FROM study_leases ORDER BY study_id"};
+#undef SPRUNG_LEASE_COLUMNS
+
 // --- Reads -----------------------------------------------------------------------------------
 inline constexpr Query kLatestCheckpoint{
     "latest_checkpoint",
