@@ -15,6 +15,7 @@
 // stops without changing their stored state, so the next start resumes them again.
 #include <pthread.h>
 #include <signal.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -64,6 +65,13 @@ bool LoadPasswordFile(const std::string& path) {
   return setenv("PGPASSWORD", password.c_str(), 1) == 0;
 }
 
+// The default replica id: in Kubernetes the pod's name, in compose the container's id.
+std::string HostName() {
+  char name[256] = {};
+  if (gethostname(name, sizeof(name) - 1) != 0 || name[0] == '\0') return "coordinator";
+  return name;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -78,6 +86,8 @@ int main(int argc, char** argv) {
   double worker_backoff_max_s = 5.0;
   double waiting_after_s = 2.0;
   double store_retry_max_s = 5.0;
+  std::string replica_id = Env("SPRUNG_REPLICA_ID");
+  double lease_ttl_s = 15.0;
   std::string http_listen = Env("SPRUNG_HTTP_LISTEN");
   std::string web_root;
   CLI::App app{"sprung-coordinator: runs Sprung studies on sprung-worker processes"};
@@ -106,6 +116,13 @@ int main(int argc, char** argv) {
                  "longest pause, in seconds, between commits while PostgreSQL is away "
                  "(default 5)")
       ->check(CLI::Range(0.2, 3600.0));
+  app.add_option("--replica-id", replica_id,
+                 "this coordinator's name among replicas sharing the database; each study runs on "
+                 "the replica holding its lease (default: the host name; env SPRUNG_REPLICA_ID)");
+  app.add_option("--lease-ttl", lease_ttl_s,
+                 "seconds a study's lease lasts unrenewed: how long a dead replica's studies wait "
+                 "before another resumes them (default 15)")
+      ->check(CLI::Range(1.0, 3600.0));
   app.add_option("--http-listen", http_listen,
                  "HOST:PORT for /healthz, /readyz, /metrics and the dashboard; port 0 picks a "
                  "free port; empty: no HTTP (env SPRUNG_HTTP_LISTEN)");
@@ -230,7 +247,11 @@ int main(int argc, char** argv) {
       std::chrono::milliseconds(static_cast<long>(store_retry_max_s * 1000));
   runner_options.store_retry_initial =
       std::min(runner_options.store_retry_initial, runner_options.store_retry_max);
-  sprung::coordinator::StudyManager manager(store, evaluator->get(), runner_options);
+  sprung::coordinator::LeaseOptions lease_options;
+  lease_options.holder = replica_id.empty() ? HostName() : replica_id;
+  lease_options.ttl = std::chrono::milliseconds(static_cast<long>(lease_ttl_s * 1000));
+  sprung::coordinator::StudyManager manager(store, evaluator->get(), runner_options,
+                                            lease_options);
   sprung::coordinator::StudiesServiceOptions service_options;
   service_options.parallel_evaluations =
       parallel_evaluations > 0 ? parallel_evaluations
@@ -252,6 +273,14 @@ int main(int argc, char** argv) {
     std::cerr << "sprung-coordinator: cannot listen on " << listen << "\n";
     return 1;
   }
+  manager.SetAdopter([&service] {
+    auto adopted = service.ResumeUnfinished();
+    if (!adopted.ok()) {
+      spdlog::warn("event=adopt_failed reason=\"{}\"", std::string(adopted.status().message()));
+    } else if (*adopted > 0) {
+      spdlog::info("event=studies_adopted count={}", *adopted);
+    }
+  });
   auto resumed = service.ResumeUnfinished();
   if (!resumed.ok()) {
     std::cerr << "sprung-coordinator: resuming studies: " << resumed.status().message() << "\n";

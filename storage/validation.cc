@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "absl/strings/match.h"
 #include "absl/strings/str_cat.h"
 #include "absl/time/time.h"
 #include "common/status_macros.h"
@@ -105,6 +106,11 @@ absl::Status LeaseHeldError(const Lease& current) {
 bool SameLease(const Lease& mine, const std::optional<Lease>& stored) {
   return stored.has_value() && stored->study_id == mine.study_id &&
          stored->holder == mine.holder && stored->epoch == mine.epoch;
+}
+
+bool IsLeaseLost(const absl::Status& status) {
+  return status.code() == absl::StatusCode::kFailedPrecondition &&
+         absl::StartsWith(status.message(), "lease lost: ");
 }
 
 absl::Status LeaseLostError(const Lease& mine, const std::optional<Lease>& stored) {

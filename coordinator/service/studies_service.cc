@@ -87,7 +87,13 @@ absl::StatusOr<v1::Study> StudiesService::DoCreate(const v1::StudySpec& given,
   initial.study_id = id;
   initial.evaluations_total = record.evaluations_total;
   initial.message = "queued";
-  SPRUNG_RETURN_IF_ERROR(manager_->Launch(std::move(plan), initial));
+  absl::Status launched = manager_->Launch(std::move(plan), initial);
+  // Already running: the adopter (another thread, or with leases another replica) was
+  // quicker. Either way the study runs.
+  if (!launched.ok() && launched.code() != absl::StatusCode::kAlreadyExists &&
+      launched.code() != absl::StatusCode::kFailedPrecondition) {
+    return launched;
+  }
   return DoGet(id);
 }
 
@@ -236,6 +242,7 @@ absl::StatusOr<int> StudiesService::ResumeUnfinished() {
   SPRUNG_ASSIGN_OR_RETURN(auto studies, store_->ListUnfinishedStudies());
   int resumed = 0;
   for (const auto& r : studies) {
+    if (manager_->Running(r.id)) continue;
     v1::StudySpec spec;
     absl::StatusOr<std::unique_ptr<StudyPlan>> plan =
         spec.ParseFromString(r.spec) ? BuildStudyPlan(spec, r.id, options_.limits)
@@ -246,7 +253,13 @@ absl::StatusOr<int> StudiesService::ResumeUnfinished() {
           absl::StrCat("cannot resume: ", plan.status().message())));
       continue;
     }
-    SPRUNG_RETURN_IF_ERROR(manager_->Launch(std::move(*plan), ProgressFromRecord(r)));
+    absl::Status launched = manager_->Launch(std::move(*plan), ProgressFromRecord(r));
+    // Held by another replica (its lease runs), or launched here meanwhile.
+    if (launched.code() == absl::StatusCode::kFailedPrecondition ||
+        launched.code() == absl::StatusCode::kAlreadyExists) {
+      continue;
+    }
+    SPRUNG_RETURN_IF_ERROR(launched);
     ++resumed;
   }
   return resumed;

@@ -37,8 +37,11 @@ class StudiesService final : public v1::Studies::CallbackService {
                  StudiesServiceOptions options = {});
   ~StudiesService() override;
 
-  // Loads every unfinished study from the store and launches it from its checkpoint.
-  // Returns how many were resumed; studies whose spec no longer validates are marked failed.
+  // Loads every unfinished study from the store and launches it from its checkpoint, except
+  // those running here and, with leases, those another replica holds. Returns how many were
+  // resumed; studies whose spec no longer validates are marked failed. With leases it is also
+  // the manager's adopter, called every lease period, which is how a dead replica's studies
+  // move here.
   absl::StatusOr<int> ResumeUnfinished();
 
   // Waits for pool work to finish. REQUIRES: the server is shut down.

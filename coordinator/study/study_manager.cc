@@ -3,30 +3,53 @@
 #include <utility>
 #include <vector>
 
+#include "spdlog/spdlog.h"
+#include "storage/validation.h"
+
 namespace sprung::coordinator {
 
 StudyManager::StudyManager(storage::StudyStore* store, Evaluator* evaluator,
-                           RunnerOptions options)
-    : store_(store), evaluator_(evaluator), options_(options) {}
+                           RunnerOptions options, LeaseOptions leases)
+    : store_(store), evaluator_(evaluator), options_(options), leases_(std::move(leases)) {
+  if (!leases_.holder.empty()) keeper_ = std::thread([this] { KeepLeases(); });
+}
 
 StudyManager::~StudyManager() { Shutdown(); }
+
+void StudyManager::SetAdopter(std::function<void()> adopt) {
+  absl::MutexLock lock(&mu_);
+  adopt_ = std::move(adopt);
+}
 
 absl::Status StudyManager::Launch(std::unique_ptr<StudyPlan> plan, Progress initial) {
   absl::MutexLock lock(&mu_);
   if (shut_down_) return absl::UnavailableError("coordinator is shutting down");
   const std::string id = plan->study_id;
   auto it = entries_.find(id);
+  std::optional<storage::Lease> held;
   if (it != entries_.end()) {
     if (!it->second.runner->Finished()) {
       return absl::AlreadyExistsError("study " + id + " is already running");
     }
     it->second.runner->Join();
+    held = it->second.lease;
     entries_.erase(it);
   }
   Entry e;
+  if (!leases_.holder.empty()) {
+    // Re-acquiring a lease this replica holds renews it at the same epoch.
+    absl::StatusOr<storage::Lease> lease = store_->AcquireLease(id, leases_.holder, leases_.ttl);
+    if (!lease.ok()) return lease.status();
+    e.lease = *lease;
+  }
   e.plan = std::move(plan);
   e.hub = std::make_shared<ProgressHub>(std::move(initial));
   e.runner = std::make_unique<StudyRunner>(*e.plan, store_, evaluator_, e.hub.get(), options_);
+  if (e.lease.has_value()) {
+    e.runner->SetLease(*e.lease);
+    spdlog::info("event=lease_taken study={} holder={} epoch={}", id, e.lease->holder,
+                 e.lease->epoch);
+  }
   e.runner->Start();
   entries_.emplace(id, std::move(e));
   return absl::OkStatus();
@@ -42,10 +65,89 @@ absl::Status StudyManager::Cancel(const std::string& study_id) {
   return absl::OkStatus();
 }
 
+bool StudyManager::Running(const std::string& study_id) {
+  absl::MutexLock lock(&mu_);
+  auto it = entries_.find(study_id);
+  return it != entries_.end() && !it->second.runner->Finished();
+}
+
 std::shared_ptr<ProgressHub> StudyManager::Hub(const std::string& study_id) {
   absl::MutexLock lock(&mu_);
   auto it = entries_.find(study_id);
   return it == entries_.end() ? nullptr : it->second.hub;
+}
+
+void StudyManager::RenewOnce() {
+  // The leases to renew or release, read under the lock; the store is called outside it.
+  struct Held {
+    storage::Lease lease;
+    bool finished;
+  };
+  std::vector<Held> held;
+  {
+    absl::MutexLock lock(&mu_);
+    for (auto& [id, e] : entries_) {
+      if (e.lease.has_value()) held.push_back({*e.lease, e.runner->Finished()});
+    }
+  }
+  for (const Held& h : held) {
+    if (h.finished) {
+      if (store_->ReleaseLease(h.lease).ok()) {
+        absl::MutexLock lock(&mu_);
+        auto it = entries_.find(h.lease.study_id);
+        if (it != entries_.end() && it->second.runner->Finished()) it->second.lease.reset();
+      }
+      continue;
+    }
+    absl::StatusOr<storage::Lease> renewed = store_->RenewLease(h.lease, leases_.ttl);
+    if (storage::IsLeaseLost(renewed.status())) {
+      spdlog::warn("event=lease_lost study={} holder={} epoch={} reason=\"{}\"",
+                   h.lease.study_id, h.lease.holder, h.lease.epoch,
+                   std::string(renewed.status().message()));
+      absl::MutexLock lock(&mu_);
+      auto it = entries_.find(h.lease.study_id);
+      if (it != entries_.end()) {
+        it->second.runner->Abandon();  // its next commit would be refused anyway
+        it->second.lease.reset();
+      }
+    } else if (renewed.ok()) {
+      // Cancelled (or ended) through another replica, which wrote the state: stop here too.
+      absl::StatusOr<storage::StudyRecord> stored = store_->GetStudy(h.lease.study_id);
+      if (stored.ok() && (stored->state == storage::StudyState::kCancelled ||
+                          stored->state == storage::StudyState::kCompleted ||
+                          stored->state == storage::StudyState::kFailed)) {
+        absl::MutexLock lock(&mu_);
+        auto it = entries_.find(h.lease.study_id);
+        if (it != entries_.end() && !it->second.runner->Finished()) {
+          spdlog::info("event=study_ended_elsewhere study={} state={}", h.lease.study_id,
+                       storage::StudyStateName(stored->state));
+          it->second.runner->Abandon();
+        }
+      }
+    } else {
+      // The database is away: the commits wait for it too, and are fenced when it returns.
+      spdlog::warn("event=lease_renewal_failed study={} reason=\"{}\"", h.lease.study_id,
+                   std::string(renewed.status().message()));
+    }
+  }
+}
+
+void StudyManager::KeepLeases() {
+  const auto period = leases_.ttl / 3;
+  for (;;) {
+    {
+      absl::MutexLock lock(&mu_);
+      if (mu_.AwaitWithTimeout(absl::Condition(&shut_down_), absl::FromChrono(period))) return;
+    }
+    RenewOnce();
+    std::function<void()> adopt;
+    {
+      absl::MutexLock lock(&mu_);
+      if (shut_down_) return;
+      adopt = adopt_;
+    }
+    if (adopt) adopt();
+  }
 }
 
 void StudyManager::Shutdown() {
@@ -55,8 +157,12 @@ void StudyManager::Shutdown() {
     shut_down_ = true;
     entries.swap(entries_);
   }
+  if (keeper_.joinable()) keeper_.join();
   for (auto& [id, e] : entries) e.runner->Abandon();
   for (auto& [id, e] : entries) e.runner->Join();
+  for (auto& [id, e] : entries) {
+    if (e.lease.has_value()) (void)store_->ReleaseLease(*e.lease);
+  }
 }
 
 }  // namespace sprung::coordinator

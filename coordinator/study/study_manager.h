@@ -2,37 +2,66 @@
 // hub and runner, launches new and resumed studies, cancels them, and on shutdown stops every
 // runner without touching the stored state, so the next start resumes them. Thread-safe.
 //
+// With leases (LeaseOptions::holder set; docs/operations.md, "Several coordinators"), a study
+// runs here only while this replica holds its lease: Launch takes it first, a keeper thread
+// renews every held lease each ttl / 3, abandons a runner whose lease another replica took or
+// whose study another replica marked ended (a cancel sent there), releases the leases of
+// finished runners, and then calls the adopter (the service's ResumeUnfinished), which
+// launches the unfinished studies whose lease has run out, so the studies of a replica that
+// died are resumed by another within about the lease time.
+//
 // Progress hubs are shared with watchers (a WatchStudy stream may outlive the runner), hence
 // std::shared_ptr.
 #ifndef SPRUNG_COORDINATOR_STUDY_STUDY_MANAGER_H_
 #define SPRUNG_COORDINATOR_STUDY_STUDY_MANAGER_H_
 
+#include <chrono>
+#include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
+#include <thread>
 
 #include "absl/synchronization/mutex.h"
 #include "coordinator/study/study_runner.h"
 
 namespace sprung::coordinator {
 
+struct LeaseOptions {
+  std::string holder;  // this replica's id; empty: no leases (a single coordinator)
+  // How long a lease lasts unrenewed: after a replica dies, its studies wait this long (plus
+  // up to a third of it, the keeper's period) before another replica resumes them.
+  std::chrono::milliseconds ttl{15000};
+};
+
 class StudyManager {
  public:
   // `store` and `evaluator` are borrowed and must outlive the manager.
-  StudyManager(storage::StudyStore* store, Evaluator* evaluator, RunnerOptions options = {});
+  StudyManager(storage::StudyStore* store, Evaluator* evaluator, RunnerOptions options = {},
+               LeaseOptions leases = {});
   ~StudyManager();  // Shutdown()
 
   // Starts running the stored study `plan->study_id` (from its checkpoint, if any).
-  // ALREADY_EXISTS when it is running here already.
+  // ALREADY_EXISTS when it is running here already; with leases, FAILED_PRECONDITION when
+  // another replica holds its lease (the store's error, naming it).
   absl::Status Launch(std::unique_ptr<StudyPlan> plan, Progress initial);
 
   // NOT_FOUND when the study is not running here (finished or unknown).
   absl::Status Cancel(const std::string& study_id);
 
+  // True while the study's runner runs here.
+  bool Running(const std::string& study_id);
+
   // The study's hub, or nullptr when it has not run in this process.
   std::shared_ptr<ProgressHub> Hub(const std::string& study_id);
 
-  // Stops every runner (their studies stay resumable) and waits for them.
+  // With leases: called by the keeper after each round of renewals (not with leases off).
+  // Set once, before studies are launched.
+  void SetAdopter(std::function<void()> adopt);
+
+  // Stops every runner (their studies stay resumable), waits for them and releases their
+  // leases, so another replica may take them at once.
   void Shutdown();
 
  private:
@@ -40,14 +69,21 @@ class StudyManager {
     std::unique_ptr<StudyPlan> plan;
     std::shared_ptr<ProgressHub> hub;
     std::unique_ptr<StudyRunner> runner;
+    std::optional<storage::Lease> lease;  // held by this replica, until released
   };
+
+  void KeepLeases();  // the keeper thread's loop
+  void RenewOnce();
 
   storage::StudyStore* store_;
   Evaluator* evaluator_;
   RunnerOptions options_;
+  LeaseOptions leases_;
+  std::function<void()> adopt_;
   absl::Mutex mu_;
   std::map<std::string, Entry> entries_ ABSL_GUARDED_BY(mu_);
   bool shut_down_ ABSL_GUARDED_BY(mu_) = false;
+  std::thread keeper_;
 };
 
 }  // namespace sprung::coordinator

@@ -6,6 +6,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "coordinator/study/store_retry.h"
+#include "storage/validation.h"
 
 namespace sprung::coordinator {
 namespace {
@@ -77,8 +78,11 @@ absl::Status StudyRun::Commit(storage::GenerationCommit commit) {
     Publish(StudyState::kWaiting, absl::StrCat("database unavailable: ", failure.message()));
   };
   rules.on_recovered = [this] { Publish(StudyState::kRunning, "database reachable again"); };
+  commit.lease = lease_;
   absl::Status s = RetryWhileUnavailable([&] { return store_->CommitGeneration(commit); }, rules);
   if (s.ok() && commit.state.has_value()) state_stale_ = false;
+  // Another replica runs the study now: stop here and leave its state to that replica.
+  if (storage::IsLeaseLost(s)) Abandon();
   return s;
 }
 

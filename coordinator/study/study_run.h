@@ -60,6 +60,10 @@ class StudyRun {
 
   // Starts the clock of the evaluation rate.
   void MarkStarted() { started_ = std::chrono::steady_clock::now(); }
+  // Fences every commit with `lease` (docs/storage.md, "Leases"): once another replica took
+  // the study over, the commit is refused and the run abandons itself, writing nothing more.
+  // Call before the run starts.
+  void set_lease(storage::Lease lease) { lease_ = std::move(lease); }
 
   // Each retried while the store is unavailable, until the run is abandoned.
   absl::Status SetState(storage::StudyState state, const std::string& message);
@@ -91,6 +95,7 @@ class StudyRun {
   // The last state change could not be stored (the database was away): the next commit
   // carries RUNNING, so no reader sees new rows beside a stale WAITING.
   bool state_stale_ = false;
+  std::optional<storage::Lease> lease_;
 
   std::atomic<bool> cancelled_{false};
   std::atomic<bool> abandoned_{false};

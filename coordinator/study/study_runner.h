@@ -28,6 +28,8 @@ class StudyRunner {
   // Stops the runner without changing the study's stored state (coordinator shutdown: the
   // study resumes from its checkpoint at the next start).
   void Abandon() { run_.Abandon(); }
+  // Fences the run's commits (StudyRun::set_lease). Before Start only.
+  void SetLease(storage::Lease lease) { run_.set_lease(std::move(lease)); }
   void Join();
   bool Finished() const { return finished_.load(); }
 
