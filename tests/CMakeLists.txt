@@ -61,6 +61,11 @@ sprung_test(sprung_reliability_coordinator_faults_test
   SOURCES reliability_coordinator_faults_test.cc LIBS sprung_reliability_support)
 add_dependencies(sprung_reliability_coordinator_faults_test sprung-coordinator sprung-worker)
 
+# Two coordinator replicas on one PostgreSQL: leases and takeover (docs/operations.md).
+sprung_test(sprung_coordinator_replicas_test
+  SOURCES coordinator_replicas_test.cc LIBS sprung_reliability_support)
+add_dependencies(sprung_coordinator_replicas_test sprung-coordinator sprung-worker)
+
 sprung_test(sprung_reliability_bad_input_test SOURCES reliability_bad_input_test.cc
   LIBS sprung_reliability_support)
 add_dependencies(sprung_reliability_bad_input_test sprung-coordinator sprung-worker sprung)
