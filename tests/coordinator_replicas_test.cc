@@ -92,5 +92,43 @@ TEST(CoordinatorReplicas, AKilledHoldersStudyIsResumedByTheOtherReplicaWithEvery
   EXPECT_EQ(*front, *reference);
 }
 
+// WatchStudy on the replica that does not run the study follows it through the stored record
+// to the end, instead of answering one event: behind a load balancer the watch may reach any
+// replica.
+TEST(CoordinatorReplicas, WatchingOnTheOtherReplicaFollowsTheStudyToItsEnd) {
+  auto cluster = StudyCluster::Start({.workers = 2, .coordinator_args = Replica("replica-a")});
+  ASSERT_TRUE(cluster.ok()) << cluster.status();
+  StudyCluster& c = **cluster;
+  testing::CoordinatorProcessOptions b_options;
+  b_options.db = c.db();
+  b_options.workers = {c.worker_address(0), c.worker_address(1)};
+  b_options.extra_args = Replica("replica-b");
+  auto b = testing::CoordinatorProcess::Start(b_options);
+  ASSERT_TRUE(b.ok()) << b.status();
+  cli::StudiesClient b_client((*b)->address());
+
+  auto spec = testing::QuarterCarStudy(24, 10.0);
+  ASSERT_TRUE(spec.ok()) << spec.status();
+  auto study = c.client().Create(*spec);
+  ASSERT_TRUE(study.ok()) << study.status();
+  auto events = b_client.Watch(study->id(), kStudyTimeout);
+  ASSERT_TRUE(events.ok()) << events.status();
+  // The first event is the study before it ended (it runs for over a second), the last its
+  // end: the watch followed it rather than answering once.
+  ASSERT_GE(events->size(), 2u);
+  EXPECT_NE(events->front().state(), v1::COMPLETED);
+  EXPECT_EQ(events->back().state(), v1::COMPLETED) << events->back().message();
+  EXPECT_EQ(events->back().evaluations_done(), 2400);
+  for (size_t i = 1; i < events->size(); ++i) {
+    EXPECT_GE((*events)[i].evaluations_done(), (*events)[i - 1].evaluations_done());
+  }
+  auto store = storage::PostgresStudyStore::Connect(c.db(), {});
+  ASSERT_TRUE(store.ok()) << store.status();
+  std::optional<storage::Lease> held = LeaseOf(**store, study->id());
+  ASSERT_TRUE(held.has_value());
+  EXPECT_EQ(held->holder, "replica-a");  // b watched; a ran it throughout
+  std::cout << events->size() << " events through the other replica\n";
+}
+
 }  // namespace
 }  // namespace sprung

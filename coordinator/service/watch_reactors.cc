@@ -1,12 +1,14 @@
 #include "coordinator/service/watch_reactors.h"
 
 #include <atomic>
+#include <chrono>
 #include <memory>
 #include <utility>
 #include <vector>
 
 #include "absl/synchronization/mutex.h"
 #include "boost/asio/post.hpp"
+#include "boost/asio/steady_timer.hpp"
 #include "coordinator/service/studies_service.h"
 #include "coordinator/service/study_convert.h"
 #include "storage/validation.h"
@@ -16,8 +18,12 @@ namespace sprung::coordinator {
 namespace {
 
 // Writes the hub's latest event whenever no write is in flight and the event is newer than
-// the last one written; finishes after writing a terminal event. Without a hub (the study
-// is not running here) it writes the stored state once and finishes.
+// the last one written; finishes after writing a terminal event. Without a live hub (the
+// study is not running here) it follows the stored record: a finished study's state is
+// written once; an unfinished one (run by another replica, or by none yet) is read again
+// every kStoredPollInterval and written when it changed, until it ends, or until it starts
+// running here (then its hub is followed).
+constexpr auto kStoredPollInterval = std::chrono::milliseconds(500);
 std::atomic<int64_t> active_watch_streams{0};  // for the sprung_watchers metric
 
 class WatchReactor : public grpc::ServerWriteReactor<v1::ProgressEvent> {
@@ -49,6 +55,10 @@ class WatchReactor : public grpc::ServerWriteReactor<v1::ProgressEvent> {
       if (!ok || last_terminal_) {
         finished_ = true;
         Finish(ok ? grpc::Status::OK : grpc::Status(grpc::StatusCode::CANCELLED, "watcher gone"));
+        return;
+      }
+      if (polling_) {
+        SchedulePoll();
         return;
       }
     }
@@ -89,6 +99,10 @@ class WatchReactor : public grpc::ServerWriteReactor<v1::ProgressEvent> {
       }
       return;
     }
+    if (record.ok() && !Ended(record->state)) {
+      FollowStored(std::move(*record));
+      return;
+    }
     absl::MutexLock lock(&mu_);
     pending_read_ = false;
     finished_ = true;  // whatever happens below ends the call
@@ -103,12 +117,90 @@ class WatchReactor : public grpc::ServerWriteReactor<v1::ProgressEvent> {
     }
   }
 
-  // Subscribes to the study's progress hub when it runs in this process.
+  static bool Ended(storage::StudyState s) {
+    return s == storage::StudyState::kCompleted || s == storage::StudyState::kFailed ||
+           s == storage::StudyState::kCancelled;
+  }
+
+  // Subscribes to the study's progress hub when it runs in this process. A hub whose runner
+  // stopped without a final event (its lease went to another replica) is not followed.
   bool FollowHub() {
-    hub_ = service_->manager()->Hub(id_);
-    if (hub_ == nullptr) return false;
+    std::shared_ptr<ProgressHub> hub = service_->manager()->Hub(id_);
+    if (hub == nullptr || (!service_->manager()->Running(id_) && !hub->Latest().Terminal())) {
+      return false;
+    }
+    hub_ = std::move(hub);
     token_ = hub_->Subscribe([this] { MaybeWrite(); });
     return true;
+  }
+
+  // One look at the stored record of an unfinished study not running here (on the pool,
+  // pending_read_ set): writes it when it changed, else looks again later.
+  void FollowStored(storage::StudyRecord record) {
+    v1::ProgressEvent e = ToProto(ProgressFromRecord(record));
+    absl::MutexLock lock(&mu_);
+    pending_read_ = false;
+    if (finished_) return;
+    if (cancelled_) {
+      finished_ = true;
+      Finish(grpc::Status(grpc::StatusCode::CANCELLED, "watch cancelled"));
+      return;
+    }
+    polling_ = true;
+    const bool changed = !wrote_stored_ || e.state() != event_.state() ||
+                         e.generation() != event_.generation() ||
+                         e.evaluations_done() != event_.evaluations_done() ||
+                         e.message() != event_.message();
+    if (!changed) {
+      SchedulePoll();
+      return;
+    }
+    event_ = std::move(e);
+    wrote_stored_ = true;
+    if (Ended(record.state)) {
+      finished_ = true;
+      StartWriteAndFinish(&event_, grpc::WriteOptions(), grpc::Status::OK);
+      return;
+    }
+    writing_ = true;
+    StartWrite(&event_);
+  }
+
+  void SchedulePoll() ABSL_EXCLUSIVE_LOCKS_REQUIRED(mu_) {
+    pending_read_ = true;
+    if (timer_ == nullptr) timer_ = std::make_unique<boost::asio::steady_timer>(service_->pool());
+    timer_->expires_after(kStoredPollInterval);
+    timer_->async_wait([this](const boost::system::error_code&) { Poll(); });
+  }
+
+  void Poll() {
+    {
+      absl::MutexLock lock(&mu_);
+      if (cancelled_) {
+        pending_read_ = false;
+        finished_ = true;
+        Finish(grpc::Status(grpc::StatusCode::CANCELLED, "watch cancelled"));
+        return;
+      }
+    }
+    if (FollowHub()) {  // it runs here now: its live progress from here on
+      {
+        absl::MutexLock lock(&mu_);
+        pending_read_ = false;
+        polling_ = false;
+      }
+      MaybeWrite();
+      return;
+    }
+    auto record = service_->LookupStudy(id_, caller_);
+    if (!record.ok()) {
+      absl::MutexLock lock(&mu_);
+      pending_read_ = false;
+      finished_ = true;
+      Finish(worker::ToGrpcStatus(record.status()));
+      return;
+    }
+    FollowStored(std::move(*record));
   }
 
   void MaybeWrite() {
@@ -134,7 +226,10 @@ class WatchReactor : public grpc::ServerWriteReactor<v1::ProgressEvent> {
   bool finished_ ABSL_GUARDED_BY(mu_) = false;
   bool last_terminal_ ABSL_GUARDED_BY(mu_) = false;
   bool cancelled_ ABSL_GUARDED_BY(mu_) = false;
-  bool pending_read_ ABSL_GUARDED_BY(mu_) = false;
+  bool pending_read_ ABSL_GUARDED_BY(mu_) = false;  // a read or a poll's timer outstanding
+  bool polling_ ABSL_GUARDED_BY(mu_) = false;        // following the stored record
+  bool wrote_stored_ ABSL_GUARDED_BY(mu_) = false;
+  std::unique_ptr<boost::asio::steady_timer> timer_ ABSL_GUARDED_BY(mu_);
   int64_t last_sequence_ ABSL_GUARDED_BY(mu_) = -1;
 };
 
