@@ -19,6 +19,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
@@ -27,6 +28,7 @@
 #include <thread>
 
 #include "CLI/CLI.hpp"
+#include "absl/strings/str_cat.h"
 #include "common/security/security_flags.h"
 #include "common/version/version.h"
 #include "coordinator/dispatch/grpc/grpc_evaluator.h"
@@ -65,11 +67,16 @@ bool LoadPasswordFile(const std::string& path) {
   return setenv("PGPASSWORD", password.c_str(), 1) == 0;
 }
 
-// The default replica id: in Kubernetes the pod's name, in compose the container's id.
-std::string HostName() {
+// The default replica id: the host name (in Kubernetes the pod's, in compose the
+// container's) and the process id, so that two processes never share one, even on one host
+// or with host networking. A stable --replica-id lets a restarted replica take its studies
+// back at once instead of after their leases expire.
+std::string DefaultReplicaId() {
   char name[256] = {};
-  if (gethostname(name, sizeof(name) - 1) != 0 || name[0] == '\0') return "coordinator";
-  return name;
+  if (gethostname(name, sizeof(name) - 1) != 0 || name[0] == '\0') {
+    std::snprintf(name, sizeof(name), "coordinator");
+  }
+  return absl::StrCat(name, ":", getpid());
 }
 
 }  // namespace
@@ -118,7 +125,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.2, 3600.0));
   app.add_option("--replica-id", replica_id,
                  "this coordinator's name among replicas sharing the database; each study runs on "
-                 "the replica holding its lease (default: the host name; env SPRUNG_REPLICA_ID)");
+                 "the replica holding its lease (default: HOST:PID; env SPRUNG_REPLICA_ID)");
   app.add_option("--lease-ttl", lease_ttl_s,
                  "seconds a study's lease lasts unrenewed: how long a dead replica's studies wait "
                  "before another resumes them (default 15)")
@@ -248,7 +255,7 @@ int main(int argc, char** argv) {
   runner_options.store_retry_initial =
       std::min(runner_options.store_retry_initial, runner_options.store_retry_max);
   sprung::coordinator::LeaseOptions lease_options;
-  lease_options.holder = replica_id.empty() ? HostName() : replica_id;
+  lease_options.holder = replica_id.empty() ? DefaultReplicaId() : replica_id;
   lease_options.ttl = std::chrono::milliseconds(static_cast<long>(lease_ttl_s * 1000));
   sprung::coordinator::StudyManager manager(store, evaluator->get(), runner_options,
                                             lease_options);

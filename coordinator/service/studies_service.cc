@@ -241,8 +241,11 @@ absl::StatusOr<v1::ParetoFront> StudiesService::DoFront(const v1::GetParetoFront
 absl::StatusOr<int> StudiesService::ResumeUnfinished() {
   SPRUNG_ASSIGN_OR_RETURN(auto studies, store_->ListUnfinishedStudies());
   int resumed = 0;
+  // Studies another replica runs are not even parsed: this replica's limits may differ (a
+  // rolling update), and marking one failed here would end it there.
+  const std::set<std::string> elsewhere = manager_->HeldElsewhere();
   for (const auto& r : studies) {
-    if (manager_->Running(r.id)) continue;
+    if (manager_->Running(r.id) || elsewhere.count(r.id) > 0) continue;
     v1::StudySpec spec;
     absl::StatusOr<std::unique_ptr<StudyPlan>> plan =
         spec.ParseFromString(r.spec) ? BuildStudyPlan(spec, r.id, options_.limits)

@@ -170,7 +170,11 @@ class WatchReactor : public grpc::ServerWriteReactor<v1::ProgressEvent> {
     pending_read_ = true;
     if (timer_ == nullptr) timer_ = std::make_unique<boost::asio::steady_timer>(service_->pool());
     timer_->expires_after(kStoredPollInterval);
-    timer_->async_wait([this](const boost::system::error_code&) { Poll(); });
+    // Only a pending poll keeps the call open (Finish waits for it), so the timer is never
+    // destroyed while armed; an aborted wait is still not a reason to touch the reactor.
+    timer_->async_wait([this](const boost::system::error_code& ec) {
+      if (ec != boost::asio::error::operation_aborted) Poll();
+    });
   }
 
   void Poll() {
@@ -183,11 +187,21 @@ class WatchReactor : public grpc::ServerWriteReactor<v1::ProgressEvent> {
         return;
       }
     }
+    // No write is in flight while a poll is pending, so polling_ can be cleared before the
+    // hub is subscribed: a hub event's write must end in MaybeWrite, never in a new poll.
+    {
+      absl::MutexLock lock(&mu_);
+      polling_ = false;
+    }
     if (FollowHub()) {  // it runs here now: its live progress from here on
       {
         absl::MutexLock lock(&mu_);
         pending_read_ = false;
-        polling_ = false;
+        if (cancelled_ && !finished_) {  // cancelled while this poll was pending
+          finished_ = true;
+          Finish(grpc::Status(grpc::StatusCode::CANCELLED, "watch cancelled"));
+          return;
+        }
       }
       MaybeWrite();
       return;

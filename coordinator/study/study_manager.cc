@@ -3,6 +3,8 @@
 #include <utility>
 #include <vector>
 
+#include "absl/time/clock.h"
+#include "absl/time/time.h"
 #include "spdlog/spdlog.h"
 #include "storage/validation.h"
 
@@ -71,6 +73,18 @@ bool StudyManager::Running(const std::string& study_id) {
   return it != entries_.end() && !it->second.runner->Finished();
 }
 
+std::set<std::string> StudyManager::HeldElsewhere() {
+  std::set<std::string> out;
+  if (leases_.holder.empty()) return out;
+  absl::StatusOr<std::vector<storage::Lease>> all = store_->ListLeases();
+  if (!all.ok()) return out;
+  const int64_t now_ms = absl::ToUnixMillis(absl::Now());
+  for (const storage::Lease& l : *all) {
+    if (l.holder != leases_.holder && l.expires_at_ms > now_ms) out.insert(l.study_id);
+  }
+  return out;
+}
+
 std::shared_ptr<ProgressHub> StudyManager::Hub(const std::string& study_id) {
   absl::MutexLock lock(&mu_);
   auto it = entries_.find(study_id);
@@ -78,24 +92,35 @@ std::shared_ptr<ProgressHub> StudyManager::Hub(const std::string& study_id) {
 }
 
 void StudyManager::RenewOnce() {
-  // The leases to renew or release, read under the lock; the store is called outside it.
+  // The leases to renew or release, read under the lock; the store is called outside it, and
+  // what it answers is applied only to the runner it was read for (Launch may have replaced
+  // a finished one meanwhile).
   struct Held {
     storage::Lease lease;
+    const StudyRunner* runner;
     bool finished;
   };
   std::vector<Held> held;
   {
     absl::MutexLock lock(&mu_);
     for (auto& [id, e] : entries_) {
-      if (e.lease.has_value()) held.push_back({*e.lease, e.runner->Finished()});
+      if (e.lease.has_value()) held.push_back({*e.lease, e.runner.get(), e.runner->Finished()});
     }
   }
+  // The entry of `h` while it still has h's runner, else nullptr. REQUIRES: mu_ held.
+  auto same_runner = [this](const Held& h) ABSL_EXCLUSIVE_LOCKS_REQUIRED(mu_) -> Entry* {
+    auto it = entries_.find(h.lease.study_id);
+    return it != entries_.end() && it->second.runner.get() == h.runner ? &it->second : nullptr;
+  };
   for (const Held& h : held) {
     if (h.finished) {
+      {
+        absl::MutexLock lock(&mu_);
+        if (same_runner(h) == nullptr) continue;
+      }
       if (store_->ReleaseLease(h.lease).ok()) {
         absl::MutexLock lock(&mu_);
-        auto it = entries_.find(h.lease.study_id);
-        if (it != entries_.end() && it->second.runner->Finished()) it->second.lease.reset();
+        if (Entry* e = same_runner(h)) e->lease.reset();
       }
       continue;
     }
@@ -105,10 +130,9 @@ void StudyManager::RenewOnce() {
                    h.lease.study_id, h.lease.holder, h.lease.epoch,
                    std::string(renewed.status().message()));
       absl::MutexLock lock(&mu_);
-      auto it = entries_.find(h.lease.study_id);
-      if (it != entries_.end()) {
-        it->second.runner->Abandon();  // its next commit would be refused anyway
-        it->second.lease.reset();
+      if (Entry* e = same_runner(h)) {
+        e->runner->Abandon();  // its next commit would be refused anyway
+        e->lease.reset();
       }
     } else if (renewed.ok()) {
       // Cancelled (or ended) through another replica, which wrote the state: stop here too.
@@ -117,11 +141,11 @@ void StudyManager::RenewOnce() {
                           stored->state == storage::StudyState::kCompleted ||
                           stored->state == storage::StudyState::kFailed)) {
         absl::MutexLock lock(&mu_);
-        auto it = entries_.find(h.lease.study_id);
-        if (it != entries_.end() && !it->second.runner->Finished()) {
+        Entry* e = same_runner(h);
+        if (e != nullptr && !e->runner->Finished()) {
           spdlog::info("event=study_ended_elsewhere study={} state={}", h.lease.study_id,
                        storage::StudyStateName(stored->state));
-          it->second.runner->Abandon();
+          e->runner->Abandon();
         }
       }
     } else {

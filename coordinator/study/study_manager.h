@@ -20,6 +20,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <thread>
 
@@ -52,6 +53,11 @@ class StudyManager {
 
   // True while the study's runner runs here.
   bool Running(const std::string& study_id);
+
+  // With leases: the studies whose lease another replica holds and has not let expire (by
+  // this machine's clock, which is close enough for skipping them; Launch decides by the
+  // database's). Empty without leases, or when the store cannot be read.
+  std::set<std::string> HeldElsewhere();
 
   // The study's hub, or nullptr when it has not run in this process.
   std::shared_ptr<ProgressHub> Hub(const std::string& study_id);

@@ -1,5 +1,7 @@
 #include "tests/support/coordinator_process.h"
 
+#include <algorithm>
+
 #include "absl/strings/numbers.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
@@ -16,6 +18,12 @@ absl::StatusOr<std::unique_ptr<CoordinatorProcess>> CoordinatorProcess::Start(
   child.args = {"--listen", "127.0.0.1:0", "--db", options.db, "--workers",
                 absl::StrJoin(options.workers, ",")};
   child.args.insert(child.args.end(), options.extra_args.begin(), options.extra_args.end());
+  // A killed coordinator's successor has another replica id (HOST:PID) and waits for the
+  // leases of the studies it resumes to expire: 3 s in tests rather than the default 15.
+  if (std::find(options.extra_args.begin(), options.extra_args.end(), "--lease-ttl") ==
+      options.extra_args.end()) {
+    child.args.insert(child.args.end(), {"--lease-ttl", "3"});
+  }
   SPRUNG_ASSIGN_OR_RETURN(auto process, ChildProcess::Start(child));
   SPRUNG_ASSIGN_OR_RETURN(
       auto line, process->WaitForLine(R"(^sprung-coordinator listening on (\S+):([0-9]+)$)",

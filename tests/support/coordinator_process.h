@@ -24,6 +24,7 @@ struct CoordinatorProcessOptions {
   std::string db;                       // --db
   std::vector<std::string> workers;     // joined into --workers
   std::vector<std::string> extra_args;  // appended to the command line
+  // (with "--lease-ttl 3" unless extra_args sets it: a restarted coordinator is a new replica)
   absl::Duration startup_timeout = absl::Seconds(60);
 };
 
