@@ -110,7 +110,8 @@ struct GenerationCommit {
   std::optional<StateChange> state;
   // When set, the commit is fenced: it is stored only while the study's lease still has this
   // holder and epoch (expired or not: only a new holder ends the right), else
-  // FAILED_PRECONDITION naming who holds it now, and nothing is stored.
+  // FAILED_PRECONDITION naming who holds it now, and nothing is stored. Its `state` then
+  // follows UpdateLeasedStudyState's rule: an ended study keeps its state.
   std::optional<Lease> lease;
 };
 
@@ -164,6 +165,12 @@ class StudyStore {
   virtual absl::StatusOr<Lease> AcquireLease(const std::string& study_id,
                                              const std::string& holder,
                                              std::chrono::milliseconds ttl) = 0;
+  // UpdateStudyState fenced by `lease` (the lease's study): FAILED_PRECONDITION "lease
+  // lost: ..." once another replica holds it, and nothing written. A study already ended
+  // (completed, failed, cancelled; e.g. cancelled through another replica) keeps its state:
+  // OK, nothing written. NOT_FOUND when unknown.
+  virtual absl::Status UpdateLeasedStudyState(const Lease& lease, StudyState state,
+                                              const std::string& message) = 0;
   // Extends `lease` by `ttl` from now, as long as nobody took the study over (even after it
   // expired); FAILED_PRECONDITION "lease lost: ..." naming the new holder otherwise.
   virtual absl::StatusOr<Lease> RenewLease(const Lease& lease, std::chrono::milliseconds ttl) = 0;

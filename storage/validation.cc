@@ -108,6 +108,11 @@ bool SameLease(const Lease& mine, const std::optional<Lease>& stored) {
          stored->holder == mine.holder && stored->epoch == mine.epoch;
 }
 
+bool StudyEnded(StudyState state) {
+  return state == StudyState::kCompleted || state == StudyState::kFailed ||
+         state == StudyState::kCancelled;
+}
+
 bool IsLeaseLost(const absl::Status& status) {
   return status.code() == absl::StatusCode::kFailedPrecondition &&
          absl::StartsWith(status.message(), "lease lost: ");

@@ -35,6 +35,8 @@ bool SameLease(const Lease& mine, const std::optional<Lease>& stored);
 // FAILED_PRECONDITION "lease lost: study S is now leased to B (epoch N); this holder A had
 // epoch M", or "... has no lease" when `stored` is unset.
 absl::Status LeaseLostError(const Lease& mine, const std::optional<Lease>& stored);
+// Completed, failed or cancelled: the states a leased write never leaves.
+bool StudyEnded(StudyState state);
 // True for a LeaseLostError, however many layers passed it on unchanged.
 bool IsLeaseLost(const absl::Status& status);
 

@@ -87,6 +87,21 @@ absl::Status MeteredStudyStore::UpdateStudyState(const std::string& id, storage:
   return s;
 }
 
+absl::Status MeteredStudyStore::UpdateLeasedStudyState(const storage::Lease& lease,
+                                                       storage::StudyState state,
+                                                       const std::string& message) {
+  absl::Status s = Timed(writes_.at("update_state"),
+                         [&] { return inner_->UpdateLeasedStudyState(lease, state, message); });
+  if (s.ok()) {
+    spdlog::info("study={} state={} message=\"{}\" epoch={}", lease.study_id,
+                 storage::StudyStateName(state), Quoted(message), lease.epoch);
+  } else {
+    spdlog::warn("study={} op=update_state state={} error=\"{}\"", lease.study_id,
+                 storage::StudyStateName(state), Quoted(std::string(s.message())));
+  }
+  return s;
+}
+
 absl::Status MeteredStudyStore::CommitGeneration(const storage::GenerationCommit& commit) {
   absl::Status s =
       Timed(writes_.at("commit_generation"), [&] { return inner_->CommitGeneration(commit); });

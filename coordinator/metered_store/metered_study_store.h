@@ -49,6 +49,8 @@ class MeteredStudyStore : public storage::StudyStore {
   absl::StatusOr<storage::Lease> AcquireLease(const std::string& study_id,
                                               const std::string& holder,
                                               std::chrono::milliseconds ttl) override;
+  absl::Status UpdateLeasedStudyState(const storage::Lease& lease, storage::StudyState state,
+                                      const std::string& message) override;
   absl::StatusOr<storage::Lease> RenewLease(const storage::Lease& lease,
                                             std::chrono::milliseconds ttl) override;
   absl::Status ReleaseLease(const storage::Lease& lease) override;

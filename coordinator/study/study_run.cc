@@ -42,8 +42,16 @@ void StudyRun::SleepUnless(const std::atomic<bool>& flag, std::chrono::milliseco
   }
 }
 
+absl::Status StudyRun::WriteState(StudyState state, const std::string& message) {
+  if (!lease_.has_value()) return store_->UpdateStudyState(plan_.study_id, state, message);
+  absl::Status s = store_->UpdateLeasedStudyState(*lease_, state, message);
+  // Another replica runs the study now: stop here and leave its state to that replica.
+  if (storage::IsLeaseLost(s)) Abandon();
+  return s;
+}
+
 absl::Status StudyRun::SetState(StudyState state, const std::string& message) {
-  return Store([&] { return store_->UpdateStudyState(plan_.study_id, state, message); });
+  return Store([&] { return WriteState(state, message); });
 }
 
 absl::Status StudyRun::Store(const std::function<absl::Status()>& write) {
@@ -132,7 +140,7 @@ void StudyRun::OnPoolWaiting(bool waiting, const std::string& why) {
   // stored state is stale until the next commit carries it. Without that, a study whose
   // workers returned during a database outage went on running while GetStudy kept saying
   // WAITING until it finished.
-  state_stale_ = !store_->UpdateStudyState(plan_.study_id, state, why).ok();
+  state_stale_ = !WriteState(state, why).ok();
 }
 
 EvaluateControl StudyRun::Control(int batch_size) {

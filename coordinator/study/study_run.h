@@ -84,6 +84,8 @@ class StudyRun {
 
  private:
   void SleepUnless(const std::atomic<bool>& flag, std::chrono::milliseconds d) const;
+  // One state write, fenced by the lease when there is one (a lost lease abandons the run).
+  absl::Status WriteState(storage::StudyState state, const std::string& message);
 
   const StudyPlan& plan_;
   storage::StudyStore* store_;

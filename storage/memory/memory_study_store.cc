@@ -136,7 +136,9 @@ absl::Status MemoryStudyStore::CommitGeneration(const GenerationCommit& commit) 
   if (commit.front.has_value()) study->fronts[commit.generation] = *commit.front;
   if (commit.checkpoint.has_value()) study->checkpoints[commit.generation] = *commit.checkpoint;
   study->record.generation = std::max(study->record.generation, commit.generation);
-  if (commit.state.has_value()) SetState(study->record, commit.state->state, commit.state->message);
+  if (commit.state.has_value() && !(commit.lease.has_value() && StudyEnded(study->record.state))) {
+    SetState(study->record, commit.state->state, commit.state->message);
+  }
   return absl::OkStatus();
 }
 
@@ -156,6 +158,17 @@ absl::StatusOr<Lease> MemoryStudyStore::AcquireLease(const std::string& study_id
   }
   lease.expires_at_ms = now + ttl.count();
   return lease;
+}
+
+absl::Status MemoryStudyStore::UpdateLeasedStudyState(const Lease& lease, StudyState state,
+                                                      const std::string& message) {
+  absl::MutexLock lock(&mu_);
+  Study* study = Find(lease.study_id);
+  if (study == nullptr) return NotFound(lease.study_id);
+  const std::optional<Lease> stored = StoredLease(lease.study_id);
+  if (!SameLease(lease, stored)) return LeaseLostError(lease, stored);
+  if (!StudyEnded(study->record.state)) SetState(study->record, state, message);
+  return absl::OkStatus();
 }
 
 absl::StatusOr<Lease> MemoryStudyStore::RenewLease(const Lease& mine,

@@ -49,6 +49,8 @@ class MemoryStudyStore final : public StudyStore {
   absl::StatusOr<std::vector<DecisionRecord>> ListDecisions(const std::string& study_id) override;
   absl::StatusOr<Lease> AcquireLease(const std::string& study_id, const std::string& holder,
                                      std::chrono::milliseconds ttl) override;
+  absl::Status UpdateLeasedStudyState(const Lease& lease, StudyState state,
+                                      const std::string& message) override;
   absl::StatusOr<Lease> RenewLease(const Lease& lease, std::chrono::milliseconds ttl) override;
   absl::Status ReleaseLease(const Lease& lease) override;
   absl::StatusOr<std::vector<Lease>> ListLeases() override;

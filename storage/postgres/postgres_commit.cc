@@ -97,13 +97,7 @@ absl::Status PostgresStudyStore::CommitGeneration(const GenerationCommit& commit
     if (locked.rows() == 0) {
       return absl::NotFoundError(absl::StrCat("no study \"", commit.study_id, "\""));
     }
-    if (commit.lease.has_value()) {
-      SPRUNG_ASSIGN_OR_RETURN(pg::PgResult held,
-                              conn.Exec(pg::kLeaseForCommit, {Param::Text(commit.study_id)}));
-      const std::optional<Lease> stored =
-          held.rows() == 1 ? std::optional<Lease>(pg::LeaseFromRow(held, 0)) : std::nullopt;
-      if (!SameLease(*commit.lease, stored)) return LeaseLostError(*commit.lease, stored);
-    }
+    if (commit.lease.has_value()) SPRUNG_RETURN_IF_ERROR(CheckLeaseHeld(conn, *commit.lease));
     for (const std::vector<Param>& params : batches) {
       SPRUNG_RETURN_IF_ERROR(conn.Exec(pg::kInsertEvaluations, params).status());
     }
@@ -126,7 +120,8 @@ absl::Status PostgresStudyStore::CommitGeneration(const GenerationCommit& commit
                                      {Param::Text(commit.study_id), Param::Int(commit.generation)})
                                .status());
     if (commit.state.has_value()) {
-      SPRUNG_RETURN_IF_ERROR(conn.Exec(pg::kUpdateStudyState,
+      SPRUNG_RETURN_IF_ERROR(conn.Exec(commit.lease.has_value() ? pg::kUpdateLeasedStudyState
+                                                                : pg::kUpdateStudyState,
                                        {Param::Text(commit.study_id),
                                         Param::Text(StudyStateName(commit.state->state)),
                                         Param::Text(commit.state->message)})

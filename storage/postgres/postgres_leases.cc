@@ -3,6 +3,7 @@
 // gives the same holder and epoch a later expiry, and releasing twice is releasing once.
 #include "absl/strings/str_cat.h"
 #include "common/status_macros.h"
+#include "storage/postgres/pg_transaction.h"
 #include "storage/postgres/postgres_rows.h"
 #include "storage/postgres/postgres_study_store.h"
 #include "storage/postgres/queries.h"
@@ -43,6 +44,30 @@ absl::StatusOr<Lease> PostgresStudyStore::AcquireLease(const std::string& study_
     return LeaseHeldError(*held);
   }));
   return out;
+}
+
+absl::Status PostgresStudyStore::CheckLeaseHeld(PgConnection& conn, const Lease& lease) {
+  SPRUNG_ASSIGN_OR_RETURN(pg::PgResult held,
+                          conn.Exec(pg::kLeaseForCommit, {Param::Text(lease.study_id)}));
+  const std::optional<Lease> stored =
+      held.rows() == 1 ? std::optional<Lease>(pg::LeaseFromRow(held, 0)) : std::nullopt;
+  if (!SameLease(lease, stored)) return LeaseLostError(lease, stored);
+  return absl::OkStatus();
+}
+
+absl::Status PostgresStudyStore::UpdateLeasedStudyState(const Lease& lease, StudyState state,
+                                                        const std::string& message) {
+  return Run("UpdateLeasedStudyState", [&](PgConnection& conn) -> absl::Status {
+    pg::Transaction txn(conn);
+    SPRUNG_RETURN_IF_ERROR(txn.Begin());
+    SPRUNG_RETURN_IF_ERROR(CheckStudyExists(conn, lease.study_id));
+    SPRUNG_RETURN_IF_ERROR(CheckLeaseHeld(conn, lease));
+    SPRUNG_RETURN_IF_ERROR(conn.Exec(pg::kUpdateLeasedStudyState,
+                                     {Param::Text(lease.study_id),
+                                      Param::Text(StudyStateName(state)), Param::Text(message)})
+                               .status());
+    return txn.Commit();
+  });
 }
 
 absl::StatusOr<Lease> PostgresStudyStore::RenewLease(const Lease& mine,

@@ -92,6 +92,8 @@ class PostgresStudyStore final : public StudyStore {
   absl::StatusOr<std::vector<DecisionRecord>> ListDecisions(const std::string& study_id) override;
   absl::StatusOr<Lease> AcquireLease(const std::string& study_id, const std::string& holder,
                                      std::chrono::milliseconds ttl) override;
+  absl::Status UpdateLeasedStudyState(const Lease& lease, StudyState state,
+                                      const std::string& message) override;
   absl::StatusOr<Lease> RenewLease(const Lease& lease, std::chrono::milliseconds ttl) override;
   absl::Status ReleaseLease(const Lease& lease) override;
   absl::StatusOr<std::vector<Lease>> ListLeases() override;
@@ -102,6 +104,9 @@ class PostgresStudyStore final : public StudyStore {
   // Runs `body` on a leased connection; on a transient failure runs it again from the start
   // on a fresh connection after a back-off. `what` names the call in the final error.
   absl::Status Run(const char* what, absl::FunctionRef<absl::Status(pg::PgConnection&)> body);
+  // Inside a transaction: LeaseLostError unless `lease` is still the study's, holding its row
+  // FOR SHARE to the end of the transaction (a takeover waits for it).
+  static absl::Status CheckLeaseHeld(pg::PgConnection& conn, const Lease& lease);
   // NOT_FOUND unless the study exists (for reads whose empty answer would be ambiguous).
   static absl::Status CheckStudyExists(pg::PgConnection& conn, const std::string& id);
 

@@ -138,14 +138,25 @@ UPDATE study_leases SET expires_at = least(expires_at, now())
 WHERE study_id = $1::text AND holder = $2::text AND epoch = $3::bigint)sql"};
 inline constexpr Query kGetLease{
     "get_lease", "SELECT " SPRUNG_LEASE_COLUMNS " FROM study_leases WHERE study_id = $1::text"};
-// Inside CommitGeneration: the row is held FOR SHARE until the commit ends, so a takeover
-// (which updates it) waits for the commit, and its holder then reads what was committed.
+// Inside a fenced write (CommitGeneration, UpdateLeasedStudyState): the row is held FOR SHARE
+// until the write ends, so a takeover (which updates it) waits for it, and the new holder
+// then reads what was written.
 inline constexpr Query kLeaseForCommit{
     "lease_for_commit", "SELECT " SPRUNG_LEASE_COLUMNS
                         " FROM study_leases WHERE study_id = $1::text FOR SHARE"};
 inline constexpr Query kListLeases{
     "list_leases", "SELECT " SPRUNG_LEASE_COLUMNS " FROM study_leases ORDER BY study_id"};
 #undef SPRUNG_LEASE_COLUMNS
+// A leased state write (and a fenced commit's state change) never leaves an ended state.
+inline constexpr Query kUpdateLeasedStudyState{"update_leased_study_state", R"sql(
+UPDATE studies SET
+  status = $2::text,
+  message = $3::text,
+  started_at = CASE WHEN $2::text = 'running' THEN coalesce(started_at, now())
+                    ELSE started_at END,
+  finished_at = CASE WHEN $2::text IN ('completed', 'failed', 'cancelled')
+                     THEN coalesce(finished_at, now()) ELSE NULL END
+WHERE id = $1::text AND status NOT IN ('completed', 'failed', 'cancelled'))sql"};
 
 // --- Reads -----------------------------------------------------------------------------------
 inline constexpr Query kLatestCheckpoint{

@@ -144,6 +144,38 @@ TEST_P(StudyStoreContract, ALostLeaseCannotBeRenewedAndItsReleaseLeavesTheNewHol
   EXPECT_EQ(all[0].expires_at_ms, b->expires_at_ms);
 }
 
+TEST_P(StudyStoreContract, ALeasedStateWriteIsRefusedAfterATakeoverAndNeverLeavesAnEndedState) {
+  ASSERT_TRUE(store_->CreateStudy(MakeStudy("s1")).ok());
+  absl::StatusOr<Lease> a = store_->AcquireLease("s1", "replica-a", kBlink);
+  ASSERT_TRUE(a.ok()) << a.status();
+  ASSERT_TRUE(store_->UpdateLeasedStudyState(*a, StudyState::kRunning, "running").ok());
+  EXPECT_EQ(store_->GetStudy("s1")->state, StudyState::kRunning);
+  WaitOut();
+  absl::StatusOr<Lease> b = store_->AcquireLease("s1", "replica-b", kHour);
+  ASSERT_TRUE(b.ok()) << b.status();
+  const absl::Status stale = store_->UpdateLeasedStudyState(*a, StudyState::kFailed, "boom");
+  EXPECT_EQ(stale.code(), absl::StatusCode::kFailedPrecondition);
+  EXPECT_THAT(stale.message(), HasSubstr("lease lost: study s1 is now leased to replica-b"));
+  EXPECT_EQ(store_->GetStudy("s1")->state, StudyState::kRunning);
+
+  // Cancelled through another replica (an unleased write): the holder's writes keep it so,
+  // and so does the state change of its fenced commit, whose evaluations are stored.
+  ASSERT_TRUE(store_->UpdateStudyState("s1", StudyState::kCancelled, "cancelled by request").ok());
+  EXPECT_TRUE(store_->UpdateLeasedStudyState(*b, StudyState::kWaiting, "no worker").ok());
+  GenerationCommit late = MakeCommit("s1", 0, 0, 2);
+  late.lease = *b;
+  late.state = GenerationCommit::StateChange{StudyState::kRunning, "running"};
+  ASSERT_TRUE(store_->CommitGeneration(late).ok());
+  absl::StatusOr<StudyRecord> study = store_->GetStudy("s1");
+  ASSERT_TRUE(study.ok());
+  EXPECT_EQ(study->state, StudyState::kCancelled);
+  EXPECT_EQ(study->message, "cancelled by request");
+  EXPECT_EQ(study->evaluations_done, 2);
+  EXPECT_EQ(store_->UpdateLeasedStudyState(Lease{"nope", "x", 1, 0}, StudyState::kRunning, "")
+                .code(),
+            absl::StatusCode::kNotFound);
+}
+
 TEST_P(StudyStoreContract, LeaseRequestsNameWhatIsWrong) {
   ASSERT_TRUE(store_->CreateStudy(MakeStudy("s1")).ok());
   EXPECT_EQ(store_->AcquireLease("nope", "replica-a", kHour).status().code(),
