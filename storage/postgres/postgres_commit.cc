@@ -120,11 +120,11 @@ absl::Status PostgresStudyStore::CommitGeneration(const GenerationCommit& commit
                                      {Param::Text(commit.study_id), Param::Int(commit.generation)})
                                .status());
     if (commit.state.has_value()) {
-      SPRUNG_RETURN_IF_ERROR(conn.Exec(commit.lease.has_value() ? pg::kUpdateLeasedStudyState
-                                                                : pg::kUpdateStudyState,
+      SPRUNG_RETURN_IF_ERROR(conn.Exec(pg::kUpdateStudyState,
                                        {Param::Text(commit.study_id),
                                         Param::Text(StudyStateName(commit.state->state)),
-                                        Param::Text(commit.state->message)})
+                                        Param::Text(commit.state->message),
+                                        Param::Text(commit.lease.has_value() ? "true" : "false")})
                                  .status());
     }
     SPRUNG_RETURN_IF_ERROR(hook("checkpoint"));

@@ -62,9 +62,10 @@ absl::Status PostgresStudyStore::UpdateLeasedStudyState(const Lease& lease, Stud
     SPRUNG_RETURN_IF_ERROR(txn.Begin());
     SPRUNG_RETURN_IF_ERROR(CheckStudyExists(conn, lease.study_id));
     SPRUNG_RETURN_IF_ERROR(CheckLeaseHeld(conn, lease));
-    SPRUNG_RETURN_IF_ERROR(conn.Exec(pg::kUpdateLeasedStudyState,
+    SPRUNG_RETURN_IF_ERROR(conn.Exec(pg::kUpdateStudyState,
                                      {Param::Text(lease.study_id),
-                                      Param::Text(StudyStateName(state)), Param::Text(message)})
+                                      Param::Text(StudyStateName(state)), Param::Text(message),
+                                      Param::Text("true")})
                                .status());
     return txn.Commit();
   });

@@ -146,8 +146,8 @@ absl::Status PostgresStudyStore::UpdateStudyState(const std::string& id, StudySt
   return Run("UpdateStudyState", [&](PgConnection& conn) -> absl::Status {
     SPRUNG_ASSIGN_OR_RETURN(
         PgResult result,
-        conn.Exec(pg::kUpdateStudyState,
-                  {Param::Text(id), Param::Text(StudyStateName(state)), Param::Text(message)}));
+        conn.Exec(pg::kUpdateStudyState, {Param::Text(id), Param::Text(StudyStateName(state)),
+                                          Param::Text(message), Param::Text("false")}));
     if (result.affected() == 0) return absl::NotFoundError(absl::StrCat("no study \"", id, "\""));
     return absl::OkStatus();
   });

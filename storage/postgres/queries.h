@@ -58,6 +58,8 @@ inline constexpr Query kListUnfinishedStudies{
                                " ORDER BY created_seq"};
 // started_at: the first time the study runs. finished_at: when it enters a terminal state,
 // cleared when it leaves one (a resumed study is not finished).
+// $4 true: a leased write (UpdateLeasedStudyState, a fenced commit's state change), which
+// never moves a study out of an ended state.
 inline constexpr Query kUpdateStudyState{"update_study_state", R"sql(
 UPDATE studies SET
   status = $2::text,
@@ -66,7 +68,8 @@ UPDATE studies SET
                     ELSE started_at END,
   finished_at = CASE WHEN $2::text IN ('completed', 'failed', 'cancelled')
                      THEN coalesce(finished_at, now()) ELSE NULL END
-WHERE id = $1::text)sql"};
+WHERE id = $1::text
+  AND NOT ($4::boolean AND status IN ('completed', 'failed', 'cancelled')))sql"};
 inline constexpr Query kStudyExists{"study_exists", "SELECT 1 FROM studies WHERE id = $1::text"};
 
 // --- CommitGeneration ------------------------------------------------------------------------
@@ -147,16 +150,6 @@ inline constexpr Query kLeaseForCommit{
 inline constexpr Query kListLeases{
     "list_leases", "SELECT " SPRUNG_LEASE_COLUMNS " FROM study_leases ORDER BY study_id"};
 #undef SPRUNG_LEASE_COLUMNS
-// A leased state write (and a fenced commit's state change) never leaves an ended state.
-inline constexpr Query kUpdateLeasedStudyState{"update_leased_study_state", R"sql(
-UPDATE studies SET
-  status = $2::text,
-  message = $3::text,
-  started_at = CASE WHEN $2::text = 'running' THEN coalesce(started_at, now())
-                    ELSE started_at END,
-  finished_at = CASE WHEN $2::text IN ('completed', 'failed', 'cancelled')
-                     THEN coalesce(finished_at, now()) ELSE NULL END
-WHERE id = $1::text AND status NOT IN ('completed', 'failed', 'cancelled'))sql"};
 
 // --- Reads -----------------------------------------------------------------------------------
 inline constexpr Query kLatestCheckpoint{
