@@ -36,15 +36,21 @@ std::vector<std::string> Replica(const std::string& id) {
   return {"--replica-id", id, "--lease-ttl", "2"};
 }
 
+// Another coordinator on the cluster's database and workers.
+absl::StatusOr<std::unique_ptr<testing::CoordinatorProcess>> SecondReplica(StudyCluster& c,
+                                                                        const std::string& id) {
+  testing::CoordinatorProcessOptions options;
+  options.db = c.db();
+  options.workers = {c.worker_address(0), c.worker_address(1)};
+  options.extra_args = Replica(id);
+  return testing::CoordinatorProcess::Start(options);
+}
+
 TEST(CoordinatorReplicas, AKilledHoldersStudyIsResumedByTheOtherReplicaWithEveryEvaluationOnce) {
   auto cluster = StudyCluster::Start({.workers = 2, .coordinator_args = Replica("replica-a")});
   ASSERT_TRUE(cluster.ok()) << cluster.status();
   StudyCluster& c = **cluster;
-  testing::CoordinatorProcessOptions b_options;
-  b_options.db = c.db();
-  b_options.workers = {c.worker_address(0), c.worker_address(1)};
-  b_options.extra_args = Replica("replica-b");
-  auto b = testing::CoordinatorProcess::Start(b_options);
+  auto b = SecondReplica(c, "replica-b");
   ASSERT_TRUE(b.ok()) << b.status();
   cli::StudiesClient b_client((*b)->address());
 
@@ -99,11 +105,7 @@ TEST(CoordinatorReplicas, WatchingOnTheOtherReplicaFollowsTheStudyToItsEnd) {
   auto cluster = StudyCluster::Start({.workers = 2, .coordinator_args = Replica("replica-a")});
   ASSERT_TRUE(cluster.ok()) << cluster.status();
   StudyCluster& c = **cluster;
-  testing::CoordinatorProcessOptions b_options;
-  b_options.db = c.db();
-  b_options.workers = {c.worker_address(0), c.worker_address(1)};
-  b_options.extra_args = Replica("replica-b");
-  auto b = testing::CoordinatorProcess::Start(b_options);
+  auto b = SecondReplica(c, "replica-b");
   ASSERT_TRUE(b.ok()) << b.status();
   cli::StudiesClient b_client((*b)->address());
 

@@ -99,7 +99,7 @@ class WatchReactor : public grpc::ServerWriteReactor<v1::ProgressEvent> {
       }
       return;
     }
-    if (record.ok() && !Ended(record->state)) {
+    if (record.ok() && !storage::StudyEnded(record->state)) {
       FollowStored(std::move(*record));
       return;
     }
@@ -115,11 +115,6 @@ class WatchReactor : public grpc::ServerWriteReactor<v1::ProgressEvent> {
       // One event, then done: WriteAndFinish avoids a second round trip.
       StartWriteAndFinish(&event_, grpc::WriteOptions(), grpc::Status::OK);
     }
-  }
-
-  static bool Ended(storage::StudyState s) {
-    return s == storage::StudyState::kCompleted || s == storage::StudyState::kFailed ||
-           s == storage::StudyState::kCancelled;
   }
 
   // Subscribes to the study's progress hub when it runs in this process. A hub whose runner
@@ -157,7 +152,7 @@ class WatchReactor : public grpc::ServerWriteReactor<v1::ProgressEvent> {
     }
     event_ = std::move(e);
     wrote_stored_ = true;
-    if (Ended(record.state)) {
+    if (storage::StudyEnded(record.state)) {
       finished_ = true;
       StartWriteAndFinish(&event_, grpc::WriteOptions(), grpc::Status::OK);
       return;

@@ -137,9 +137,7 @@ void StudyManager::RenewOnce() {
     } else if (renewed.ok()) {
       // Cancelled (or ended) through another replica, which wrote the state: stop here too.
       absl::StatusOr<storage::StudyRecord> stored = store_->GetStudy(h.lease.study_id);
-      if (stored.ok() && (stored->state == storage::StudyState::kCancelled ||
-                          stored->state == storage::StudyState::kCompleted ||
-                          stored->state == storage::StudyState::kFailed)) {
+      if (stored.ok() && storage::StudyEnded(stored->state)) {
         absl::MutexLock lock(&mu_);
         Entry* e = same_runner(h);
         if (e != nullptr && !e->runner->Finished()) {
