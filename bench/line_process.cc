@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <csignal>
 #include <cstring>
 
 #include "absl/strings/str_cat.h"
@@ -13,6 +14,8 @@ namespace sprung::bench {
 absl::StatusOr<std::unique_ptr<LineProcess>> LineProcess::Start(
     const std::vector<std::string>& argv) {
   if (argv.empty()) return absl::InvalidArgumentError("LineProcess: no program");
+  // A child that died must make WriteLine fail with EPIPE, not kill the bench with SIGPIPE.
+  std::signal(SIGPIPE, SIG_IGN);
   int in[2];   // parent writes in[1], child reads in[0]
   int out[2];  // child writes out[1], parent reads out[0]
   if (pipe(in) != 0) return absl::InternalError(absl::StrCat("pipe: ", std::strerror(errno)));

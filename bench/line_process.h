@@ -5,7 +5,9 @@
 //   SPRUNG_ASSIGN_OR_RETURN(std::string line, (*child)->ReadLine());
 //   SPRUNG_RETURN_IF_ERROR((*child)->WriteLine("ok 1.5 0"));
 //
-// The destructor closes the pipes and waits for the child. Not thread-safe.
+// The destructor closes the pipes and waits for the child. Start ignores SIGPIPE in this
+// process, so writing to a child that died is an error, not the end of the bench. Not
+// thread-safe.
 #ifndef SPRUNG_BENCH_LINE_PROCESS_H_
 #define SPRUNG_BENCH_LINE_PROCESS_H_
 
