@@ -1,8 +1,49 @@
-# Sprung images: one multi-stage build, three targets.
+# Sprung images: one multi-stage build, six targets.
 #   docker build -f deploy/Dockerfile --target worker      -t sprung-worker .
 #   docker build -f deploy/Dockerfile --target coordinator -t sprung-coordinator .
 #   docker build -f deploy/Dockerfile --target cli         -t sprung-cli .
-# The build stage installs exactly scripts/packages.txt (the same list scripts/bootstrap uses).
+#   docker build -f deploy/Dockerfile --target proxy       -t sprung-proxy .
+#   docker build -f deploy/Dockerfile --target postgres    -t sprung-postgres .
+#   docker build -f deploy/Dockerfile --target runtime     -t sprung-runtime .
+# The stages that compile nothing come first: Docker's classic builder builds every stage
+# before its target, so proxy, postgres and runtime never wait for the compile. The build
+# stage installs exactly scripts/packages.txt (the same list scripts/bootstrap uses), the
+# runtime stage deploy/runtime-packages.txt. deploy/Dockerfile.prebuilt puts binaries built
+# on the host onto the runtime image (scripts/engine-test).
+
+# PostgreSQL 15 from Debian, so the deploy needs no image registry (deploy/postgres/).
+FROM debian:bookworm-slim AS postgres
+RUN apt-get update \
+ && apt-get install -y --no-install-recommends postgresql-15 \
+ && rm -rf /var/lib/apt/lists/* \
+ && install -d -o postgres -g postgres -m 0700 /var/lib/postgresql/data
+COPY deploy/postgres/entrypoint.sh /usr/local/bin/sprung-postgres
+USER postgres
+ENV PGDATA=/var/lib/postgresql/data
+EXPOSE 5432
+ENTRYPOINT ["/usr/local/bin/sprung-postgres"]
+
+# The TLS-terminating proxy in front of the coordinators (deploy/proxy/nginx.conf).
+FROM debian:bookworm-slim AS proxy
+RUN apt-get update \
+ && apt-get install -y --no-install-recommends nginx \
+ && rm -rf /var/lib/apt/lists/* \
+ && useradd --system --uid 10001 --no-create-home --shell /usr/sbin/nologin sprung
+COPY deploy/proxy/nginx.conf /etc/sprung/nginx.conf
+USER 10001:10001
+EXPOSE 7443 8443
+ENTRYPOINT ["nginx", "-g", "daemon off;"]
+CMD ["-c", "/etc/sprung/nginx.conf"]
+
+# Shared runtime: the shared libraries the binaries link against, and an unprivileged user.
+FROM debian:bookworm-slim AS runtime
+COPY deploy/runtime-packages.txt /tmp/runtime-packages.txt
+RUN apt-get update \
+ && grep -v '^\s*#' /tmp/runtime-packages.txt | sed '/^\s*$/d' \
+    | xargs apt-get install -y --no-install-recommends \
+ && rm -rf /var/lib/apt/lists/* /tmp/runtime-packages.txt \
+ && useradd --system --uid 10001 --no-create-home --shell /usr/sbin/nologin sprung
+USER 10001:10001
 
 FROM debian:bookworm AS build
 WORKDIR /src
@@ -16,15 +57,6 @@ COPY . .
 RUN cmake -S . -B /build -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=OFF \
  && cmake --build /build -j"$(nproc)" --target sprung-worker sprung-coordinator sprung sprung_web \
  && strip /build/worker/sprung-worker /build/coordinator/sprung-coordinator /build/cli/sprung
-
-# Shared runtime: the shared libraries the binaries link against, and an unprivileged user.
-FROM debian:bookworm-slim AS runtime
-RUN apt-get update \
- && apt-get install -y --no-install-recommends \
-      libgrpc++1.51 libprotobuf32 libabsl20220623 libpq5 libyaml-cpp0.7 libspdlog1.10 ca-certificates \
- && rm -rf /var/lib/apt/lists/* \
- && useradd --system --uid 10001 --no-create-home --shell /usr/sbin/nologin sprung
-USER 10001:10001
 
 FROM runtime AS worker
 COPY --from=build /build/worker/sprung-worker /usr/local/bin/sprung-worker

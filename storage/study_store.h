@@ -91,6 +91,13 @@ struct Lease {
   int64_t expires_at_ms = 0;  // unix ms, by the store's clock (the database's, for PostgreSQL)
 };
 
+// A coordinator replica that announced itself and has not let its announcement run out: the
+// replicas that new and orphaned studies are placed on (docs/storage.md, "Replicas").
+struct ReplicaRecord {
+  std::string holder;         // the replica's id, as in its leases
+  int64_t expires_at_ms = 0;  // unix ms, by the store's clock
+};
+
 // Everything one generation produced, written in one transaction.
 struct GenerationCommit {
   std::string study_id;
@@ -180,12 +187,27 @@ class StudyStore {
   // Every lease stored, expired ones included, by study id.
   virtual absl::StatusOr<std::vector<Lease>> ListLeases() = 0;
 
+  // Replicas (see ReplicaRecord). AnnounceReplica lists `holder` as live for `ttl` from now
+  // (again: later); INVALID_ARGUMENT for an empty holder or ttl <= 0. WithdrawReplica takes
+  // it off at once (unknown: OK). ListReplicas gives the live ones, by holder.
+  virtual absl::Status AnnounceReplica(const std::string& holder,
+                                       std::chrono::milliseconds ttl) = 0;
+  virtual absl::Status WithdrawReplica(const std::string& holder) = 0;
+  virtual absl::StatusOr<std::vector<ReplicaRecord>> ListReplicas() = 0;
+
   // A decision (TOPSIS pick, ...) or an analysis (DOE table, identification report) as JSON.
   virtual absl::Status SaveDecision(const std::string& study_id, const std::string& method,
                                     const std::string& spec_json,
                                     const std::string& ranking_json) = 0;
   virtual absl::Status SaveAnalysis(const std::string& study_id, const std::string& kind,
                                     const std::string& result_json) = 0;
+  // The same, fenced by `lease` (the lease's study) as UpdateLeasedStudyState is: refused
+  // with "lease lost: ..." and nothing written once another replica holds the study.
+  virtual absl::Status SaveLeasedDecision(const Lease& lease, const std::string& method,
+                                          const std::string& spec_json,
+                                          const std::string& ranking_json) = 0;
+  virtual absl::Status SaveLeasedAnalysis(const Lease& lease, const std::string& kind,
+                                          const std::string& result_json) = 0;
   // (kind, result JSON) in the order saved. NOT_FOUND when the study is unknown.
   virtual absl::StatusOr<std::vector<std::pair<std::string, std::string>>> ListAnalyses(
       const std::string& study_id) = 0;

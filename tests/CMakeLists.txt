@@ -44,7 +44,7 @@ add_dependencies(sprung_study_integration_test sprung-coordinator sprung-worker)
 # coordinator through tests/support/reliability, and hurts them.
 add_library(sprung_reliability_support STATIC
   support/reliability/study_cluster.cc support/reliability/study_checks.cc
-  support/reliability/identification_specs.cc)
+  support/reliability/identification_specs.cc support/reliability/replicas.cc)
 target_link_libraries(sprung_reliability_support PUBLIC sprung_test_support sprung_cli_client
   sprung_proto sprung_storage_postgres sprung_pg_testing sprung_identification
   sprung_identification_testing)
@@ -61,10 +61,14 @@ sprung_test(sprung_reliability_coordinator_faults_test
   SOURCES reliability_coordinator_faults_test.cc LIBS sprung_reliability_support)
 add_dependencies(sprung_reliability_coordinator_faults_test sprung-coordinator sprung-worker)
 
-# Two coordinator replicas on one PostgreSQL: leases and takeover (docs/operations.md).
+# Coordinator replicas on one PostgreSQL: leases, takeover, fencing, placement
+# (docs/operations.md, "Several coordinators").
 sprung_test(sprung_coordinator_replicas_test
   SOURCES coordinator_replicas_test.cc LIBS sprung_reliability_support)
 add_dependencies(sprung_coordinator_replicas_test sprung-coordinator sprung-worker)
+sprung_test(sprung_coordinator_replicas_mixed_test
+  SOURCES coordinator_replicas_mixed_test.cc LIBS sprung_reliability_support)
+add_dependencies(sprung_coordinator_replicas_mixed_test sprung-coordinator sprung-worker)
 
 sprung_test(sprung_reliability_bad_input_test SOURCES reliability_bad_input_test.cc
   LIBS sprung_reliability_support)

@@ -55,7 +55,8 @@ TEST(DeployCompose, DefinesPostgresWithAHealthCheckAndAVolumeAndTheThreeSprungSe
   for (const char* s : {"postgres", "worker", "coordinator", "cli"}) {
     EXPECT_TRUE(services[s].IsDefined()) << "service " << s;
   }
-  EXPECT_EQ(services["postgres"]["image"].as<std::string>().rfind("postgres:15", 0), 0u);
+  // Debian's PostgreSQL 15, built like the other images: no registry needed.
+  EXPECT_EQ(services["postgres"]["build"]["target"].as<std::string>(), "postgres");
   EXPECT_TRUE(services["postgres"]["healthcheck"]["test"].IsDefined());
   EXPECT_TRUE(services["postgres"]["volumes"].IsSequence());
   EXPECT_EQ(services["coordinator"]["depends_on"]["postgres"]["condition"].as<std::string>(),
@@ -105,7 +106,7 @@ TEST(Dockerfile, RuntimeImagesRunAsAnUnprivilegedUser) {
   EXPECT_NE(text.find("USER 10001"), std::string::npos);
   EXPECT_NE(text.find("scripts/packages.txt"), std::string::npos)
       << "the build stage must install what scripts/bootstrap installs";
-  for (const char* t : {"build", "runtime", "worker", "coordinator", "cli"}) {
+  for (const char* t : {"build", "runtime", "worker", "coordinator", "cli", "proxy", "postgres"}) {
     EXPECT_TRUE(DockerTargets().count(t)) << t;
   }
 }
@@ -175,32 +176,108 @@ TEST(DeployKubernetes, EveryContainerHasResourcesProbesAndRunsAsNonRoot) {
   }
 }
 
-TEST(DeployKubernetes, CoordinatorProbesAskTheHttpPortItListensOn) {
+// The HTTP port listens on the pod's loopback; the probes ask the TLS sidecar's port, whose
+// configuration forwards to exactly that address.
+TEST(DeployKubernetes, CoordinatorProbesAskTheTlsSidecarWhichForwardsToTheHttpPort) {
   auto m = Manifests();
-  YAML::Node c = m["Deployment/sprung-coordinator"]["spec"]["template"]["spec"]["containers"][0];
+  YAML::Node pod = m["Deployment/sprung-coordinator"]["spec"]["template"]["spec"];
+  YAML::Node c = pod["containers"][0];
   std::string http_listen;
   const YAML::Node args = c["args"];
   for (std::size_t i = 0; i + 1 < args.size(); ++i) {
     if (args[i].as<std::string>() == "--http-listen") http_listen = args[i + 1].as<std::string>();
   }
-  ASSERT_FALSE(http_listen.empty());
-  const std::string port = http_listen.substr(http_listen.rfind(':') + 1);
-  std::string named_port;
-  for (const auto& p : c["ports"]) {
-    if (std::to_string(p["containerPort"].as<int>()) == port) named_port = p["name"].as<std::string>();
+  ASSERT_EQ(http_listen.rfind("127.0.0.1:", 0), 0u) << "HTTP must stay on loopback: " << http_listen;
+  ASSERT_EQ(pod["containers"].size(), 2u);
+  YAML::Node proxy = pod["containers"][1];
+  ASSERT_EQ(proxy["ports"][0]["name"].as<std::string>(), "https");
+  for (const char* probe : {"readinessProbe", "livenessProbe"}) {
+    EXPECT_EQ(c[probe]["httpGet"]["port"].as<std::string>(), "https") << probe;
+    EXPECT_EQ(c[probe]["httpGet"]["scheme"].as<std::string>(), "HTTPS") << probe;
   }
-  ASSERT_FALSE(named_port.empty()) << "no container port " << port;
   EXPECT_EQ(c["readinessProbe"]["httpGet"]["path"].as<std::string>(), "/readyz");
-  EXPECT_EQ(c["readinessProbe"]["httpGet"]["port"].as<std::string>(), named_port);
   EXPECT_EQ(c["livenessProbe"]["httpGet"]["path"].as<std::string>(), "/healthz");
-  EXPECT_EQ(c["livenessProbe"]["httpGet"]["port"].as<std::string>(), named_port);
+  const std::string conf =
+      m["ConfigMap/sprung-coordinator-proxy"]["data"]["nginx.conf"].as<std::string>();
+  EXPECT_NE(conf.find("proxy_pass http://" + http_listen + ";"), std::string::npos) << conf;
+  const int https = proxy["ports"][0]["containerPort"].as<int>();
+  EXPECT_NE(conf.find("listen " + std::to_string(https) + " ssl;"), std::string::npos) << conf;
+  // The certificate the sidecar loads comes from the mounted TLS secret.
+  std::string tls_mount;
+  for (const auto& v : proxy["volumeMounts"]) {
+    if (v["name"].as<std::string>() == "proxy-tls") tls_mount = v["mountPath"].as<std::string>();
+  }
+  ASSERT_FALSE(tls_mount.empty());
+  EXPECT_NE(conf.find("ssl_certificate " + tls_mount + "/tls.crt;"), std::string::npos);
+  EXPECT_NE(conf.find("ssl_certificate_key " + tls_mount + "/tls.key;"), std::string::npos);
+}
+
+// Several replicas (docs/operations.md, "Several coordinators"), replaced one at a time, with
+// at most one down for a voluntary disruption; each named by its pod.
+TEST(DeployKubernetes, CoordinatorsRunAsSeveralReplicasWithARollingUpdateAndADisruptionBudget) {
+  auto m = Manifests();
+  YAML::Node spec = m["Deployment/sprung-coordinator"]["spec"];
+  EXPECT_GE(spec["replicas"].as<int>(), 2);
+  EXPECT_EQ(spec["strategy"]["type"].as<std::string>(), "RollingUpdate");
+  EXPECT_EQ(spec["strategy"]["rollingUpdate"]["maxUnavailable"].as<int>(), 0);
+  ASSERT_TRUE(m.count("PodDisruptionBudget/sprung-coordinator"));
+  YAML::Node pdb = m["PodDisruptionBudget/sprung-coordinator"]["spec"];
+  EXPECT_GE(pdb["minAvailable"].as<int>(), 1);
+  EXPECT_LT(pdb["minAvailable"].as<int>(), spec["replicas"].as<int>());
+  YAML::Node labels = spec["template"]["metadata"]["labels"];
+  for (auto it = pdb["selector"]["matchLabels"].begin(); it != pdb["selector"]["matchLabels"].end();
+       ++it) {
+    EXPECT_EQ(labels[it->first.as<std::string>()].as<std::string>(), it->second.as<std::string>());
+  }
+  YAML::Node c = spec["template"]["spec"]["containers"][0];
+  std::string replica_id;
+  for (std::size_t i = 0; i + 1 < c["args"].size(); ++i) {
+    if (c["args"][i].as<std::string>() == "--replica-id") replica_id = c["args"][i + 1].as<std::string>();
+  }
+  EXPECT_EQ(replica_id, "$(POD_NAME)");
+  bool pod_name = false;
+  for (const auto& e : c["env"]) {
+    pod_name |= e["name"].as<std::string>() == "POD_NAME" &&
+                e["valueFrom"]["fieldRef"]["fieldPath"].as<std::string>() == "metadata.name";
+  }
+  EXPECT_TRUE(pod_name);
+}
+
+// Compose scales the coordinator: no fixed host port on it, the proxy publishes the ports and
+// forwards to the coordinator's gRPC and HTTP ports by service name.
+TEST(DeployCompose, TheCoordinatorScalesBehindTheTlsProxy) {
+  YAML::Node services = YAML::LoadFile(DeployPath("docker-compose.yml"))["services"];
+  EXPECT_FALSE(services["coordinator"]["ports"].IsDefined()) << "a host port stops --scale";
+  EXPECT_FALSE(services["coordinator"]["container_name"].IsDefined());
+  EXPECT_GE(services["coordinator"]["deploy"]["replicas"].as<int>(), 2);
+  const YAML::Node command = services["coordinator"]["command"];
+  std::string grpc, http;
+  for (std::size_t i = 0; i + 1 < command.size(); ++i) {
+    if (command[i].as<std::string>() == "--listen") grpc = command[i + 1].as<std::string>();
+    if (command[i].as<std::string>() == "--http-listen") http = command[i + 1].as<std::string>();
+  }
+  const std::string conf = ReadFile(DeployPath("proxy/nginx.conf"));
+  EXPECT_NE(conf.find("http://coordinator:" + http.substr(http.rfind(':') + 1) + ";"),
+            std::string::npos);
+  EXPECT_NE(conf.find("grpc://coordinator:" + grpc.substr(grpc.rfind(':') + 1) + ";"),
+            std::string::npos);
+  ASSERT_TRUE(services["proxy"]["ports"].IsSequence());
+  std::set<std::string> published;
+  for (const auto& p : services["proxy"]["ports"]) {
+    const std::string s = p.as<std::string>();
+    published.insert(s.substr(s.rfind(':') + 1));
+  }
+  for (const char* port : {"7443", "8443"}) {
+    EXPECT_TRUE(published.count(port)) << port;
+    EXPECT_NE(conf.find(std::string("listen ") + port + " ssl"), std::string::npos) << port;
+  }
 }
 
 TEST(DeployKubernetes, SecretsTheCoordinatorReadsAreDefined) {
   auto m = Manifests();
   YAML::Node pod = m["Deployment/sprung-coordinator"]["spec"]["template"]["spec"];
   for (const auto& e : pod["containers"][0]["env"]) {
-    if (!e["valueFrom"]) continue;
+    if (!e["valueFrom"] || !e["valueFrom"]["secretKeyRef"]) continue;  // (POD_NAME: a fieldRef)
     const std::string secret = e["valueFrom"]["secretKeyRef"]["name"].as<std::string>();
     const std::string key = e["valueFrom"]["secretKeyRef"]["key"].as<std::string>();
     ASSERT_TRUE(m.count("Secret/" + secret)) << secret;

@@ -150,6 +150,22 @@ absl::Status MeteredStudyStore::SaveAnalysis(const std::string& study_id,
                [&] { return inner_->SaveAnalysis(study_id, kind, result_json); });
 }
 
+absl::Status MeteredStudyStore::SaveLeasedDecision(const storage::Lease& lease,
+                                                   const std::string& method,
+                                                   const std::string& spec_json,
+                                                   const std::string& ranking_json) {
+  return Timed(writes_.at("save_decision"), [&] {
+    return inner_->SaveLeasedDecision(lease, method, spec_json, ranking_json);
+  });
+}
+
+absl::Status MeteredStudyStore::SaveLeasedAnalysis(const storage::Lease& lease,
+                                                   const std::string& kind,
+                                                   const std::string& result_json) {
+  return Timed(writes_.at("save_analysis"),
+               [&] { return inner_->SaveLeasedAnalysis(lease, kind, result_json); });
+}
+
 absl::StatusOr<std::vector<std::pair<std::string, std::string>>> MeteredStudyStore::ListAnalyses(
     const std::string& study_id) {
   return inner_->ListAnalyses(study_id);
@@ -177,6 +193,19 @@ absl::Status MeteredStudyStore::ReleaseLease(const storage::Lease& lease) {
 
 absl::StatusOr<std::vector<storage::Lease>> MeteredStudyStore::ListLeases() {
   return inner_->ListLeases();
+}
+
+absl::Status MeteredStudyStore::AnnounceReplica(const std::string& holder,
+                                                std::chrono::milliseconds ttl) {
+  return inner_->AnnounceReplica(holder, ttl);
+}
+
+absl::Status MeteredStudyStore::WithdrawReplica(const std::string& holder) {
+  return inner_->WithdrawReplica(holder);
+}
+
+absl::StatusOr<std::vector<storage::ReplicaRecord>> MeteredStudyStore::ListReplicas() {
+  return inner_->ListReplicas();
 }
 
 }  // namespace sprung::coordinator

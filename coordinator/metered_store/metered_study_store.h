@@ -41,6 +41,11 @@ class MeteredStudyStore : public storage::StudyStore {
                             const std::string& spec_json, const std::string& ranking_json) override;
   absl::Status SaveAnalysis(const std::string& study_id, const std::string& kind,
                             const std::string& result_json) override;
+  absl::Status SaveLeasedDecision(const storage::Lease& lease, const std::string& method,
+                                  const std::string& spec_json,
+                                  const std::string& ranking_json) override;
+  absl::Status SaveLeasedAnalysis(const storage::Lease& lease, const std::string& kind,
+                                  const std::string& result_json) override;
   absl::StatusOr<std::vector<std::pair<std::string, std::string>>> ListAnalyses(
       const std::string& study_id) override;
   absl::StatusOr<std::vector<storage::DecisionRecord>> ListDecisions(
@@ -55,6 +60,9 @@ class MeteredStudyStore : public storage::StudyStore {
                                             std::chrono::milliseconds ttl) override;
   absl::Status ReleaseLease(const storage::Lease& lease) override;
   absl::StatusOr<std::vector<storage::Lease>> ListLeases() override;
+  absl::Status AnnounceReplica(const std::string& holder, std::chrono::milliseconds ttl) override;
+  absl::Status WithdrawReplica(const std::string& holder) override;
+  absl::StatusOr<std::vector<storage::ReplicaRecord>> ListReplicas() override;
 
  private:
   struct WriteMetrics {

@@ -8,6 +8,7 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "boost/asio/post.hpp"
+#include "spdlog/spdlog.h"
 #include "common/security/token_auth.h"
 #include "common/status_macros.h"
 #include "coordinator/service/plan_decision.h"
@@ -83,6 +84,22 @@ absl::StatusOr<v1::Study> StudiesService::DoCreate(const v1::StudySpec& given,
   record.evaluations_total = plan->evaluations_total;
   SPRUNG_RETURN_IF_ERROR(store_->CreateStudy(record));
 
+  // With several replicas, a less loaded one may be the place for it: that one adopts it
+  // within a second, and until then it is pending. Placed together with the other studies
+  // waiting for a replica, so that a burst of submissions is spread as every replica's
+  // adopter spreads it.
+  // (The study is stored: if the list cannot be read, it is placed alone, never lost.)
+  std::vector<std::string> ids = {id};
+  absl::StatusOr<std::vector<storage::StudyRecord>> waiting = store_->ListUnfinishedStudies();
+  if (waiting.ok()) {
+    for (const auto& r : *waiting) {
+      if (r.id != id) ids.push_back(r.id);
+    }
+  }
+  if (manager_->ToLaunchHere(ids).count(id) == 0) {
+    spdlog::info("event=study_placed_elsewhere study={}", id);
+    return DoGet(id);
+  }
   Progress initial;
   initial.study_id = id;
   initial.evaluations_total = record.evaluations_total;
@@ -241,11 +258,14 @@ absl::StatusOr<v1::ParetoFront> StudiesService::DoFront(const v1::GetParetoFront
 absl::StatusOr<int> StudiesService::ResumeUnfinished() {
   SPRUNG_ASSIGN_OR_RETURN(auto studies, store_->ListUnfinishedStudies());
   int resumed = 0;
-  // Studies another replica runs are not even parsed: this replica's limits may differ (a
-  // rolling update), and marking one failed here would end it there.
-  const std::set<std::string> elsewhere = manager_->HeldElsewhere();
+  // Studies another replica runs, or that are placed on another, are not even parsed: this
+  // replica's limits may differ (a rolling update), and marking one failed here would end it
+  // there.
+  std::vector<std::string> ids;
+  for (const auto& r : studies) ids.push_back(r.id);
+  const std::set<std::string> here = manager_->ToLaunchHere(ids);
   for (const auto& r : studies) {
-    if (manager_->Running(r.id) || elsewhere.count(r.id) > 0) continue;
+    if (here.count(r.id) == 0) continue;
     v1::StudySpec spec;
     absl::StatusOr<std::unique_ptr<StudyPlan>> plan =
         spec.ParseFromString(r.spec) ? BuildStudyPlan(spec, r.id, options_.limits)

@@ -192,6 +192,7 @@ absl::Status AlgorithmDriver::Run(StudyRun& run) {
   FinishContext context;
   context.plan = &plan;
   context.store = &run.store();
+  context.lease = run.lease();
   context.evaluator = &run.evaluator();
   context.cancelled = run.stop_flag();
   context.scaling = scaling_;

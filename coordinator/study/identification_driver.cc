@@ -9,6 +9,7 @@
 #include "coordinator/identification/identify.h"
 #include "coordinator/identification/io/result_json.h"
 #include "coordinator/identification/io/resume_json.h"
+#include "coordinator/study/fenced_writes.h"
 
 namespace sprung::coordinator {
 namespace {
@@ -152,13 +153,13 @@ absl::Status IdentificationDriver::Run(StudyRun& run) {
     if (!step_status.ok()) return;
     const std::string json = id::ResumeToJson(point).dump();
     step_status =
-        run.Store([&] { return store.SaveAnalysis(plan.study_id, kResumeAnalysis, json); });
+        run.Store([&] { return SaveRunAnalysis(store, plan.study_id, run.lease(), kResumeAnalysis, json); });
   };
   control.on_step = [&](const id::Step& step) {
     if (++steps_done <= steps_saved || !step_status.ok()) return;
     const std::string json = id::StepToJson(step, /*with_series=*/false).dump();
     step_status =
-        run.Store([&] { return store.SaveAnalysis(plan.study_id, kStepAnalysis, json); });
+        run.Store([&] { return SaveRunAnalysis(store, plan.study_id, run.lease(), kStepAnalysis, json); });
   };
 
   StudyJobs evaluator(&run.evaluator(), plan.study_id);
@@ -167,7 +168,7 @@ absl::Status IdentificationDriver::Run(StudyRun& run) {
   if (!result.ok()) return result.status();
   SPRUNG_RETURN_IF_ERROR(step_status);
   const std::string json = id::ResultToJson(*result, /*with_series=*/true).dump();
-  return run.Store([&] { return store.SaveAnalysis(plan.study_id, kResultAnalysis, json); });
+  return run.Store([&] { return SaveRunAnalysis(store, plan.study_id, run.lease(), kResultAnalysis, json); });
 }
 
 }  // namespace sprung::coordinator

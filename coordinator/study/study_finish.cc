@@ -4,6 +4,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "common/status_macros.h"
+#include "coordinator/study/fenced_writes.h"
 #include "coordinator/study/study_reports.h"
 
 namespace sprung::coordinator {
@@ -76,7 +77,8 @@ absl::Status FinishStudy(const FinishContext& context) {
       return absl::Status(json.status().code(),
                           absl::StrCat(kind, " analysis: ", json.status().message()));
     }
-    SPRUNG_RETURN_IF_ERROR(context.store->SaveAnalysis(plan.study_id, kind, json->dump()));
+    SPRUNG_RETURN_IF_ERROR(SaveRunAnalysis(*context.store, plan.study_id, context.lease, kind,
+                                           json->dump()));
   }
   return absl::OkStatus();
 }

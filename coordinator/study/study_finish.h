@@ -15,6 +15,7 @@
 
 #include <atomic>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,7 @@ namespace sprung::coordinator {
 struct FinishContext {
   const StudyPlan* plan = nullptr;
   storage::StudyStore* store = nullptr;
+  std::optional<storage::Lease> lease;  // fences the analyses and decisions saved
   Evaluator* evaluator = nullptr;
   const std::atomic<bool>* cancelled = nullptr;
   ObjectiveScaling scaling;  // raw objective values to the algorithm's

@@ -5,6 +5,7 @@
 
 #include "absl/time/clock.h"
 #include "absl/time/time.h"
+#include "coordinator/study/placement.h"
 #include "spdlog/spdlog.h"
 #include "storage/validation.h"
 
@@ -13,7 +14,9 @@ namespace sprung::coordinator {
 StudyManager::StudyManager(storage::StudyStore* store, Evaluator* evaluator,
                            RunnerOptions options, LeaseOptions leases)
     : store_(store), evaluator_(evaluator), options_(options), leases_(std::move(leases)) {
-  if (!leases_.holder.empty()) keeper_ = std::thread([this] { KeepLeases(); });
+  if (leases_.holder.empty()) return;
+  Announce();  // before the first placement, so that this replica counts in it
+  keeper_ = std::thread([this] { KeepLeases(); });
 }
 
 StudyManager::~StudyManager() { Shutdown(); }
@@ -40,6 +43,7 @@ absl::Status StudyManager::Launch(std::unique_ptr<StudyPlan> plan, Progress init
   Entry e;
   if (!leases_.holder.empty()) {
     // Re-acquiring a lease this replica holds renews it at the same epoch.
+    e.renewed_at = std::chrono::steady_clock::now();
     absl::StatusOr<storage::Lease> lease = store_->AcquireLease(id, leases_.holder, leases_.ttl);
     if (!lease.ok()) return lease.status();
     e.lease = *lease;
@@ -73,14 +77,29 @@ bool StudyManager::Running(const std::string& study_id) {
   return it != entries_.end() && !it->second.runner->Finished();
 }
 
-std::set<std::string> StudyManager::HeldElsewhere() {
-  std::set<std::string> out;
-  if (leases_.holder.empty()) return out;
-  absl::StatusOr<std::vector<storage::Lease>> all = store_->ListLeases();
-  if (!all.ok()) return out;
+std::set<std::string> StudyManager::ToLaunchHere(const std::vector<std::string>& unfinished) {
+  std::vector<std::string> free;
+  for (const std::string& id : unfinished) {
+    if (!Running(id)) free.push_back(id);
+  }
+  if (leases_.holder.empty()) return {free.begin(), free.end()};
+  absl::StatusOr<std::vector<storage::Lease>> leases = store_->ListLeases();
+  absl::StatusOr<std::vector<storage::ReplicaRecord>> replicas = store_->ListReplicas();
+  if (!leases.ok() || !replicas.ok()) return {free.begin(), free.end()};
   const int64_t now_ms = absl::ToUnixMillis(absl::Now());
-  for (const storage::Lease& l : *all) {
-    if (l.holder != leases_.holder && l.expires_at_ms > now_ms) out.insert(l.study_id);
+  std::set<std::string> held;
+  for (const storage::Lease& l : *leases) {
+    if (l.expires_at_ms > now_ms) held.insert(l.study_id);
+  }
+  std::vector<std::string> unheld;
+  for (const std::string& id : free) {
+    if (held.count(id) == 0) unheld.push_back(id);
+  }
+  std::set<std::string> out;
+  const auto where =
+      PlaceStudies(unheld, LoadsFromLeases(*replicas, *leases, leases_.holder, now_ms));
+  for (const auto& [id, holder] : where) {
+    if (holder == leases_.holder) out.insert(id);
   }
   return out;
 }
@@ -99,12 +118,15 @@ void StudyManager::RenewOnce() {
     storage::Lease lease;
     const StudyRunner* runner;
     bool finished;
+    std::chrono::steady_clock::time_point renewed_at;
   };
   std::vector<Held> held;
   {
     absl::MutexLock lock(&mu_);
     for (auto& [id, e] : entries_) {
-      if (e.lease.has_value()) held.push_back({*e.lease, e.runner.get(), e.runner->Finished()});
+      if (e.lease.has_value()) {
+        held.push_back({*e.lease, e.runner.get(), e.runner->Finished(), e.renewed_at});
+      }
     }
   }
   // The entry of `h` while it still has h's runner, else nullptr. REQUIRES: mu_ held.
@@ -124,6 +146,7 @@ void StudyManager::RenewOnce() {
       }
       continue;
     }
+    const auto asked = std::chrono::steady_clock::now();  // the new expiry counts from here
     absl::StatusOr<storage::Lease> renewed = store_->RenewLease(h.lease, leases_.ttl);
     if (storage::IsLeaseLost(renewed.status())) {
       spdlog::warn("event=lease_lost study={} holder={} epoch={} reason=\"{}\"",
@@ -135,6 +158,10 @@ void StudyManager::RenewOnce() {
         e->lease.reset();
       }
     } else if (renewed.ok()) {
+      {
+        absl::MutexLock lock(&mu_);
+        if (Entry* e = same_runner(h)) e->renewed_at = asked;
+      }
       // Cancelled (or ended) through another replica, which wrote the state: stop here too.
       absl::StatusOr<storage::StudyRecord> stored = store_->GetStudy(h.lease.study_id);
       if (stored.ok() && storage::StudyEnded(stored->state)) {
@@ -146,22 +173,53 @@ void StudyManager::RenewOnce() {
           e->runner->Abandon();
         }
       }
-    } else {
+    } else if (std::chrono::steady_clock::now() - h.renewed_at < leases_.ttl) {
       // The database is away: the commits wait for it too, and are fenced when it returns.
       spdlog::warn("event=lease_renewal_failed study={} reason=\"{}\"", h.lease.study_id,
                    std::string(renewed.status().message()));
+    } else {
+      // Away for a whole ttl: the lease has run out, and whichever replica reaches the
+      // database first takes the study (this one too, through the adopter).
+      spdlog::warn("event=lease_expired_unrenewed study={} holder={} epoch={} reason=\"{}\"",
+                   h.lease.study_id, h.lease.holder, h.lease.epoch,
+                   std::string(renewed.status().message()));
+      absl::MutexLock lock(&mu_);
+      if (Entry* e = same_runner(h)) {
+        e->runner->Abandon();
+        e->lease.reset();
+      }
     }
   }
 }
 
+void StudyManager::Announce() {
+  const absl::Status s = store_->AnnounceReplica(leases_.holder, leases_.ttl);
+  if (!s.ok()) {
+    spdlog::warn("event=replica_announce_failed holder={} reason=\"{}\"", leases_.holder,
+                 std::string(s.message()));
+  }
+}
+
 void StudyManager::KeepLeases() {
-  const auto period = leases_.ttl / 3;
+  // Renewals every ttl / 3; placement looks for studies to adopt at least every second, so a
+  // study placed on this replica by another starts soon after it was submitted.
+  const auto renew_every = leases_.ttl / 3;
+  const auto look_every = std::min<std::chrono::milliseconds>(renew_every, std::chrono::seconds(1));
+  auto renewed = std::chrono::steady_clock::now();
   for (;;) {
     {
       absl::MutexLock lock(&mu_);
-      if (mu_.AwaitWithTimeout(absl::Condition(&shut_down_), absl::FromChrono(period))) return;
+      if (mu_.AwaitWithTimeout(absl::Condition(&shut_down_), absl::FromChrono(look_every))) {
+        return;
+      }
     }
-    RenewOnce();
+    if (std::chrono::steady_clock::now() - renewed >= renew_every - look_every / 10) {
+      renewed = std::chrono::steady_clock::now();
+      // Announced before the leases are renewed, so a replica that dies drops off the list
+      // no later than its leases expire, and its studies are placed on the living.
+      Announce();
+      RenewOnce();
+    }
     std::function<void()> adopt;
     {
       absl::MutexLock lock(&mu_);
@@ -180,6 +238,8 @@ void StudyManager::Shutdown() {
     entries.swap(entries_);
   }
   if (keeper_.joinable()) keeper_.join();
+  // Off the list first, so no study is placed here while the runners stop.
+  if (!leases_.holder.empty()) (void)store_->WithdrawReplica(leases_.holder);
   for (auto& [id, e] : entries) e.runner->Abandon();
   for (auto& [id, e] : entries) e.runner->Join();
   for (auto& [id, e] : entries) {

@@ -6,9 +6,13 @@
 // runs here only while this replica holds its lease: Launch takes it first, a keeper thread
 // renews every held lease each ttl / 3, abandons a runner whose lease another replica took or
 // whose study another replica marked ended (a cancel sent there), releases the leases of
-// finished runners, and then calls the adopter (the service's ResumeUnfinished), which
+// finished runners, abandons a runner that could not renew for a whole ttl (the database was
+// away: its lease has run out, so another replica may take the study once the database
+// returns), and then calls the adopter (the service's ResumeUnfinished), which
 // launches the unfinished studies whose lease has run out, so the studies of a replica that
-// died are resumed by another within about the lease time.
+// died are resumed by another within about the lease time. Each round also announces the
+// replica (StudyStore::AnnounceReplica), so that new and orphaned studies are placed on the
+// least loaded live replica (ToLaunchHere); Shutdown withdraws it.
 //
 // Progress hubs are shared with watchers (a WatchStudy stream may outlive the runner), hence
 // std::shared_ptr.
@@ -23,6 +27,7 @@
 #include <set>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "absl/synchronization/mutex.h"
 #include "coordinator/study/study_runner.h"
@@ -54,10 +59,13 @@ class StudyManager {
   // True while the study's runner runs here.
   bool Running(const std::string& study_id);
 
-  // With leases: the studies whose lease another replica holds and has not let expire (by
-  // this machine's clock, which is close enough for skipping them; Launch decides by the
-  // database's). Empty without leases, or when the store cannot be read.
-  std::set<std::string> HeldElsewhere();
+  // Of the unfinished studies `unfinished`, those this replica should launch now: not
+  // running here and, with leases, neither held by another replica (a lease that has not
+  // expired by this machine's clock, close enough for skipping; Launch decides by the
+  // database's) nor placed on another live replica (placement.h: the least loaded). Without
+  // leases every study not running here. When the store cannot be read, every study not
+  // running here: Launch still refuses the held ones.
+  std::set<std::string> ToLaunchHere(const std::vector<std::string>& unfinished);
 
   // The study's hub, or nullptr when it has not run in this process.
   std::shared_ptr<ProgressHub> Hub(const std::string& study_id);
@@ -76,10 +84,14 @@ class StudyManager {
     std::shared_ptr<ProgressHub> hub;
     std::unique_ptr<StudyRunner> runner;
     std::optional<storage::Lease> lease;  // held by this replica, until released
+    // When the lease was last taken or renewed, by this machine's steady clock: a runner
+    // that could not renew for a whole ttl has lost its study to whoever takes it next.
+    std::chrono::steady_clock::time_point renewed_at;
   };
 
   void KeepLeases();  // the keeper thread's loop
   void RenewOnce();
+  void Announce();
 
   storage::StudyStore* store_;
   Evaluator* evaluator_;

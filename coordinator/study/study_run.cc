@@ -6,6 +6,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "coordinator/study/store_retry.h"
+#include "spdlog/spdlog.h"
 #include "storage/validation.h"
 
 namespace sprung::coordinator {
@@ -35,6 +36,18 @@ void StudyRun::Abandon() {
   stop_ = true;
 }
 
+void StudyRun::ReleaseLease() {
+  if (lease_.has_value()) (void)store_->ReleaseLease(*lease_);
+}
+
+void StudyRun::LetGoIfLeaseLost(const absl::Status& write) {
+  if (!storage::IsLeaseLost(write)) return;
+  // Another replica runs the study now: stop here and leave its state to that replica.
+  spdlog::warn("event=lease_lost study={} reason=\"{}\"", plan_.study_id,
+               std::string(write.message()));
+  Abandon();
+}
+
 void StudyRun::SleepUnless(const std::atomic<bool>& flag, std::chrono::milliseconds d) const {
   const auto until = std::chrono::steady_clock::now() + d;
   while (!flag.load() && std::chrono::steady_clock::now() < until) {
@@ -45,8 +58,7 @@ void StudyRun::SleepUnless(const std::atomic<bool>& flag, std::chrono::milliseco
 absl::Status StudyRun::WriteState(StudyState state, const std::string& message) {
   if (!lease_.has_value()) return store_->UpdateStudyState(plan_.study_id, state, message);
   absl::Status s = store_->UpdateLeasedStudyState(*lease_, state, message);
-  // Another replica runs the study now: stop here and leave its state to that replica.
-  if (storage::IsLeaseLost(s)) Abandon();
+  LetGoIfLeaseLost(s);
   return s;
 }
 
@@ -64,7 +76,9 @@ absl::Status StudyRun::Store(const std::function<absl::Status()>& write) {
     if (abandoned_.load()) return failure;
     return std::nullopt;
   };
-  return RetryWhileUnavailable(write, rules);
+  absl::Status s = RetryWhileUnavailable(write, rules);
+  LetGoIfLeaseLost(s);
+  return s;
 }
 
 absl::Status StudyRun::Commit(storage::GenerationCommit commit) {
@@ -89,8 +103,7 @@ absl::Status StudyRun::Commit(storage::GenerationCommit commit) {
   commit.lease = lease_;
   absl::Status s = RetryWhileUnavailable([&] { return store_->CommitGeneration(commit); }, rules);
   if (s.ok() && commit.state.has_value()) state_stale_ = false;
-  // Another replica runs the study now: stop here and leave its state to that replica.
-  if (storage::IsLeaseLost(s)) Abandon();
+  LetGoIfLeaseLost(s);
   return s;
 }
 
@@ -100,12 +113,14 @@ absl::Status StudyRun::Finish(const std::function<absl::Status()>& finish) {
   rules.max = options_.store_retry_max;
   rules.sleep = [this](std::chrono::milliseconds d) { SleepUnless(stop_, d); };
   // The database went away between reading the results and storing the analysis.
-  return RetryWhileUnavailable(
+  absl::Status s = RetryWhileUnavailable(
       [&] {
-        absl::Status s = finish();
-        return Stopping() ? absl::OkStatus() : s;
+        absl::Status done = finish();
+        return Stopping() ? absl::OkStatus() : done;
       },
       rules);
+  LetGoIfLeaseLost(s);
+  return s;
 }
 
 void StudyRun::Publish(StudyState state, const std::string& message) {

@@ -64,6 +64,9 @@ class StudyRun {
   // the study over, the commit is refused and the run abandons itself, writing nothing more.
   // Call before the run starts.
   void set_lease(storage::Lease lease) { lease_ = std::move(lease); }
+  const std::optional<storage::Lease>& lease() const { return lease_; }
+  // Ends the lease, if any (best effort: the keeper releases it again when this fails).
+  void ReleaseLease();
 
   // Each retried while the store is unavailable, until the run is abandoned.
   absl::Status SetState(storage::StudyState state, const std::string& message);
@@ -86,6 +89,8 @@ class StudyRun {
   void SleepUnless(const std::atomic<bool>& flag, std::chrono::milliseconds d) const;
   // One state write, fenced by the lease when there is one (a lost lease abandons the run).
   absl::Status WriteState(storage::StudyState state, const std::string& message);
+  // Abandons the run (logging why) when `write` was refused for a lost lease.
+  void LetGoIfLeaseLost(const absl::Status& write);
 
   const StudyPlan& plan_;
   storage::StudyStore* store_;

@@ -42,6 +42,9 @@ void StudyRunner::Run() {
     message += absl::StrCat(" (state not stored: ", st.message(), ")");
   }
   run_.Publish(final_state, message);
+  // At once rather than at the keeper's next round: a study that ended no longer counts in
+  // this replica's load when new studies are placed.
+  run_.ReleaseLease();
   finished_ = true;
 }
 

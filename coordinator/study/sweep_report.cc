@@ -2,6 +2,7 @@
 // candidate, and its TOPSIS decisions.
 #include "absl/strings/str_cat.h"
 #include "common/status_macros.h"
+#include "coordinator/study/fenced_writes.h"
 #include "coordinator/study/decision.h"
 #include "coordinator/study/study_reports.h"
 
@@ -46,8 +47,8 @@ absl::StatusOr<nlohmann::json> SweepReport(const FinishContext& context,
       SPRUNG_ASSIGN_OR_RETURN(DecisionOutcome outcome, RunDecision(d, results.evaluations));
       nlohmann::json spec = nlohmann::json::parse(d.spec_json);
       spec["sweep_parameter"] = d.sweep_parameter;
-      SPRUNG_RETURN_IF_ERROR(context.store->SaveDecision(plan.study_id, "topsis", spec.dump(),
-                                                         outcome.json.dump()));
+      SPRUNG_RETURN_IF_ERROR(SaveRunDecision(*context.store, plan.study_id, context.lease,
+                                             "topsis", spec.dump(), outcome.json.dump()));
       const auto& pick = *outcome.designs[outcome.result.order[0]];
       decisions.push_back({{"parameter", d.sweep_parameter},
                            {"eval_id", pick.eval_id},

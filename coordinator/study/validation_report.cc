@@ -5,6 +5,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "common/status_macros.h"
+#include "coordinator/study/fenced_writes.h"
 #include "coordinator/study/decision.h"
 #include "coordinator/study/study_reports.h"
 
@@ -24,8 +25,8 @@ absl::StatusOr<std::vector<const storage::EvaluationRecord*>> ChooseDesigns(
     SPRUNG_ASSIGN_OR_RETURN(DecisionOutcome outcome,
                             RunDecision(d, d.from_front ? results.front : results.evaluations));
     *decision = outcome.json;
-    SPRUNG_RETURN_IF_ERROR(context.store->SaveDecision(plan.study_id, "topsis", d.spec_json,
-                                                       outcome.json.dump()));
+    SPRUNG_RETURN_IF_ERROR(SaveRunDecision(*context.store, plan.study_id, context.lease,
+                                           "topsis", d.spec_json, outcome.json.dump()));
     chosen.push_back(results.by_id.at(outcome.designs[outcome.result.order[0]]->eval_id));
     return chosen;
   }

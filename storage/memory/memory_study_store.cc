@@ -197,6 +197,30 @@ absl::StatusOr<std::vector<Lease>> MemoryStudyStore::ListLeases() {
   return out;
 }
 
+absl::Status MemoryStudyStore::AnnounceReplica(const std::string& holder,
+                                              std::chrono::milliseconds ttl) {
+  SPRUNG_RETURN_IF_ERROR(ValidateLeaseRequest(holder, ttl));
+  absl::MutexLock lock(&mu_);
+  replicas_[holder] = NowMs() + ttl.count();
+  return absl::OkStatus();
+}
+
+absl::Status MemoryStudyStore::WithdrawReplica(const std::string& holder) {
+  absl::MutexLock lock(&mu_);
+  replicas_.erase(holder);
+  return absl::OkStatus();
+}
+
+absl::StatusOr<std::vector<ReplicaRecord>> MemoryStudyStore::ListReplicas() {
+  absl::MutexLock lock(&mu_);
+  const int64_t now = NowMs();
+  std::vector<ReplicaRecord> out;
+  for (const auto& [holder, expires] : replicas_) {
+    if (expires > now) out.push_back({holder, expires});
+  }
+  return out;
+}
+
 std::optional<Lease> MemoryStudyStore::StoredLease(const std::string& study_id) const {
   auto it = leases_.find(study_id);
   return it == leases_.end() ? std::nullopt : std::optional<Lease>(it->second);
@@ -243,26 +267,56 @@ absl::StatusOr<std::optional<FrontRecord>> MemoryStudyStore::GetFront(
   return std::optional<FrontRecord>(study->fronts.rbegin()->second);
 }
 
-absl::Status MemoryStudyStore::SaveDecision(const std::string& study_id, const std::string& method,
-                                            const std::string& spec_json,
-                                            const std::string& ranking_json) {
+absl::Status MemoryStudyStore::AddDecision(const std::string& study_id, const Lease* fence,
+                                           const std::string& method,
+                                           const std::string& spec_json,
+                                           const std::string& ranking_json) {
   SPRUNG_RETURN_IF_ERROR(CheckJson("decision spec", spec_json));
   SPRUNG_RETURN_IF_ERROR(CheckJson("decision ranking", ranking_json));
   absl::MutexLock lock(&mu_);
   Study* study = Find(study_id);
   if (study == nullptr) return NotFound(study_id);
+  if (fence != nullptr && !SameLease(*fence, StoredLease(study_id))) {
+    return LeaseLostError(*fence, StoredLease(study_id));
+  }
   study->decisions.push_back({method, spec_json, ranking_json});
   return absl::OkStatus();
 }
 
-absl::Status MemoryStudyStore::SaveAnalysis(const std::string& study_id, const std::string& kind,
-                                            const std::string& result_json) {
+absl::Status MemoryStudyStore::AddAnalysis(const std::string& study_id, const Lease* fence,
+                                           const std::string& kind,
+                                           const std::string& result_json) {
   SPRUNG_RETURN_IF_ERROR(CheckJson("analysis result", result_json));
   absl::MutexLock lock(&mu_);
   Study* study = Find(study_id);
   if (study == nullptr) return NotFound(study_id);
+  if (fence != nullptr && !SameLease(*fence, StoredLease(study_id))) {
+    return LeaseLostError(*fence, StoredLease(study_id));
+  }
   study->analyses.emplace_back(kind, result_json);
   return absl::OkStatus();
+}
+
+absl::Status MemoryStudyStore::SaveDecision(const std::string& study_id, const std::string& method,
+                                            const std::string& spec_json,
+                                            const std::string& ranking_json) {
+  return AddDecision(study_id, nullptr, method, spec_json, ranking_json);
+}
+
+absl::Status MemoryStudyStore::SaveAnalysis(const std::string& study_id, const std::string& kind,
+                                            const std::string& result_json) {
+  return AddAnalysis(study_id, nullptr, kind, result_json);
+}
+
+absl::Status MemoryStudyStore::SaveLeasedDecision(const Lease& lease, const std::string& method,
+                                                  const std::string& spec_json,
+                                                  const std::string& ranking_json) {
+  return AddDecision(lease.study_id, &lease, method, spec_json, ranking_json);
+}
+
+absl::Status MemoryStudyStore::SaveLeasedAnalysis(const Lease& lease, const std::string& kind,
+                                                  const std::string& result_json) {
+  return AddAnalysis(lease.study_id, &lease, kind, result_json);
 }
 
 absl::StatusOr<std::vector<std::pair<std::string, std::string>>> MemoryStudyStore::ListAnalyses(

@@ -44,6 +44,11 @@ class MemoryStudyStore final : public StudyStore {
                             const std::string& spec_json, const std::string& ranking_json) override;
   absl::Status SaveAnalysis(const std::string& study_id, const std::string& kind,
                             const std::string& result_json) override;
+  absl::Status SaveLeasedDecision(const Lease& lease, const std::string& method,
+                                  const std::string& spec_json,
+                                  const std::string& ranking_json) override;
+  absl::Status SaveLeasedAnalysis(const Lease& lease, const std::string& kind,
+                                  const std::string& result_json) override;
   absl::StatusOr<std::vector<std::pair<std::string, std::string>>> ListAnalyses(
       const std::string& study_id) override;
   absl::StatusOr<std::vector<DecisionRecord>> ListDecisions(const std::string& study_id) override;
@@ -54,6 +59,9 @@ class MemoryStudyStore final : public StudyStore {
   absl::StatusOr<Lease> RenewLease(const Lease& lease, std::chrono::milliseconds ttl) override;
   absl::Status ReleaseLease(const Lease& lease) override;
   absl::StatusOr<std::vector<Lease>> ListLeases() override;
+  absl::Status AnnounceReplica(const std::string& holder, std::chrono::milliseconds ttl) override;
+  absl::Status WithdrawReplica(const std::string& holder) override;
+  absl::StatusOr<std::vector<ReplicaRecord>> ListReplicas() override;
 
  private:
   struct Study {
@@ -67,6 +75,12 @@ class MemoryStudyStore final : public StudyStore {
   };
 
   Study* Find(const std::string& id) ABSL_EXCLUSIVE_LOCKS_REQUIRED(mu_);
+  // Save*, fenced by `fence` when it is not null.
+  absl::Status AddDecision(const std::string& study_id, const Lease* fence,
+                           const std::string& method, const std::string& spec_json,
+                           const std::string& ranking_json);
+  absl::Status AddAnalysis(const std::string& study_id, const Lease* fence,
+                           const std::string& kind, const std::string& result_json);
   std::optional<Lease> StoredLease(const std::string& study_id) const
       ABSL_SHARED_LOCKS_REQUIRED(mu_);
   std::vector<StudyRecord> SortedBySeq(bool newest_first, bool unfinished_only,
@@ -76,6 +90,7 @@ class MemoryStudyStore final : public StudyStore {
   absl::Mutex mu_;
   std::map<std::string, Study> studies_ ABSL_GUARDED_BY(mu_);
   std::map<std::string, Lease> leases_ ABSL_GUARDED_BY(mu_);
+  std::map<std::string, int64_t> replicas_ ABSL_GUARDED_BY(mu_);  // holder -> expires_at_ms
   int64_t next_seq_ ABSL_GUARDED_BY(mu_) = 0;
 };
 

@@ -25,6 +25,8 @@ absl::Status StatusFromError(const char* what, PGconn* conn, const PGresult* res
     return absl::UnavailableError(text);
   }
   if (code == "40001" || code == "40P01") return absl::AbortedError(text);
+  // lock_not_available: a lock_timeout ran out on a row another transaction holds.
+  if (code == "55P03") return absl::FailedPreconditionError(text);
   if (code == "23505") return absl::AlreadyExistsError(text);
   if (code == "23503") return absl::NotFoundError(text);
   // Class 22 (data exception: bad JSON, bad encoding, out of range) and 23 (other integrity
@@ -96,9 +98,14 @@ absl::StatusOr<std::unique_ptr<PgConnection>> PgConnection::Connect(
     // Refused, timed out, server starting: all worth another try later.
     return absl::UnavailableError(absl::StrCat("connect to PostgreSQL: ", message));
   }
-  // Shortest-exact float output whatever the server's default, so doubles round-trip.
-  if (absl::Status s =
-          connection->ExecScript("SET extra_float_digits", "SET extra_float_digits = 3");
+  // Shortest-exact float output whatever the server's default, so doubles round-trip. A
+  // transaction left idle for 5 s is ended by the server: its client was paused or cut off
+  // mid-transaction (every transaction here sends its statements back to back), and the rows
+  // it holds, such as a lease row inside a fenced commit, must not block a replica taking
+  // the study over for longer than that (docs/storage.md, "Leases").
+  if (absl::Status s = connection->ExecScript(
+          "SET session defaults",
+          "SET extra_float_digits = 3; SET idle_in_transaction_session_timeout = 5000");
       !s.ok()) {
     return s;
   }

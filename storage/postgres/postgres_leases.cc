@@ -31,13 +31,23 @@ absl::StatusOr<Lease> PostgresStudyStore::AcquireLease(const std::string& study_
   Lease out;
   SPRUNG_RETURN_IF_ERROR(Run("AcquireLease", [&](PgConnection& conn) -> absl::Status {
     SPRUNG_RETURN_IF_ERROR(CheckStudyExists(conn, study_id));
-    SPRUNG_ASSIGN_OR_RETURN(
-        pg::PgResult r, conn.Exec(pg::kAcquireLease, {Param::Text(study_id), Param::Text(holder),
-                                                      Param::Int(ttl.count())}));
-    if (r.rows() == 1) {
-      out = pg::LeaseFromRow(r, 0);
-      return absl::OkStatus();
+    // The holder's commit in flight holds the row; waiting for it would stall the caller's
+    // other leases (one keeper thread renews them all), so a busy row answers "held".
+    pg::Transaction txn(conn);
+    SPRUNG_RETURN_IF_ERROR(txn.Begin());
+    SPRUNG_RETURN_IF_ERROR(conn.ExecScript("lock_timeout", "SET LOCAL lock_timeout = 250"));
+    absl::StatusOr<pg::PgResult> r = conn.Exec(
+        pg::kAcquireLease, {Param::Text(study_id), Param::Text(holder), Param::Int(ttl.count())});
+    if (r.status().code() == absl::StatusCode::kFailedPrecondition) {
+      return absl::FailedPreconditionError(absl::StrCat(
+          "study ", study_id, " is being committed by its holder: not taken over now"));
     }
+    SPRUNG_RETURN_IF_ERROR(r.status());
+    if (r->rows() == 1) {
+      out = pg::LeaseFromRow(*r, 0);
+      return txn.Commit();
+    }
+    SPRUNG_RETURN_IF_ERROR(txn.Commit());
     SPRUNG_ASSIGN_OR_RETURN(std::optional<Lease> held, StoredLease(conn, study_id));
     // Gone between the two statements only if it expired meanwhile: the caller may try again.
     if (!held.has_value()) return absl::AbortedError("lease changed while acquiring it");
@@ -55,19 +65,26 @@ absl::Status PostgresStudyStore::CheckLeaseHeld(PgConnection& conn, const Lease&
   return absl::OkStatus();
 }
 
-absl::Status PostgresStudyStore::UpdateLeasedStudyState(const Lease& lease, StudyState state,
-                                                        const std::string& message) {
-  return Run("UpdateLeasedStudyState", [&](PgConnection& conn) -> absl::Status {
+absl::Status PostgresStudyStore::Fenced(const char* what, const Lease& lease,
+                                        absl::FunctionRef<absl::Status(PgConnection&)> write) {
+  return Run(what, [&](PgConnection& conn) -> absl::Status {
     pg::Transaction txn(conn);
     SPRUNG_RETURN_IF_ERROR(txn.Begin());
     SPRUNG_RETURN_IF_ERROR(CheckStudyExists(conn, lease.study_id));
     SPRUNG_RETURN_IF_ERROR(CheckLeaseHeld(conn, lease));
-    SPRUNG_RETURN_IF_ERROR(conn.Exec(pg::kUpdateStudyState,
-                                     {Param::Text(lease.study_id),
+    SPRUNG_RETURN_IF_ERROR(write(conn));
+    return txn.Commit();
+  });
+}
+
+absl::Status PostgresStudyStore::UpdateLeasedStudyState(const Lease& lease, StudyState state,
+                                                        const std::string& message) {
+  return Fenced("UpdateLeasedStudyState", lease, [&](PgConnection& conn) -> absl::Status {
+    return conn
+        .Exec(pg::kUpdateStudyState, {Param::Text(lease.study_id),
                                       Param::Text(StudyStateName(state)), Param::Text(message),
                                       Param::Text("true")})
-                               .status());
-    return txn.Commit();
+        .status();
   });
 }
 

@@ -231,6 +231,27 @@ absl::Status PostgresStudyStore::SaveAnalysis(const std::string& study_id, const
   });
 }
 
+absl::Status PostgresStudyStore::SaveLeasedDecision(const Lease& lease, const std::string& method,
+                                                    const std::string& spec_json,
+                                                    const std::string& ranking_json) {
+  return Fenced("SaveLeasedDecision", lease, [&](PgConnection& conn) -> absl::Status {
+    return conn
+        .Exec(pg::kInsertDecision, {Param::Text(lease.study_id), Param::Text(method),
+                                    Param::Text(spec_json), Param::Text(ranking_json)})
+        .status();
+  });
+}
+
+absl::Status PostgresStudyStore::SaveLeasedAnalysis(const Lease& lease, const std::string& kind,
+                                                    const std::string& result_json) {
+  return Fenced("SaveLeasedAnalysis", lease, [&](PgConnection& conn) -> absl::Status {
+    return conn
+        .Exec(pg::kInsertAnalysis,
+              {Param::Text(lease.study_id), Param::Text(kind), Param::Text(result_json)})
+        .status();
+  });
+}
+
 absl::StatusOr<std::vector<std::pair<std::string, std::string>>> PostgresStudyStore::ListAnalyses(
     const std::string& study_id) {
   std::vector<std::pair<std::string, std::string>> analyses;

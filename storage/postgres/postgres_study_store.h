@@ -87,6 +87,11 @@ class PostgresStudyStore final : public StudyStore {
                             const std::string& spec_json, const std::string& ranking_json) override;
   absl::Status SaveAnalysis(const std::string& study_id, const std::string& kind,
                             const std::string& result_json) override;
+  absl::Status SaveLeasedDecision(const Lease& lease, const std::string& method,
+                                  const std::string& spec_json,
+                                  const std::string& ranking_json) override;
+  absl::Status SaveLeasedAnalysis(const Lease& lease, const std::string& kind,
+                                  const std::string& result_json) override;
   absl::StatusOr<std::vector<std::pair<std::string, std::string>>> ListAnalyses(
       const std::string& study_id) override;
   absl::StatusOr<std::vector<DecisionRecord>> ListDecisions(const std::string& study_id) override;
@@ -97,6 +102,9 @@ class PostgresStudyStore final : public StudyStore {
   absl::StatusOr<Lease> RenewLease(const Lease& lease, std::chrono::milliseconds ttl) override;
   absl::Status ReleaseLease(const Lease& lease) override;
   absl::StatusOr<std::vector<Lease>> ListLeases() override;
+  absl::Status AnnounceReplica(const std::string& holder, std::chrono::milliseconds ttl) override;
+  absl::Status WithdrawReplica(const std::string& holder) override;
+  absl::StatusOr<std::vector<ReplicaRecord>> ListReplicas() override;
 
  private:
   PostgresStudyStore(const std::string& conninfo, Options options);
@@ -107,6 +115,9 @@ class PostgresStudyStore final : public StudyStore {
   // Inside a transaction: LeaseLostError unless `lease` is still the study's, holding its row
   // FOR SHARE to the end of the transaction (a takeover waits for it).
   static absl::Status CheckLeaseHeld(pg::PgConnection& conn, const Lease& lease);
+  // Run(), in one transaction: `write` only while `lease` is still the study's.
+  absl::Status Fenced(const char* what, const Lease& lease,
+                      absl::FunctionRef<absl::Status(pg::PgConnection&)> write);
   // NOT_FOUND unless the study exists (for reads whose empty answer would be ambiguous).
   static absl::Status CheckStudyExists(pg::PgConnection& conn, const std::string& id);
 

@@ -8,6 +8,8 @@
 
 #include "gtest/gtest.h"
 #include "storage/postgres/migrations.h"
+#include "storage/postgres/pg_connection.h"
+#include "storage/postgres/queries.h"
 #include "storage/postgres/testing/local_postgres.h"
 #include "storage/testing/study_store_contract.h"
 
@@ -166,6 +168,49 @@ TEST_F(PostgresStudyStoreTest, ADatabaseErrorInTheLastBatchRollsBackTheEarlierBa
   EXPECT_EQ((*store)->CommitGeneration(commit).code(), absl::StatusCode::kInvalidArgument);
   EXPECT_TRUE((*store)->ListEvaluations("s1", {})->empty());
   EXPECT_EQ((*store)->GetStudy("s1")->evaluations_done, 0);
+}
+
+}  // namespace
+}  // namespace sprung::storage
+
+namespace sprung::storage {
+namespace {
+
+// A holder paused inside a fenced commit keeps its study's lease row locked (FOR SHARE). A
+// replica taking the study over is told at once that the study is being committed, instead
+// of waiting on the row while its own leases go unrenewed, and the server ends the paused
+// transaction once it has been idle 5 s, so the takeover then goes through.
+TEST_F(PostgresStudyStoreTest, APausedCommitBlocksATakeoverNoLongerThanTheIdleTransactionTimeout) {
+  auto store = PostgresStudyStore::Connect(conninfo_, {});
+  ASSERT_TRUE(store.ok()) << store.status();
+  ASSERT_TRUE((*store)->CreateStudy(MakeStudy("s1")).ok());
+  ASSERT_TRUE((*store)->AcquireLease("s1", "replica-a", std::chrono::milliseconds(100)).ok());
+  // The paused holder: a session set up as the store's are, stopped after the lease check of
+  // its commit.
+  auto paused = pg::PgConnection::Connect(conninfo_, std::chrono::seconds(5));
+  ASSERT_TRUE(paused.ok()) << paused.status();
+  ASSERT_TRUE((*paused)->ExecScript("begin", "BEGIN").ok());
+  ASSERT_TRUE((*paused)->Exec(pg::kLeaseForCommit, {pg::Param::Text("s1")}).ok());
+  const auto since = std::chrono::steady_clock::now();
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // a's lease has expired
+
+  // Refused rather than granted: had it waited for the row, it would have got the lease once
+  // the server ended the paused transaction.
+  absl::StatusOr<Lease> refused = (*store)->AcquireLease("s1", "replica-b", std::chrono::hours(1));
+  EXPECT_EQ(refused.status().code(), absl::StatusCode::kFailedPrecondition);
+  EXPECT_NE(refused.status().message().find("being committed by its holder"), std::string::npos)
+      << refused.status();
+
+  absl::StatusOr<Lease> taken = refused;
+  while (!taken.ok() && std::chrono::steady_clock::now() - since < std::chrono::seconds(20)) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    taken = (*store)->AcquireLease("s1", "replica-b", std::chrono::hours(1));
+  }
+  ASSERT_TRUE(taken.ok()) << taken.status();
+  EXPECT_EQ(taken->epoch, 2);
+  // The woken holder finds its session ended: its commit is retried on a new connection,
+  // where the fence refuses it.
+  EXPECT_EQ((*paused)->ExecScript("go on", "SELECT 1").code(), absl::StatusCode::kUnavailable);
 }
 
 }  // namespace

@@ -150,6 +150,17 @@ inline constexpr Query kLeaseForCommit{
 inline constexpr Query kListLeases{
     "list_leases", "SELECT " SPRUNG_LEASE_COLUMNS " FROM study_leases ORDER BY study_id"};
 #undef SPRUNG_LEASE_COLUMNS
+// Replicas: an announcement lives `ttl` by the database's clock, as a lease does.
+inline constexpr Query kAnnounceReplica{"announce_replica", R"sql(
+INSERT INTO coordinator_replicas (holder, expires_at)
+VALUES ($1::text, now() + $2::bigint * interval '1 millisecond')
+ON CONFLICT (holder) DO UPDATE SET expires_at = EXCLUDED.expires_at)sql"};
+inline constexpr Query kWithdrawReplica{
+    "withdraw_replica", "DELETE FROM coordinator_replicas WHERE holder = $1::text"};
+inline constexpr Query kListReplicas{
+    "list_replicas",
+    "SELECT holder, (extract(epoch FROM expires_at) * 1000)::bigint FROM coordinator_replicas"
+    " WHERE expires_at > now() ORDER BY holder"};
 
 // --- Reads -----------------------------------------------------------------------------------
 inline constexpr Query kLatestCheckpoint{

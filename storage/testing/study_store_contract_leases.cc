@@ -211,5 +211,66 @@ TEST_P(StudyStoreContract, OfEightHoldersRacingForAFreeStudyExactlyOneGetsIt) {
   EXPECT_EQ(store_->ListLeases()->at(0).epoch, 1);
 }
 
+// A fenced analysis or decision is stored only while its holder keeps the study.
+TEST_P(StudyStoreContract, FencedAnalysesAndDecisionsAreRefusedOnceAnotherReplicaHoldsTheStudy) {
+  ASSERT_TRUE(store_->CreateStudy(MakeStudy("s1")).ok());
+  absl::StatusOr<Lease> a = store_->AcquireLease("s1", "replica-a", kBlink);
+  ASSERT_TRUE(a.ok()) << a.status();
+  ASSERT_TRUE(store_->SaveLeasedAnalysis(*a, "doe", R"({"rows": 1})").ok());
+  ASSERT_TRUE(store_->SaveLeasedDecision(*a, "topsis", "{}", "[1]").ok());
+  WaitOut();
+  absl::StatusOr<Lease> b = store_->AcquireLease("s1", "replica-b", kHour);
+  ASSERT_TRUE(b.ok()) << b.status();
+
+  const absl::Status analysis = store_->SaveLeasedAnalysis(*a, "doe", R"({"rows": 2})");
+  EXPECT_EQ(analysis.code(), absl::StatusCode::kFailedPrecondition);
+  EXPECT_THAT(analysis.message(), HasSubstr("lease lost: study s1 is now leased to replica-b"));
+  const absl::Status decision = store_->SaveLeasedDecision(*a, "topsis", "{}", "[2]");
+  EXPECT_EQ(decision.code(), absl::StatusCode::kFailedPrecondition);
+  EXPECT_THAT(decision.message(), HasSubstr("lease lost"));
+  ASSERT_TRUE(store_->SaveLeasedAnalysis(*b, "sweep", R"({"rows": 3})").ok());
+
+  auto analyses = store_->ListAnalyses("s1");
+  ASSERT_TRUE(analyses.ok()) << analyses.status();
+  ASSERT_EQ(analyses->size(), 2u);
+  EXPECT_EQ((*analyses)[0].first, "doe");
+  EXPECT_EQ((*analyses)[1].first, "sweep");
+  EXPECT_EQ(store_->ListDecisions("s1")->size(), 1u);
+  // Bad JSON is still refused first, naming what it is, under a held lease too.
+  EXPECT_EQ(store_->SaveLeasedAnalysis(*b, "doe", "not json").code(),
+            absl::StatusCode::kInvalidArgument);
+}
+
+// Replicas announce themselves for a time; only those whose announcement runs are listed.
+TEST_P(StudyStoreContract, AnnouncedReplicasAreListedUntilTheyExpireOrWithdraw) {
+  ASSERT_TRUE(store_->AnnounceReplica("replica-b", kHour).ok());
+  ASSERT_TRUE(store_->AnnounceReplica("replica-a", kHour).ok());
+  ASSERT_TRUE(store_->AnnounceReplica("replica-c", kBlink).ok());
+  WaitOut();
+  absl::StatusOr<std::vector<ReplicaRecord>> live = store_->ListReplicas();
+  ASSERT_TRUE(live.ok()) << live.status();
+  ASSERT_EQ(live->size(), 2u);  // c expired
+  EXPECT_EQ((*live)[0].holder, "replica-a");
+  EXPECT_EQ((*live)[1].holder, "replica-b");
+  EXPECT_NEAR(static_cast<double>((*live)[0].expires_at_ms),
+              static_cast<double>(NowMs() + kHour.count()), 60e3);
+
+  ASSERT_TRUE(store_->AnnounceReplica("replica-c", kHour).ok());  // back: announced again
+  ASSERT_TRUE(store_->WithdrawReplica("replica-a").ok());
+  ASSERT_TRUE(store_->WithdrawReplica("never-announced").ok());
+  live = store_->ListReplicas();
+  ASSERT_TRUE(live.ok()) << live.status();
+  ASSERT_EQ(live->size(), 2u);
+  EXPECT_EQ((*live)[0].holder, "replica-b");
+  EXPECT_EQ((*live)[1].holder, "replica-c");
+
+  const absl::Status no_holder = store_->AnnounceReplica("", kHour);
+  EXPECT_EQ(no_holder.code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_THAT(no_holder.message(), HasSubstr("holder"));
+  EXPECT_EQ(store_->AnnounceReplica("replica-d", milliseconds(-5)).code(),
+            absl::StatusCode::kInvalidArgument);
+  EXPECT_EQ(store_->ListReplicas()->size(), 2u);
+}
+
 }  // namespace
 }  // namespace sprung::storage::contract
