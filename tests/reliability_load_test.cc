@@ -15,7 +15,9 @@
 #include <thread>
 #include <vector>
 
+#include "absl/cleanup/cleanup.h"
 #include "absl/strings/numbers.h"
+#include "absl/synchronization/notification.h"
 #include "gmock/gmock.h"
 #include "grpcpp/grpcpp.h"
 #include "gtest/gtest.h"
@@ -58,7 +60,10 @@ long ProcStatusKb(pid_t pid, const std::string& field) {
 // stalls for `stall` on its first event and then takes `delay` over each one.
 class Watcher {
  public:
-  Watcher(const std::string& address, std::string id, absl::Duration stall, absl::Duration delay)
+  // After the first event a watcher with `stall` set reads nothing more until it is
+  // notified; then (as every watcher) it waits `delay` after each event.
+  Watcher(const std::string& address, std::string id, absl::Notification* stall,
+          absl::Duration delay)
       : id_(std::move(id)), client_(address), thread_([this, stall, delay] {
           status_ = client_.Watch(id_, kTimeout, [=, this](const v1::ProgressEvent& e) {
             bool first = false;
@@ -68,7 +73,11 @@ class Watcher {
               first = events_.size() == 1;
             }
             if (Terminal(e.state())) terminal_seen_ = true;
-            absl::SleepFor(first ? stall : delay);
+            if (first && stall != nullptr) {
+              (void)stall->WaitForNotificationWithTimeout(kTimeout);
+            } else {
+              absl::SleepFor(delay);
+            }
           });
         }) {}
   void Join() { thread_.join(); }
@@ -119,11 +128,15 @@ TEST(ReliabilityLoad, TwentyStudiesWithFiftyWatchersAllFinishFairlyWithBoundedMe
   // then reads one event every 50 ms (small events are buffered on the client side, so it
   // receives every one of them late rather than fewer).
   std::vector<std::unique_ptr<Watcher>> watchers;
+  absl::Notification release_slow_watcher;
+  // Released when study 0 ends, or when the test gives up earlier.
+  absl::Cleanup release_on_exit = [&] {
+    if (!release_slow_watcher.HasBeenNotified()) release_slow_watcher.Notify();
+  };
   for (int w = 0; w < kWatchers; ++w) {
     const bool slow = w == 0;
     watchers.push_back(std::make_unique<Watcher>(
-        c.coordinator()->address(), ids[w % kStudies],
-        slow ? absl::Seconds(2) : absl::ZeroDuration(),
+        c.coordinator()->address(), ids[w % kStudies], slow ? &release_slow_watcher : nullptr,
         slow ? absl::Milliseconds(50) : absl::ZeroDuration()));
   }
 
@@ -148,7 +161,10 @@ TEST(ReliabilityLoad, TwentyStudiesWithFiftyWatchersAllFinishFairlyWithBoundedMe
       if (finished++ == 0) {
         for (int j = 0; j < kStudies; ++j) done_at_first[j] = now[j].evaluations_done();
       }
-      if (i == 0) slow_watcher_behind = !watchers[0]->terminal_seen();
+      if (i == 0) {
+        slow_watcher_behind = !watchers[0]->terminal_seen();
+        if (!release_slow_watcher.HasBeenNotified()) release_slow_watcher.Notify();
+      }
     }
     rss_peak_seen = std::max(rss_peak_seen, ProcStatusKb(coordinator, "VmRSS"));
     absl::SleepFor(absl::Milliseconds(50));

@@ -58,7 +58,9 @@ TEST(ReliabilityWorkers, AWorkerKilledMidStudyLosesNothingAndTheFrontIsUnchanged
   ASSERT_TRUE(stored.ok()) << stored.status();
   ExpectWholeGenerations(*stored, 8, 100);
   EXPECT_THAT(stored->workers, Contains(c.worker_address(1))) << "the killed worker never worked";
-  for (int g = at_kill->generation() + 2; g < 8; ++g) {
+  // Stored G at the kill: G + 1 may have been committing and G + 2 evaluating already (a
+  // generation's commit overlaps the next one's evaluation), so from G + 3 on.
+  for (int g = at_kill->generation() + 3; g < 8; ++g) {
     EXPECT_EQ(stored->workers_per_generation[g], std::set<std::string>{c.worker_address(0)})
         << "generation " << g;
   }
@@ -90,7 +92,8 @@ TEST(ReliabilityWorkers, AHungWorkerTimesOutItsBatchesGoElsewhereAndItWorksAgain
   auto stored = testing::ReadStoredEvaluations(c.db(), study->id());
   ASSERT_TRUE(stored.ok()) << stored.status();
   ExpectWholeGenerations(*stored, 8, 100);
-  for (int g = at_stop->generation() + 2; g < 8; ++g) {
+  // As above: G + 1 and G + 2 may have been under way at the stop.
+  for (int g = at_stop->generation() + 3; g < 8; ++g) {
     EXPECT_EQ(stored->workers_per_generation[g], std::set<std::string>{c.worker_address(0)})
         << "generation " << g << " was answered by the frozen worker";
   }

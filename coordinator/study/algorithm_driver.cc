@@ -1,7 +1,9 @@
 #include "coordinator/study/algorithm_driver.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <future>
 #include <limits>
 #include <optional>
 #include <string>
@@ -175,14 +177,21 @@ absl::Status AlgorithmDriver::Run(StudyRun& run) {
   }
 
   const EvaluateControl control = run.Control(plan.batch_size);
-  while (!algorithm_->Done() && !run.Stopping()) {
-    std::vector<CandidatePoint> points = algorithm_->Ask();
-    if (plan.max_evaluations > 0 &&
-        run.counters().done + static_cast<int64_t>(points.size()) > plan.max_evaluations) {
-      break;  // only whole generations run; the budget is reached
+  std::optional<InFlight> next = Launch(run, control, run.counters().done);
+  while (next.has_value()) {
+    InFlight current = std::move(*next);
+    next.reset();
+    absl::StatusOr<std::vector<Outcome>> outcomes = Await(run, current);
+    if (!outcomes.ok()) {
+      if (run.Stopping()) break;
+      return outcomes.status();
     }
-    absl::Status s = RunGeneration(run, points, control);
+    SPRUNG_ASSIGN_OR_RETURN(Told told, Tell(run, current, std::move(*outcomes)));
+    // The next generation is on the workers while this one commits.
+    next = Launch(run, control, run.counters().done + told.evaluations);
+    absl::Status s = Commit(run, std::move(told));
     if (!s.ok()) {
+      if (next.has_value()) (void)Await(run, *next);  // a lost lease stops it at once
       if (run.Stopping()) break;
       return s;
     }
@@ -202,25 +211,68 @@ absl::Status AlgorithmDriver::Run(StudyRun& run) {
   return run.Finish([&] { return FinishStudy(context); });
 }
 
-absl::Status AlgorithmDriver::RunGeneration(StudyRun& run,
-                                            const std::vector<CandidatePoint>& points,
-                                            const EvaluateControl& control) {
+std::optional<AlgorithmDriver::InFlight> AlgorithmDriver::Launch(StudyRun& run,
+                                                                 const EvaluateControl& control,
+                                                                 int64_t committed) {
   const StudyPlan& plan = run.plan();
-  const int m = plan.problem.num_objectives;
-  std::vector<sim::Candidate> candidates(points.size());
-  for (size_t i = 0; i < points.size(); ++i) {
-    candidates[i].id = std::to_string(points[i].id);
+  if (algorithm_->Done() || run.Stopping()) return std::nullopt;
+  InFlight g;
+  g.points = algorithm_->Ask();
+  if (plan.max_evaluations > 0 &&
+      committed + static_cast<int64_t>(g.points.size()) > plan.max_evaluations) {
+    return std::nullopt;  // only whole generations run; the budget is reached
+  }
+  auto candidates = std::make_shared<std::vector<sim::Candidate>>(g.points.size());
+  for (size_t i = 0; i < g.points.size(); ++i) {
+    (*candidates)[i].id = std::to_string(g.points[i].id);
     for (size_t v = 0; v < plan.problem.variables.size(); ++v) {
-      candidates[i].parameters[plan.problem.variables[v].name] = points[i].x[v];
+      (*candidates)[i].parameters[plan.problem.variables[v].name] = g.points[i].x[v];
     }
   }
-  const EvaluationJob job{plan.study_id, plan.input};
-  SPRUNG_ASSIGN_OR_RETURN(std::vector<Outcome> outcomes,
-                          run.evaluator().Evaluate(job, candidates, control));
+  g.candidates = candidates;
+  g.reports = std::make_shared<PoolReports>();
+  EvaluateControl threaded = control;
+  threaded.on_waiting = [reports = g.reports](bool waiting, const std::string& why) {
+    absl::MutexLock lock(&reports->mu);
+    reports->waiting.emplace_back(waiting, why);
+  };
+  Evaluator* evaluator = &run.evaluator();
+  g.outcomes = std::async(std::launch::async,
+                          [evaluator, job = EvaluationJob{plan.study_id, plan.input},
+                           candidates = g.candidates, threaded] {
+                            return evaluator->Evaluate(job, *candidates, threaded);
+                          });
+  return g;
+}
 
+absl::StatusOr<std::vector<Outcome>> AlgorithmDriver::Await(StudyRun& run, InFlight& generation) {
+  auto pass_on = [&] {
+    std::vector<std::pair<bool, std::string>> reports;
+    {
+      absl::MutexLock lock(&generation.reports->mu);
+      reports.swap(generation.reports->waiting);
+    }
+    for (const auto& [waiting, why] : reports) run.OnPoolWaiting(waiting, why);
+  };
+  while (generation.outcomes.wait_for(std::chrono::milliseconds(50)) !=
+         std::future_status::ready) {
+    pass_on();
+  }
+  pass_on();
+  return generation.outcomes.get();
+}
+
+absl::StatusOr<AlgorithmDriver::Told> AlgorithmDriver::Tell(StudyRun& run,
+                                                           const InFlight& generation,
+                                                           std::vector<Outcome> outcomes) {
+  const StudyPlan& plan = run.plan();
+  const int m = plan.problem.num_objectives;
+  const std::vector<CandidatePoint>& points = generation.points;
+  const std::vector<sim::Candidate>& candidates = *generation.candidates;
   std::vector<PointResult> results(points.size());
-  int64_t generation_failed = 0;
-  storage::GenerationCommit commit;
+  Told told;
+  told.evaluations = static_cast<int64_t>(points.size());
+  storage::GenerationCommit& commit = told.commit;
   commit.study_id = plan.study_id;
   commit.generation = points.empty() ? algorithm_->Generation() : points[0].generation;
   commit.evaluations.resize(points.size());
@@ -234,7 +286,7 @@ absl::Status AlgorithmDriver::RunGeneration(StudyRun& run,
     results[i] = Score(plan, scaling_, outcomes[i].result, rec);
     results[i].id = points[i].id;
     rec.prediction = PredictionToRaw(scaling_, points[i].prediction, m);
-    if (!results[i].ok) ++generation_failed;
+    if (!results[i].ok) ++told.failed;
   }
   SPRUNG_RETURN_IF_ERROR(algorithm_->Tell(results));
   RunCounters& counters = run.counters();
@@ -268,13 +320,19 @@ absl::Status AlgorithmDriver::RunGeneration(StudyRun& run,
   }
   fr.hypervolume = counters.hypervolume;
   commit.front = fr;
+  // Taken before the next generation is asked for: a resume asks for it again, identically.
   envelope_.algorithm_state = algorithm_->Checkpoint();
   commit.checkpoint = storage::CheckpointRecord{commit.generation, EncodeCheckpoint(envelope_)};
+  return told;
+}
 
-  SPRUNG_RETURN_IF_ERROR(run.Commit(std::move(commit)));
-  counters.done += static_cast<int64_t>(points.size());
-  counters.failed += generation_failed;
-  run.Publish(StudyState::kRunning, absl::StrCat("generation ", fr.generation));
+absl::Status AlgorithmDriver::Commit(StudyRun& run, Told told) {
+  const int generation = told.commit.generation;
+  SPRUNG_RETURN_IF_ERROR(run.Commit(std::move(told.commit)));
+  RunCounters& counters = run.counters();
+  counters.done += told.evaluations;
+  counters.failed += told.failed;
+  run.Publish(StudyState::kRunning, absl::StrCat("generation ", generation));
   return absl::OkStatus();
 }
 

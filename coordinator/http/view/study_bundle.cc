@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "absl/strings/str_cat.h"
 #include "coordinator/analysis/analysis_json.h"
 #include "coordinator/analysis/topsis.h"
 #include "proto/json/study_json.h"
@@ -149,7 +150,7 @@ nlohmann::json TopsisOfFront(const v1::StudySpec& spec, const v1::ParetoFront& f
       return {{"error", "front points do not have one value per objective"}};
     }
     matrix.emplace_back(p.objectives().begin(), p.objectives().end());
-    names.push_back("#" + std::to_string(p.eval_id()));
+    names.push_back(absl::StrCat("#", p.eval_id()));  // (GCC 12 -O3 warns wrongly on "#" + ...)
   }
   analysis::TopsisOptions options;
   options.weighting = analysis::TopsisWeighting::kEqual;
