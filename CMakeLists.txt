@@ -15,6 +15,12 @@ option(SPRUNG_WERROR "Treat warnings as errors" ON)
 if(SPRUNG_WERROR)
   add_compile_options(-Werror)
 endif()
+# GCC 12 at -O3 (Release) reports -Wrestrict on `"literal" + std::string` inside libstdc++'s
+# own string code, a known false positive of that release (fixed in GCC 13); it stopped the
+# Release image build of deploy/Dockerfile.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-restrict)
+endif()
 
 find_package(Threads REQUIRED)
 find_package(absl REQUIRED)

@@ -11,7 +11,7 @@ add_dependencies(sprung_bench sprung-worker)
 add_executable(sprung_bench_suite suite_main.cc bench_util.cc line_process.cc sim_bench.cc
   accuracy_bench.cc
   service_bench.cc
-  coordinator_bench.cc storage_bench.cc optimiser_bench.cc)
+  coordinator_bench.cc replicas_bench.cc storage_bench.cc optimiser_bench.cc)
 target_link_libraries(sprung_bench_suite PRIVATE sprung_worker_service sprung_grpc_evaluator
   sprung_in_process_evaluator sprung_study sprung_storage_postgres sprung_storage_memory
   sprung_pg_testing sprung_test_support
@@ -19,7 +19,7 @@ target_link_libraries(sprung_bench_suite PRIVATE sprung_worker_service sprung_gr
   nlohmann_json::nlohmann_json)
 target_compile_definitions(sprung_bench_suite PRIVATE
   SPRUNG_BENCH_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
-add_dependencies(sprung_bench_suite sprung-worker)
+add_dependencies(sprung_bench_suite sprung-worker sprung-coordinator)
 # Built on request only (scripts/bench names it), so the default build and CI stay as they were.
 set_target_properties(sprung_bench_suite PROPERTIES EXCLUDE_FROM_ALL TRUE)
 

@@ -17,6 +17,7 @@ void RunAccuracySection(const SuiteOptions& options);
 v1::EvaluateRequest AccuracyTargetRequest(const std::string& topology, double seconds);
 void RunServiceSection(const SuiteOptions& options);
 void RunCoordinatorSection(const SuiteOptions& options);
+void RunReplicaSection(const SuiteOptions& options);
 void RunStorageSection(const SuiteOptions& options);
 void RunOptimiserSection(const SuiteOptions& options);
 

@@ -1,7 +1,7 @@
 // sprung_bench_suite: the bench suite behind scripts/bench. Prints Markdown (the generated
 // block of docs/performance.md) to stdout, progress to stderr.
 //
-//   sprung_bench_suite [--quick] [--sections sim,accuracy,service,coordinator,storage,optimiser]
+//   sprung_bench_suite [--quick] [--sections sim,accuracy,service,coordinator,replicas,storage,optimiser]
 //   sprung_bench_suite --profile-batches cached|uncached
 //   sprung_bench_suite --profile-model|--profile-target NAME COUNT
 // The second form is for callgrind (scripts/bench): four batches of four quarter-car
@@ -135,8 +135,8 @@ int ProfileBatches(bool cached) {
 
 int main(int argc, char** argv) {
   sprung::bench::SuiteOptions options;
-  std::set<std::string> sections = {"sim",         "accuracy", "service",
-                                     "coordinator", "storage",  "optimiser"};
+  std::set<std::string> sections = {"sim",      "accuracy", "service",  "coordinator",
+                                     "replicas", "storage",  "optimiser"};
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--quick") {
@@ -153,7 +153,7 @@ int main(int argc, char** argv) {
       sections.clear();
       for (auto s : absl::StrSplit(argv[++i], ',')) sections.insert(std::string(s));
     } else {
-      std::cerr << "usage: sprung_bench_suite [--quick] [--sections sim,accuracy,service,coordinator,storage,optimiser]\n";
+      std::cerr << "usage: sprung_bench_suite [--quick] [--sections sim,accuracy,service,coordinator,replicas,storage,optimiser]\n";
       return 2;
     }
   }
@@ -162,6 +162,7 @@ int main(int argc, char** argv) {
   if (sections.count("accuracy")) sprung::bench::RunAccuracySection(options);
   if (sections.count("service")) sprung::bench::RunServiceSection(options);
   if (sections.count("coordinator")) sprung::bench::RunCoordinatorSection(options);
+  if (sections.count("replicas")) sprung::bench::RunReplicaSection(options);
   if (sections.count("storage")) sprung::bench::RunStorageSection(options);
   if (sections.count("optimiser")) sprung::bench::RunOptimiserSection(options);
   sprung::bench::RunTargetSummary();

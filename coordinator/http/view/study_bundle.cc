@@ -150,7 +150,7 @@ nlohmann::json TopsisOfFront(const v1::StudySpec& spec, const v1::ParetoFront& f
       return {{"error", "front points do not have one value per objective"}};
     }
     matrix.emplace_back(p.objectives().begin(), p.objectives().end());
-    names.push_back(absl::StrCat("#", p.eval_id()));  // (GCC 12 -O3 warns wrongly on "#" + ...)
+    names.push_back(absl::StrCat("#", p.eval_id()));
   }
   analysis::TopsisOptions options;
   options.weighting = analysis::TopsisWeighting::kEqual;
