@@ -191,7 +191,10 @@ absl::Status AlgorithmDriver::Run(StudyRun& run) {
     next = Launch(run, control, run.counters().done + told.evaluations);
     absl::Status s = Commit(run, std::move(told));
     if (!s.ok()) {
-      if (next.has_value()) (void)Await(run, *next);  // a lost lease stops it at once
+      if (next.has_value()) {  // its results would be thrown away
+        next->abort->store(true);
+        (void)Await(run, *next);
+      }
       if (run.Stopping()) break;
       return s;
     }
@@ -231,7 +234,9 @@ std::optional<AlgorithmDriver::InFlight> AlgorithmDriver::Launch(StudyRun& run,
   }
   g.candidates = candidates;
   g.reports = std::make_shared<PoolReports>();
+  g.abort = std::make_shared<std::atomic<bool>>(false);
   EvaluateControl threaded = control;
+  threaded.cancelled = g.abort.get();
   threaded.on_waiting = [reports = g.reports](bool waiting, const std::string& why) {
     absl::MutexLock lock(&reports->mu);
     reports->waiting.emplace_back(waiting, why);
@@ -239,7 +244,7 @@ std::optional<AlgorithmDriver::InFlight> AlgorithmDriver::Launch(StudyRun& run,
   Evaluator* evaluator = &run.evaluator();
   g.outcomes = std::async(std::launch::async,
                           [evaluator, job = EvaluationJob{plan.study_id, plan.input},
-                           candidates = g.candidates, threaded] {
+                           candidates = g.candidates, abort = g.abort, threaded] {
                             return evaluator->Evaluate(job, *candidates, threaded);
                           });
   return g;
@@ -256,6 +261,7 @@ absl::StatusOr<std::vector<Outcome>> AlgorithmDriver::Await(StudyRun& run, InFli
   };
   while (generation.outcomes.wait_for(std::chrono::milliseconds(50)) !=
          std::future_status::ready) {
+    if (run.Stopping()) generation.abort->store(true);
     pass_on();
   }
   pass_on();

@@ -11,6 +11,7 @@
 #ifndef SPRUNG_COORDINATOR_STUDY_ALGORITHM_DRIVER_H_
 #define SPRUNG_COORDINATOR_STUDY_ALGORITHM_DRIVER_H_
 
+#include <atomic>
 #include <future>
 #include <memory>
 #include <optional>
@@ -46,6 +47,9 @@ class AlgorithmDriver : public StudyDriver {
     std::vector<CandidatePoint> points;
     std::shared_ptr<const std::vector<sim::Candidate>> candidates;
     std::shared_ptr<PoolReports> reports;
+    // Its evaluation's cancel flag: set when the run stops, or when the commit before it
+    // failed (its results would be thrown away).
+    std::shared_ptr<std::atomic<bool>> abort;
     std::future<absl::StatusOr<std::vector<Outcome>>> outcomes;
   };
   // Waits for the generation's outcomes, passing the pool's reports on to the run meanwhile.

@@ -46,6 +46,15 @@ absl::Status StudyManager::Launch(std::unique_ptr<StudyPlan> plan, Progress init
     e.renewed_at = std::chrono::steady_clock::now();
     absl::StatusOr<storage::Lease> lease = store_->AcquireLease(id, leases_.holder, leases_.ttl);
     if (!lease.ok()) return lease.status();
+    // Read under the lease: a study that ended (and let its lease go) between the caller's
+    // list of unfinished studies and this acquisition must not run, or its closing analyses
+    // would be stored twice.
+    absl::StatusOr<storage::StudyRecord> stored = store_->GetStudy(id);
+    if (!stored.ok() || storage::StudyEnded(stored->state)) {
+      (void)store_->ReleaseLease(*lease);
+      return stored.ok() ? absl::FailedPreconditionError("study " + id + " has ended")
+                         : stored.status();
+    }
     e.lease = *lease;
   }
   e.plan = std::move(plan);

@@ -50,7 +50,7 @@ class StudyManager {
 
   // Starts running the stored study `plan->study_id` (from its checkpoint, if any).
   // ALREADY_EXISTS when it is running here already; with leases, FAILED_PRECONDITION when
-  // another replica holds its lease (the store's error, naming it).
+  // another replica holds its lease (the store's error, naming it) or the study has ended.
   absl::Status Launch(std::unique_ptr<StudyPlan> plan, Progress initial);
 
   // NOT_FOUND when the study is not running here (finished or unknown).
