@@ -187,7 +187,8 @@ TEST(CabStatics, Cab6DofUnderGravitySettlesOnTheLeverRuleWeightShareOverEachUnit
     EXPECT_NEAR(out[name].back() / expected, 1.0, 1e-4) << name << " " << out[name].back();
   }
   EXPECT_NEAR(out["fl_long_force"].back(), 0.0, 1e-2);  // N, against a weight of 4315 N
-  EXPECT_NEAR(out["rr_lat_force"].back(), 0.0, 1e-9);
+  // N: zero by symmetry, to rounding (2e-12 of the weight; exact steps' balanced exponential).
+  EXPECT_NEAR(out["rr_lat_force"].back(), 0.0, 1e-8);
   EXPECT_NEAR(out["y_disp"].back(), 0.0, 1e-12);
   EXPECT_NEAR(out["roll_angle"].back(), 0.0, 1e-12);
 }

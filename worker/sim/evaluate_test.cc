@@ -82,7 +82,8 @@ TEST(Evaluate, EachScenarioRunsUnderItsOwnSolverSettings) {
   ASSERT_NE(p, nullptr);
   const CandidateResult f = p->Evaluate(MakeCandidate("f", {}));
   EXPECT_EQ(f.status, EvaluationStatus::kFailed);
-  EXPECT_NE(f.message.find("scenario 'sine': the exact method needs a linear model"),
+  EXPECT_NE(f.message.find(
+                "scenario 'sine': the exact method needs a linear or piecewise-linear model"),
             std::string::npos)
       << f.message;
 }

@@ -6,7 +6,8 @@
 //
 // Roles: gap_compression, gap_rebound (m; a gap beyond any travel disables that side),
 // k (N/m^p), exponent p (-, 1 = linear). Memoryless. Linearise: zero inside a gap; a side with
-// zero gap and p == 1 contributes k / 2 (the mean of the one-sided tangents). The solver's step
+// zero gap and p == 1 contributes k / 2 (the mean of the one-sided tangents). With p == 1 it is
+// piecewise affine (Pieces). The solver's step
 // is chosen from that linearisation, so a very stiff stop engaged far beyond it may need a
 // larger SolverOptions::steps_per_period. Immutable; thread-safe.
 #ifndef SPRUNG_WORKER_SIM_ELEMENTS_BUMP_STOP_H_
@@ -15,6 +16,7 @@
 #include <cmath>
 
 #include "worker/sim/elements/element.h"
+#include "worker/sim/elements/stop_pieces.h"
 
 namespace sprung::sim {
 
@@ -33,6 +35,10 @@ class BumpStop final : public ForceElement {
     if (p_ == 1.0 && gap_c_ == 0.0) k += 0.5 * k_;
     if (p_ == 1.0 && gap_r_ == 0.0) k += 0.5 * k_;
     return {k, 0.0};
+  }
+  std::optional<PiecewiseAffine> Pieces() const override {
+    if (p_ != 1.0) return std::nullopt;
+    return LinearStopPieces(gap_c_, k_, gap_r_, k_);
   }
 
  private:

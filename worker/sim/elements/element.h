@@ -16,7 +16,27 @@
 #ifndef SPRUNG_WORKER_SIM_ELEMENTS_ELEMENT_H_
 #define SPRUNG_WORKER_SIM_ELEMENTS_ELEMENT_H_
 
+#include <optional>
+#include <vector>
+
 namespace sprung::sim {
+
+// A memoryless force that is affine between breakpoints of the deflection or of the rate: in
+// piece i, F = stiffness x + damping v + offset, for breaks[i - 1] <= s <= breaks[i] (s = x or
+// v by axis; the first and last pieces are unbounded). A model made only of such elements is
+// linear between the instants where some s crosses a break, and is stepped exactly with those
+// instants located (worker/sim/solver/piecewise_step.h).
+struct AffinePiece {
+  double stiffness = 0.0;  // N/m
+  double damping = 0.0;    // N s/m
+  double offset = 0.0;     // N
+};
+struct PiecewiseAffine {
+  enum class Axis { kDeflection, kRate };
+  Axis axis = Axis::kDeflection;
+  std::vector<double> breaks;       // strictly ascending (m or m/s)
+  std::vector<AffinePiece> pieces;  // breaks.size() + 1
+};
 
 // Tangent stiffness dF/dx (N/m) and damping dF/dv (N s/m) about zero deflection and rate, for
 // modal analysis and for choosing the solver step.
@@ -54,6 +74,15 @@ class ForceElement {
   // objective jump where one parameter crosses zero. A model made only of such elements is
   // stepped exactly (worker/sim/solver/linear_step.h). Default: false.
   virtual bool IsLinear() const { return false; }
+
+  // The pieces when Force is piecewise affine in x or v for these parameter values (a stop of
+  // exponent 1, a dead band, a damper knee), else nullopt. Elements with states never are.
+  // Default: one piece from Linearise() for a linear element, else nullopt.
+  virtual std::optional<PiecewiseAffine> Pieces() const {
+    if (!IsLinear()) return std::nullopt;
+    const Linearisation l = Linearise();
+    return PiecewiseAffine{PiecewiseAffine::Axis::kDeflection, {}, {{l.stiffness, l.damping}}};
+  }
 
   // The fastest rate (1/s) of the element's own internal dynamics, e.g. k/c of a Maxwell
   // element; the solver keeps its step well below 1/rate. 0 for memoryless elements.

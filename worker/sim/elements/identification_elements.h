@@ -60,6 +60,10 @@ class ReferenceStop final : public ForceElement {
     return x < -gap_ ? -StopForce(-x - gap_, f_ref_, delta_ref_, p_) : 0.0;
   }
   Linearisation Linearise() const override { return {0.0, 0.0}; }
+  std::optional<PiecewiseAffine> Pieces() const override {
+    if (p_ != 1.0) return std::nullopt;
+    return LinearStopPieces(gap_, f_ref_ / delta_ref_, 0.0, 0.0);
+  }
 
  private:
   double gap_, f_ref_, delta_ref_, p_;

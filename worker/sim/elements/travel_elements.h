@@ -30,6 +30,7 @@
 
 #include "worker/sim/elements/element.h"
 #include "worker/sim/elements/element_registry.h"
+#include "worker/sim/elements/stop_pieces.h"
 
 namespace sprung::sim {
 
@@ -47,6 +48,10 @@ class ReboundStop final : public ForceElement {
     return x > gap_ ? StopForce(x - gap_, f_ref_, delta_ref_, p_) : 0.0;
   }
   Linearisation Linearise() const override { return {0.0, 0.0}; }
+  std::optional<PiecewiseAffine> Pieces() const override {
+    if (p_ != 1.0) return std::nullopt;
+    return LinearStopPieces(0.0, 0.0, gap_, f_ref_ / delta_ref_);
+  }
 
  private:
   double gap_, f_ref_, delta_ref_, p_;
@@ -73,6 +78,11 @@ class TravelStops final : public ForceElement {
     return 0.0;
   }
   Linearisation Linearise() const override { return {0.0, 0.0}; }
+  std::optional<PiecewiseAffine> Pieces() const override {
+    if (compression_.exponent != 1.0 || extension_.exponent != 1.0) return std::nullopt;
+    return LinearStopPieces(compression_.gap, compression_.f_ref / delta_ref_, extension_.gap,
+                            extension_.f_ref / delta_ref_);
+  }
 
  private:
   Side compression_, extension_;
@@ -85,6 +95,9 @@ class FreePlay final : public ForceElement {
   FreePlay(double k, double b) : k_(k), b_(b) {}
   double Force(double x, double v, const double* state) const override {
     return -k_ * std::clamp(x, -b_, b_);
+  }
+  std::optional<PiecewiseAffine> Pieces() const override {
+    return ClampPieces(PiecewiseAffine::Axis::kDeflection, -k_, b_);
   }
   // About zero the band removes k (for b > 0).
   Linearisation Linearise() const override { return {b_ > 0.0 ? -k_ : 0.0, 0.0}; }
@@ -99,6 +112,9 @@ class VelocityKnee final : public ForceElement {
   VelocityKnee(double d, double v_knee) : d_(d), v_knee_(v_knee) {}
   double Force(double x, double v, const double* state) const override {
     return d_ * std::clamp(v, -v_knee_, v_knee_);
+  }
+  std::optional<PiecewiseAffine> Pieces() const override {
+    return ClampPieces(PiecewiseAffine::Axis::kRate, d_, v_knee_);
   }
   Linearisation Linearise() const override { return {0.0, v_knee_ > 0.0 ? d_ : 0.0}; }
 

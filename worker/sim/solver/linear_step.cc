@@ -1,5 +1,7 @@
 #include "worker/sim/solver/linear_step.h"
 
+#include <cmath>
+
 #include "Eigen/Core"
 #include "unsupported/Eigen/MatrixFunctions"
 
@@ -15,39 +17,94 @@ bool IsLinearModel(const DynamicModel& model) {
   return true;
 }
 
-LinearStepper::LinearStepper(const DynamicModel& model, double h)
-    : size_(2 * model.num_dofs()),
-      inputs_(model.num_inputs()),
-      cols_(size_ + 4 * inputs_),
-      step_(static_cast<size_t>(size_) * cols_),
-      w_(cols_) {
+namespace {
+
+// exp(a) after a diagonal similarity D^-1 a D that balances the norms of each row and column
+// (Parlett and Reinsch, "Balancing a matrix for calculation of eigenvalues and eigenvectors",
+// Numer. Math. 13, 1969; powers of 2, so the scaling itself is exact). A stiff connection makes
+// [0 I; -M^-1 K, ...] badly unbalanced (k / m = 8e7 / s^2 beside 1): scaling and squaring then
+// leaves errors of eps ||exp(a)|| in every entry, 1e-8 relative in the small ones, which a stiff
+// stop's contacts accumulate.
+Eigen::MatrixXd BalancedExp(Eigen::MatrixXd a) {
+  const int m = static_cast<int>(a.rows());
+  Eigen::VectorXd d = Eigen::VectorXd::Ones(m);
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (int i = 0; i < m; ++i) {
+      const double c = a.col(i).lpNorm<1>() - std::abs(a(i, i));
+      const double r = a.row(i).lpNorm<1>() - std::abs(a(i, i));
+      if (c == 0.0 || r == 0.0) continue;
+      double f = 1.0;
+      double cs = c, rs = r;
+      while (cs < rs / 2.0) {
+        cs *= 2.0;
+        rs /= 2.0;
+        f *= 2.0;
+      }
+      while (cs >= rs * 2.0) {
+        cs /= 2.0;
+        rs *= 2.0;
+        f /= 2.0;
+      }
+      if (cs + rs >= 0.95 * (c + r)) continue;
+      changed = true;
+      d[i] *= f;
+      a.row(i) /= f;
+      a.col(i) *= f;
+    }
+  }
+  Eigen::MatrixXd e = a.exp();
+  for (int i = 0; i < m; ++i) {
+    e.row(i) *= d[i];
+    e.col(i) /= d[i];
+  }
+  return e;
+}
+
+}  // namespace
+
+LinearSystem LinearisedSystem(const DynamicModel& model) {
   const int n = model.num_dofs();
-  const int ni = inputs_;
+  const int ni = model.num_inputs();
   // Input coupling: the forces a unit input displacement / rate puts on the DOFs.
-  Eigen::MatrixXd ku = Eigen::MatrixXd::Zero(n, ni);
-  Eigen::MatrixXd cu = Eigen::MatrixXd::Zero(n, ni);
+  LinearSystem system{model.Stiffness(), model.Damping(), Eigen::MatrixXd::Zero(n, ni),
+                      Eigen::MatrixXd::Zero(n, ni), {}};
   for (const ModelConnection& c : model.connections()) {
     const Linearisation l = c.forces.Linearise();
     const Eigen::Map<const Eigen::VectorXd> a(c.dof.data(), n);
     const Eigen::Map<const Eigen::VectorXd> b(c.input.data(), ni);
-    ku.noalias() += l.stiffness * a * b.transpose();
-    cu.noalias() += l.damping * a * b.transpose();
+    system.input_stiffness.noalias() += l.stiffness * a * b.transpose();
+    system.input_damping.noalias() += l.damping * a * b.transpose();
   }
-  const Eigen::MatrixXd& minv = model.inverse_mass();
+  return system;
+}
 
-  // The augmented system [z; s] with s = [u; u'; u''; u'''] and s' = shift(s): its exponential
-  // carries the exact response to a cubic input in its top-right block.
-  const int m = size_ + 4 * ni;
+LinearStepper::LinearStepper(const DynamicModel& model, double h)
+    : LinearStepper(model.inverse_mass(), LinearisedSystem(model), h) {}
+
+LinearStepper::LinearStepper(const Eigen::MatrixXd& minv, const LinearSystem& system, double h)
+    : size_(2 * static_cast<int>(minv.rows())),
+      inputs_(static_cast<int>(system.input_stiffness.cols())),
+      cols_(size_ + 4 * inputs_ + (system.constant_force.size() > 0 ? 1 : 0)),
+      step_(static_cast<size_t>(size_) * cols_),
+      w_(cols_, 1.0) {
+  const int n = size_ / 2;
+  const int ni = inputs_;
+  // The augmented system [z; s; 1] with s = [u; u'; u''; u'''] and s' = shift(s): its
+  // exponential carries the exact response to a cubic input in its top-right block (and to the
+  // constant force in its last column).
+  const int m = cols_;
   Eigen::MatrixXd aug = Eigen::MatrixXd::Zero(m, m);
   aug.block(0, n, n, n).setIdentity();
-  aug.block(n, 0, n, n) = -minv * model.Stiffness();
-  aug.block(n, n, n, n) = -minv * model.Damping();
-  aug.block(n, size_, n, ni) = -minv * ku;
-  aug.block(n, size_ + ni, n, ni) = -minv * cu;
+  aug.block(n, 0, n, n) = -minv * system.stiffness;
+  aug.block(n, n, n, n) = -minv * system.damping;
+  aug.block(n, size_, n, ni) = -minv * system.input_stiffness;
+  aug.block(n, size_ + ni, n, ni) = -minv * system.input_damping;
   for (int k = 0; k < 3; ++k) {
     aug.block(size_ + k * ni, size_ + (k + 1) * ni, ni, ni).setIdentity();
   }
-  const Eigen::MatrixXd e = (aug * h).exp();
+  if (m > size_ + 4 * ni) aug.block(n, m - 1, n, 1) = minv * system.constant_force;
+  const Eigen::MatrixXd e = BalancedExp(aug * h);
 
   // s(0) of the cubic Hermite polynomial through (u0, u0') at 0 and (u1, u1') at h.
   Eigen::MatrixXd hermite = Eigen::MatrixXd::Zero(4 * ni, 4 * ni);
@@ -66,7 +123,8 @@ LinearStepper::LinearStepper(const DynamicModel& model, double h)
   set(3, 3, 6.0 / h2);
   Eigen::Map<Eigen::MatrixXd> step(step_.data(), size_, cols_);
   step.leftCols(size_) = e.topLeftCorner(size_, size_);
-  if (ni > 0) step.rightCols(4 * ni) = e.topRightCorner(size_, 4 * ni) * hermite;
+  if (ni > 0) step.middleCols(size_, 4 * ni) = e.block(0, size_, size_, 4 * ni) * hermite;
+  if (m > size_ + 4 * ni) step.rightCols(1) = e.topRightCorner(size_, 1);
 }
 
 namespace {

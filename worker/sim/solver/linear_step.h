@@ -19,6 +19,7 @@
 
 #include <vector>
 
+#include "Eigen/Core"
 #include "worker/sim/models/dynamic_model.h"
 
 namespace sprung::sim {
@@ -26,10 +27,23 @@ namespace sprung::sim {
 // True when every connection's force is k x + c v exactly and no element has a state.
 bool IsLinearModel(const DynamicModel& model);
 
+// A linear system in the model's coordinates, M q'' = -K q - C q' - Ku u - Cu u' + Q0: the
+// model's linearisation, or one regime of a piecewise-linear model (piecewise_step.h).
+struct LinearSystem {
+  Eigen::MatrixXd stiffness, damping;              // K, C (n x n)
+  Eigen::MatrixXd input_stiffness, input_damping;  // Ku, Cu (n x ni)
+  Eigen::VectorXd constant_force;                  // Q0 (n); empty: none
+};
+// K and C of the model's linearisation (DynamicModel::Stiffness, Damping), Ku and Cu likewise.
+LinearSystem LinearisedSystem(const DynamicModel& model);
+
 class LinearStepper {
  public:
   // REQUIRES: IsLinearModel(model), h > 0.
   LinearStepper(const DynamicModel& model, double h);
+  // The system's exact step of h under inverse mass `inverse_mass`; a constant force is one
+  // more column of the step, multiplied by 1. REQUIRES: h > 0.
+  LinearStepper(const Eigen::MatrixXd& inverse_mass, const LinearSystem& system, double h);
 
   // Advances z = [q; q'] (2n values) by h; u0, ud0 / u1, ud1 are the inputs and their rates at
   // the start / end of the step (num_inputs() values each). Does not allocate.
@@ -43,8 +57,8 @@ class LinearStepper {
  private:
   const int size_;    // 2n
   const int inputs_;  // ni
-  const int cols_;    // 2n + 4 ni
-  // [Phi G] column-major, multiplied by w = [z; u0; ud0; u1; ud1] in plain loops: at these
+  const int cols_;    // 2n + 4 ni, + 1 with a constant force
+  // [Phi G] column-major, multiplied by w = [z; u0; ud0; u1; ud1; 1] in plain loops: at these
   // sizes they run several times faster than a general dynamic-size product.
   std::vector<double> step_;
   std::vector<double> w_;

@@ -109,15 +109,20 @@ TEST(ExactSteps, AreUsedOnlyForLinearMemorylessModels) {
                         {{"polynomial_spring", "extra", {{"k1", 1e3}, {"k2", 0.0}, {"k3", 0.0}}}}}};
   EXPECT_FALSE(IsLinearModel(*BuildModel(cubic)));
 
+  // A stop of exponent 1 is piecewise linear (piecewise_step.h); a progressive one is neither.
+  EXPECT_EQ(PlanSteps(*BuildModel(stop), 1.0, 100.0, {}).method, Method::kExact);
+  ModelSpec progressive = testing::Spec("quarter_car");
+  progressive.connections = {{"suspension", false, {{"bump_stop", "stop", {{"exponent", 2.0}}}}}};
   SolverOptions exact;
   exact.method = Method::kExact;
   const ChannelDrive none{};
   const int outputs[] = {0};
   std::vector<std::vector<double>> r;
-  SimulationSummary s = Simulate(*BuildModel(stop), {&none, 1}, 1.0, 100.0, outputs, &r, exact);
+  SimulationSummary s =
+      Simulate(*BuildModel(progressive), {&none, 1}, 1.0, 100.0, outputs, &r, exact);
   EXPECT_EQ(s.termination, SimulationSummary::Termination::kUnsupported);
-  EXPECT_NE(s.message.find("linear model"), std::string::npos) << s.message;
-  EXPECT_EQ(PlanSteps(*BuildModel(stop), 1.0, 100.0, {}).method, Method::kRungeKutta4);
+  EXPECT_NE(s.message.find("piecewise-linear model"), std::string::npos) << s.message;
+  EXPECT_EQ(PlanSteps(*BuildModel(progressive), 1.0, 100.0, {}).method, Method::kRungeKutta4);
 }
 
 // One mass on a spring and a damper to ground, no input channel at all: each step from

@@ -14,6 +14,7 @@
 #include "worker/sim/solver/linear_outputs.h"
 #include "worker/sim/solver/linear_step.h"
 #include "worker/sim/solver/model_rhs.h"
+#include "worker/sim/solver/piecewise_step.h"
 
 namespace sprung::sim {
 namespace {
@@ -80,6 +81,16 @@ class FixedStepper {
     const End end = EndInputs(i, t + h);
     stepper.Step(start_u_, start_ud_, end.u, end.ud, y_.data());
     NextStart(i, t + h);
+  }
+
+  // The same for a piecewise-linear model (piecewise_step.h); false, with *why, when the step
+  // could not be completed.
+  bool StepPiecewise(std::int64_t i, double t, double h, PiecewiseStepper& stepper,
+                     std::string* why) {
+    const End end = EndInputs(i, t + h);
+    if (!stepper.Step(start_u_, start_ud_, end.u, end.ud, y_.data(), why)) return false;
+    NextStart(i, t + h);
+    return true;
   }
 
   const double* y() const { return y_.data(); }
@@ -207,8 +218,17 @@ StepPlan PlanSteps(const DynamicModel& model, double duration, double sample_rat
   auto other = [&] {
     return options.method == Method::kAdaptive ? StepPlan{Method::kAdaptive, 0.0} : rk4();
   };
-  if (options.method == Method::kAdaptive || !IsLinearModel(model)) return other();
+  if (options.method == Method::kAdaptive) return other();
   StepPlan exact{Method::kExact, StepsPerInterval(interval, options.hold_step)};
+  // A piecewise-linear model is stepped exactly between located switches: no truncation error
+  // at any stiffness of its pieces, where RK4 pays for the stiffest piece throughout. Not under
+  // kFixedStep: a fit that moves a stop's exponent off 1 would change method inside one finite
+  // difference.
+  if (!IsLinearModel(model)) {
+    const bool piecewise =
+        options.method != Method::kFixedStep && IsPiecewiseLinearModel(model);
+    return piecewise ? exact : other();
+  }
   if (options.method == Method::kExact) return exact;
   // Against RK4 at max_step, a bound on what the adaptive method costs on a linear model
   // whose fastest mode it must resolve (its steps depend on the candidate's values).
@@ -257,7 +277,14 @@ SimulationSummary IntegrateFixed(ModelRhs& rhs, const DynamicModel& model, std::
   }
   FixedStepper stepper(rhs, grid.get());
   std::optional<LinearStepper> exact;
-  if (plan.method == Method::kExact) exact.emplace(model, summary.step);
+  std::optional<PiecewiseStepper> piecewise;
+  if (plan.method == Method::kExact) {
+    if (IsLinearModel(model)) {
+      exact.emplace(model, summary.step);
+    } else {
+      piecewise.emplace(model, summary.step);
+    }
+  }
   sink(0.0, stepper.y(), stepper.u(), stepper.ud());
   std::string why;
   const double h = summary.step;
@@ -269,13 +296,21 @@ SimulationSummary IntegrateFixed(ModelRhs& rhs, const DynamicModel& model, std::
       const double t = static_cast<double>(i) * h;
       if (exact) {
         stepper.StepExact(i, t, h, *exact);
+      } else if (piecewise) {
+        if (!stepper.StepPiecewise(i, t, h, *piecewise, &why)) {
+          summary.termination = SimulationSummary::Termination::kTooManySteps;
+          summary.failure_time = t;
+          summary.message = absl::StrFormat("at t = %.6g s: %s", t, why);
+          summary.switches = piecewise->switches();
+          return summary;
+        }
       } else {
         stepper.Step(i, t, h);
       }
       ++summary.steps;
       // Exact steps are checked once per sample: a non-finite state stays so, and the steps
       // are cheap enough for the check to cost a fifth of them.
-      if ((!exact || s + 1 == per_sample) &&
+      if ((plan.method != Method::kExact || s + 1 == per_sample) &&
           rhs.Diverged(stepper.y(), options.max_displacement, &why)) {
         summary.termination = SimulationSummary::Termination::kDiverged;
         summary.failure_time = static_cast<double>(i + 1) * h;
@@ -287,6 +322,7 @@ SimulationSummary IntegrateFixed(ModelRhs& rhs, const DynamicModel& model, std::
     const double t = static_cast<double>(k) * interval;
     sink(t, stepper.y(), stepper.u(), stepper.ud());
   }
+  if (piecewise) summary.switches = piecewise->switches();
   return summary;
 }
 
@@ -300,13 +336,15 @@ SimulationSummary Simulate(const DynamicModel& model, std::span<const ChannelDri
   SPRUNG_CHECK(static_cast<int>(drives.size()) == model.num_inputs());
   SPRUNG_CHECK(duration > 0.0 && sample_rate > 0.0);
   records->assign(outputs.size(), {});
-  if (options.method == Method::kExact && !IsLinearModel(model)) {
+  if (options.method == Method::kExact && !IsLinearModel(model) &&
+      !IsPiecewiseLinearModel(model)) {
     SimulationSummary summary;
     summary.method = Method::kExact;
     summary.termination = SimulationSummary::Termination::kUnsupported;
     summary.message =
-        "the exact method needs a linear model: every element linear and without internal "
-        "states";
+        "the exact method needs a linear or piecewise-linear model: every element linear, or "
+        "affine between breaks (a stop of exponent 1, a dead band, a damper knee), and without "
+        "internal states";
     return summary;
   }
   const std::int64_t samples = NumSamples(duration, sample_rate);
@@ -316,7 +354,9 @@ SimulationSummary Simulate(const DynamicModel& model, std::span<const ChannelDri
   // Under exact steps the outputs are one matrix product (linear_outputs.h) per block of
   // samples, whose [z; u; u'] the sink collects.
   std::optional<LinearOutputs> linear;
-  if (plan.method == Method::kExact) linear = LinearOutputs::Probe(rhs, outputs);
+  if (plan.method == Method::kExact && IsLinearModel(model)) {
+    linear = LinearOutputs::Probe(rhs, outputs);
+  }
   constexpr std::int64_t kBlock = 1024;
   std::vector<double> block;
   std::int64_t in_block = 0;

@@ -1,7 +1,9 @@
 // The time-domain solver: integrates a DynamicModel driven by its input channels and samples
 // chosen outputs at a fixed rate. Three methods:
 //  - exact steps (linear_step.h) when every element is linear and memoryless: no truncation
-//    error, the input held as a cubic between steps of h <= hold_step;
+//    error, the input held as a cubic between steps of h <= hold_step; for a piecewise-linear
+//    model (stops of exponent 1, dead bands, damper knees: piecewise_step.h) the same between
+//    switches located to about 1e-15 of a step;
 //  - classic fourth-order Runge-Kutta at a fixed step for every other model: h <= max_step and
 //    h <= 2 pi / (steps_per_period * |lambda|max), lambda the eigenvalues of the linearised
 //    state matrix [0 I; -M^-1 K, -M^-1 C] and the elements' internal rates;
@@ -40,7 +42,7 @@ struct SolverOptions {
     // car), and step-control decisions flip between CPUs (docs/models.md, "Solver").
     kAuto,
     kRungeKutta4,  // fixed-step RK4 whatever the model
-    kExact,        // exact steps; a model that is not linear ends as kUnsupported
+    kExact,        // exact steps; a model not linear nor piecewise linear ends as kUnsupported
     kAdaptive,     // error-controlled Dormand-Prince 5(4) whatever the model
     kImplicit,     // error-controlled Rosenbrock-W ROS34PW2 (implicit_step.h), for stiff models
     // Exact steps for a linear model when they cost less than RK4, else RK4: results smooth in
@@ -108,6 +110,7 @@ struct SimulationSummary {
   // accepted steps in a row), so stability rather than accuracy limited the step.
   bool stiff = false;
   std::int64_t implicit_steps = 0;  // accepted implicit steps (kImplicit, or adaptive after stiff)
+  std::int64_t switches = 0;  // exact steps of a piecewise-linear model: located break crossings
   bool ok() const { return termination == Termination::kCompleted; }
 };
 
