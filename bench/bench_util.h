@@ -18,6 +18,7 @@ struct SuiteOptions {
   bool quick = false;  // smoke run: fewer repetitions, smaller problems
   int repetitions = 5;  // runs per figure; the median is reported
   std::string build_dir;
+  std::string models;  // accuracy section: only the cases whose label contains this
 };
 
 // Seconds of wall time that fn() takes.

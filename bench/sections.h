@@ -11,10 +11,11 @@ namespace sprung::bench {
 
 void RunSimulationSection(const SuiteOptions& options);
 void RunAccuracySection(const SuiteOptions& options);
-// The accuracy section's request for a built-in model: `seconds` of class C road at 20 m/s, outputs
-// at 1 kHz, the RMS of every output and three PSD bands of the first (the case whose evaluations
-// per second docs/performance.md sets a target for).
-v1::EvaluateRequest AccuracyTargetRequest(const std::string& topology, double seconds);
+// The accuracy section's request for `name`, a case label without its backticks (e.g.
+// "quarter_car + 3e9 N/m bump_stop") or a built-in model: `seconds` of class C road at 20 m/s,
+// outputs at 1 kHz, the RMS of every output and three PSD bands of the first (the cases whose
+// evaluations per second docs/performance.md sets a target for).
+v1::EvaluateRequest AccuracyTargetRequest(const std::string& name, double seconds);
 void RunServiceSection(const SuiteOptions& options);
 void RunCoordinatorSection(const SuiteOptions& options);
 void RunReplicaSection(const SuiteOptions& options);

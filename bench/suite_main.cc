@@ -2,6 +2,7 @@
 // block of docs/performance.md) to stdout, progress to stderr.
 //
 //   sprung_bench_suite [--quick] [--sections sim,accuracy,service,coordinator,replicas,storage,optimiser]
+//                      [--models LABEL_PART]  (accuracy: only the cases whose label contains it)
 //   sprung_bench_suite --profile-batches cached|uncached
 //   sprung_bench_suite --profile-model|--profile-target NAME COUNT
 // The second form is for callgrind (scripts/bench): four batches of four quarter-car
@@ -149,11 +150,13 @@ int main(int argc, char** argv) {
       return sprung::bench::PrintMetrics();
     } else if (arg == "--profile-batches" && i + 1 < argc) {
       return sprung::bench::ProfileBatches(std::string(argv[i + 1]) == "cached");
+    } else if (arg == "--models" && i + 1 < argc) {
+      options.models = argv[++i];
     } else if (arg == "--sections" && i + 1 < argc) {
       sections.clear();
       for (auto s : absl::StrSplit(argv[++i], ',')) sections.insert(std::string(s));
     } else {
-      std::cerr << "usage: sprung_bench_suite [--quick] [--sections sim,accuracy,service,coordinator,replicas,storage,optimiser]\n";
+      std::cerr << "usage: sprung_bench_suite [--quick] [--sections sim,accuracy,service,coordinator,replicas,storage,optimiser] [--models LABEL_PART]\n";
       return 2;
     }
   }

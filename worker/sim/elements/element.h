@@ -23,7 +23,8 @@ namespace sprung::sim {
 
 // A memoryless force that is affine between breakpoints of the deflection or of the rate: in
 // piece i, F = stiffness x + damping v + offset, for breaks[i - 1] <= s <= breaks[i] (s = x or
-// v by axis; the first and last pieces are unbounded). A model made only of such elements is
+// v by axis; the first and last pieces are unbounded), continuous across each break (the solver
+// switches pieces within about 1e-12 of a break). A model made only of such elements is
 // linear between the instants where some s crosses a break, and is stepped exactly with those
 // instants located (worker/sim/solver/piecewise_step.h).
 struct AffinePiece {

@@ -1,6 +1,7 @@
 // ForceElement::Pieces against Force for every registered element type: where a type says it is
 // piecewise affine (at its defaults, and with every exponent set to 1), each piece's
-// k x + c v + f must be its Force on both sides of every break, and the breaks must be ordered.
+// k x + c v + f must be its Force on both sides of every break, the breaks must be ordered and
+// the force continuous across them.
 #include <cmath>
 #include <optional>
 #include <string>
@@ -52,6 +53,17 @@ TEST(ElementPieces, ReproduceTheForceOfEveryPiecewiseAffineTypeOnBothSidesOfEach
       ASSERT_EQ(p->pieces.size(), p->breaks.size() + 1);
       for (size_t i = 1; i < p->breaks.size(); ++i) EXPECT_LT(p->breaks[i - 1], p->breaks[i]);
       const bool rate = p->axis == PiecewiseAffine::Axis::kRate;
+      // Continuous across every break, whatever the other variable.
+      for (size_t i = 0; i < p->breaks.size(); ++i) {
+        for (double other : {-0.3, 0.0, 0.2}) {
+          const double x = rate ? other : p->breaks[i], v = rate ? p->breaks[i] : other;
+          const AffinePiece &below = p->pieces[i], &above = p->pieces[i + 1];
+          EXPECT_NEAR(below.stiffness * x + below.damping * v + below.offset,
+                      above.stiffness * x + above.damping * v + above.offset,
+                      1e-9 * (std::abs(e->Force(x, v, nullptr)) + 1.0))
+              << "break " << p->breaks[i];
+        }
+      }
       for (double s : Probes(*p)) {
         for (double other : {-0.3, 0.0, 0.2}) {
           const double x = rate ? other : s, v = rate ? s : other;

@@ -39,10 +39,18 @@ struct PiecewiseStepper::Switch {
   int connection = 0;
   Eigen::VectorXd a, b;  // the connection's DOF and input coefficients
   bool rate() const { return pieces.axis == PiecewiseAffine::Axis::kRate; }
-  double Lower(int piece) const { return piece == 0 ? -kInf : pieces.breaks[piece - 1]; }
-  double Upper(int piece) const {
-    return piece == static_cast<int>(pieces.breaks.size()) ? kInf : pieces.breaks[piece];
+  // A piece's ends, widened by a hysteresis of 1e-13 + 1e-12 |break| (m or m/s): a motion
+  // that touches a break tangentially would otherwise cross it back and forth on rounding noise
+  // (about 1e-17) without end. The force is continuous at the break, so switching that much
+  // later changes it by k times the band (3e-4 N for a 3e9 N/m stop).
+  double Lower(int piece) const {
+    return piece == 0 ? -kInf : Widen(pieces.breaks[piece - 1], -1.0);
   }
+  double Upper(int piece) const {
+    return piece == static_cast<int>(pieces.breaks.size()) ? kInf
+                                                           : Widen(pieces.breaks[piece], 1.0);
+  }
+  static double Widen(double b, double side) { return b + side * (1e-13 + 1e-12 * std::abs(b)); }
 };
 
 // The linear system of one combination of pieces.
@@ -54,6 +62,7 @@ struct PiecewiseStepper::Regime {
   Eigen::MatrixXd bu, bd;
   Eigen::VectorXd f;
   Eigen::MatrixXd taylor;  // scratch: z^(k)(t) / k!, one column per term
+  int terms = 0;           // the expansion's highest power
 };
 
 // The step's input: u(tau) = c0 + c1 tau + c2 tau^2 + c3 tau^3 per channel, the cubic Hermite
@@ -201,29 +210,47 @@ void PiecewiseStepper::Value(int i, const Regime& r, const Eigen::VectorXd& z, d
   *sd = acc + input_rate;
 }
 
-void PiecewiseStepper::Expand(Regime& r, const Eigen::VectorXd& za, double ta) const {
+void PiecewiseStepper::Expand(Regime& r, const Eigen::VectorXd& za, double ta, double span) const {
+  // As few terms as leave (|lambda| span)^K / K! below 1e-18.
+  const double x = r.rate * span;
+  int terms = 1;
+  for (double term = x; terms < kTaylorTerms && term > 1e-18; term *= x / (terms + 1)) ++terms;
+  r.terms = terms;
   // e_{k+1} = (A e_k + (Bu u^(k) + Bd u^(k+1)) / k! + [k == 0] f) / (k + 1), e_0 = z(ta).
-  r.taylor.col(0) = za;
+  const int size = 2 * n_;
+  double* e = r.taylor.data();
+  const double* a = r.a.data();  // column-major
+  for (int i = 0; i < size; ++i) e[i] = za[i];
   double factorial = 1.0;  // k!
-  for (int k = 0; k < kTaylorTerms; ++k) {
-    auto next = r.taylor.col(k + 1);
-    next.noalias() = r.a * r.taylor.col(k);
+  for (int k = 0; k < terms; ++k) {
+    const double* ek = e + k * size;
+    double* next = e + (k + 1) * size;
+    for (int i = 0; i < size; ++i) next[i] = k == 0 ? r.f[i] : 0.0;
+    for (int j = 0; j < size; ++j) {
+      const double w = ek[j];
+      if (w == 0.0) continue;
+      for (int i = 0; i < size; ++i) next[i] += a[j * size + i] * w;
+    }
     if (k <= 3) {
       for (int j = 0; j < ni_; ++j) {
-        const double u = hold_->At(j, k, ta), ud = hold_->At(j, k + 1, ta);
-        if (u != 0.0) next += r.bu.col(j) * (u / factorial);
-        if (ud != 0.0) next += r.bd.col(j) * (ud / factorial);
+        const double u = hold_->At(j, k, ta) / factorial, ud = hold_->At(j, k + 1, ta) / factorial;
+        for (int i = n_; i < size; ++i) next[i] += r.bu(i, j) * u + r.bd(i, j) * ud;
       }
     }
-    if (k == 0) next += r.f;
-    next /= static_cast<double>(k + 1);
+    const double scale = 1.0 / static_cast<double>(k + 1);
+    for (int i = 0; i < size; ++i) next[i] *= scale;
     factorial *= static_cast<double>(k + 1);
   }
 }
 
 void PiecewiseStepper::Evaluate(const Regime& r, double dt, Eigen::VectorXd* out) const {
-  *out = r.taylor.col(kTaylorTerms);
-  for (int k = kTaylorTerms - 1; k >= 0; --k) *out = *out * dt + r.taylor.col(k);
+  const int size = 2 * n_;
+  const double* e = r.taylor.data();
+  double* o = out->data();
+  for (int i = 0; i < size; ++i) o[i] = e[r.terms * size + i];
+  for (int k = r.terms - 1; k >= 0; --k) {
+    for (int i = 0; i < size; ++i) o[i] = o[i] * dt + e[k * size + i];
+  }
 }
 
 bool PiecewiseStepper::FindCrossing(Regime& r, const Eigen::VectorXd& za, double ta,
@@ -270,7 +297,7 @@ bool PiecewiseStepper::FindCrossing(Regime& r, const Eigen::VectorXd& za, double
       if (direction == 0) continue;
       // Confirmed on the exact motion, or a false alarm of the cubic.
       if (!expanded) {
-        Expand(r, za, ta);
+        Expand(r, za, ta, width);
         expanded = true;
       }
       hi = ta + first * width;
@@ -280,7 +307,7 @@ bool PiecewiseStepper::FindCrossing(Regime& r, const Eigen::VectorXd& za, double
       if (!(direction > 0 ? s > upper : s < lower)) continue;
     }
     if (!expanded) {
-      Expand(r, za, ta);
+      Expand(r, za, ta, width);
       expanded = true;
     }
     const double tau = Locate(r, i, direction, ta, hi);
@@ -293,31 +320,42 @@ bool PiecewiseStepper::FindCrossing(Regime& r, const Eigen::VectorXd& za, double
 double PiecewiseStepper::Locate(const Regime& r, int i, int direction, double ta, double hi) {
   const Switch& sw = switches_list_[i];
   const double level = direction > 0 ? sw.Upper(pieces_[i]) : sw.Lower(pieces_[i]);
-  // g > 0 beyond the break.
-  auto g = [&](double t) {
+  // g > 0 beyond the break, and its rate.
+  auto g = [&](double t, double* rate) {
     Evaluate(r, t - ta, &zc_);
     double s, sd;
     Value(i, r, zc_, t, &s, &sd);
+    *rate = direction > 0 ? sd : -sd;
     return direction > 0 ? s - level : level - s;
   };
-  double lo = ta, glo = g(lo), ghi = g(hi);
+  double rate;
+  double lo = ta, glo = g(lo, &rate), ghi = g(hi, &rate);
   if (glo >= 0.0) return lo;
-  int side = 0;  // the end the last iterate replaced: Illinois halves the other's value
-  for (int it = 0; it < 200 && hi - lo > 1e-15 * h_; ++it) {
-    double t = (lo * ghi - hi * glo) / (ghi - glo);
-    if (!(t > lo && t < hi)) t = 0.5 * (lo + hi);
-    const double gt = g(t);
+  // Newton on the exact g' inside the bracket [lo, hi] (g(lo) <= 0 < g(hi)), a secant step
+  // where Newton would leave it, a bisection where the bracket stops shrinking.
+  const double tolerance = 1e-14 * h_;
+  double t = (lo * ghi - hi * glo) / (ghi - glo);
+  for (int it = 0; it < 100 && hi - lo > tolerance; ++it) {
+    if (!(t > lo && t < hi) || (it % 8 == 7)) t = 0.5 * (lo + hi);
+    const double width = hi - lo;
+    const double gt = g(t, &rate);
     if (gt > 0.0) {
       hi = t;
       ghi = gt;
-      if (side == 1) glo *= 0.5;
-      side = 1;
     } else {
       lo = t;
       glo = gt;
-      if (side == -1) ghi *= 0.5;
-      side = -1;
     }
+    double next = rate != 0.0 ? t - gt / rate : lo - 1.0;
+    if (!(next > lo && next < hi)) next = (lo * ghi - hi * glo) / (ghi - glo);
+    if (std::abs(next - t) <= tolerance) {
+      // Converged: step just beyond the root, to the side where g > 0.
+      const double beyond = std::min(hi, std::max(next, t) + tolerance);
+      if (beyond < hi && g(beyond, &rate) > 0.0) return beyond;
+      lo = std::max(lo, std::min(next, t));
+      if (hi - width == lo) break;
+    }
+    t = next;
   }
   return hi;
 }
@@ -349,26 +387,6 @@ bool PiecewiseStepper::Switched(const Crossing& c, int* budget, std::string* why
   return false;
 }
 
-bool PiecewiseStepper::FinishStep(Eigen::VectorXd* z, double t, int* budget, std::string* why) {
-  while (t < h_) {
-    Regime& r = Current();
-    const double tb = r.rate > 0.0 ? std::min(h_, t + kPhase / r.rate) : h_;
-    Expand(r, *z, t);
-    Evaluate(r, tb - t, &zb_);
-    Crossing c;
-    if (FindCrossing(r, *z, t, zb_, tb, true, &c)) {
-      Evaluate(r, c.time - t, &zc_);
-      *z = zc_;
-      t = c.time;
-      if (!Switched(c, budget, why)) return false;
-      continue;
-    }
-    *z = zb_;
-    t = tb;
-  }
-  return true;
-}
-
 bool PiecewiseStepper::Step(const double* u0, const double* ud0, const double* u1,
                             const double* ud1, double* z, std::string* why) {
   hold_->Set(u0, ud0, u1, ud1, h_);
@@ -376,32 +394,47 @@ bool PiecewiseStepper::Step(const double* u0, const double* ud0, const double* u
   za_ = state;
   if (!chosen_) ChoosePieces(za_);
   int budget = kMaxSwitchesPerStep;
-  Regime& r = Current();
-  const int m = r.substeps;
-  const double delta = h_ / m;
   double* ua = sub_u_.data();
   double* uda = ua + ni_;
   double* ub = uda + ni_;
   double* udb = ub + ni_;
-  for (int k = 0; k < m; ++k) {
-    const double ta = k * delta, tb = k + 1 == m ? h_ : (k + 1) * delta;
-    for (int j = 0; j < ni_; ++j) {
-      ua[j] = k == 0 ? u0[j] : hold_->At(j, 0, ta);
-      uda[j] = k == 0 ? ud0[j] : hold_->At(j, 1, ta);
-      ub[j] = k + 1 == m ? u1[j] : hold_->At(j, 0, tb);
-      udb[j] = k + 1 == m ? ud1[j] : hold_->At(j, 1, tb);
+  // Sub-step k of the current regime spans [k h / m, (k + 1) h / m]. On that grid a sub-step
+  // is one exact product; from a switch to the next grid point, a Taylor piece.
+  double t = 0.0;
+  int k = 0;  // the sub-step that starts at or contains t
+  bool on_grid = true;
+  while (t < h_) {
+    Regime& r = Current();
+    const int m = r.substeps;
+    const double delta = h_ / m;
+    if (!on_grid) k = std::min(m - 1, static_cast<int>(t / delta));
+    const double tb = k + 1 == m ? h_ : (k + 1) * delta;
+    if (on_grid) {
+      for (int j = 0; j < ni_; ++j) {
+        ua[j] = k == 0 ? u0[j] : hold_->At(j, 0, t);
+        uda[j] = k == 0 ? ud0[j] : hold_->At(j, 1, t);
+        ub[j] = k + 1 == m ? u1[j] : hold_->At(j, 0, tb);
+        udb[j] = k + 1 == m ? ud1[j] : hold_->At(j, 1, tb);
+      }
+      zb_ = za_;
+      r.sub->Step(ua, uda, ub, udb, zb_.data());
+    } else {
+      Expand(r, za_, t, tb - t);
+      Evaluate(r, tb - t, &zb_);
     }
-    zb_ = za_;
-    r.sub->Step(ua, uda, ub, udb, zb_.data());
     Crossing c;
-    if (FindCrossing(r, za_, ta, zb_, tb, false, &c)) {
-      Evaluate(r, c.time - ta, &zc_);
+    if (FindCrossing(r, za_, t, zb_, tb, !on_grid, &c)) {
+      Evaluate(r, c.time - t, &zc_);
       za_ = zc_;
-      if (!Switched(c, &budget, why) || !FinishStep(&za_, c.time, &budget, why)) return false;
-      state = za_;
-      return true;
+      t = c.time;
+      on_grid = false;
+      if (!Switched(c, &budget, why)) return false;
+      continue;
     }
     za_ = zb_;
+    t = tb;
+    ++k;
+    on_grid = true;
   }
   state = za_;
   return true;

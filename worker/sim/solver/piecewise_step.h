@@ -13,10 +13,12 @@
 //    ends through the cubic Hermite polynomial of s and s' (a graze that enters and leaves a
 //    piece within one step is found there and confirmed exactly);
 //  - a crossing is located to about 1e-15 of the step by the Illinois method on the regime's
-//    Taylor series about the sub-step's start (20 terms at |lambda| tau <= 1/2: truncation
-//    below 1e-20), the state is carried to that instant, the piece changes, and the rest of
-//    the step runs in the new regime by Taylor pieces of at most 1/(2 |lambda|), checked the
-//    same way.
+//    Taylor series about the sub-step's start (at most 20 terms, as many as leave
+//    (|lambda| tau)^K / K! < 1e-18), the state is carried to that instant and the piece
+//    changes; a Taylor piece takes the new regime to its next sub-step boundary, and exact
+//    sub-steps go on from there, all checked the same way.
+// A piece's ends are widened by 1e-13 + 1e-12 |break| (hysteresis), so that a motion touching a
+// break tangentially does not switch on rounding noise without end.
 // So the only error is the input's cubic hold, as for linear models, whatever the stiffness of
 // a piece: the stiff-stop case of docs/performance.md needs no implicit method.
 //
@@ -79,9 +81,9 @@ class PiecewiseStepper {
   // s and s' of switch i at state z and local time tau, in regime r.
   void Value(int i, const Regime& r, const Eigen::VectorXd& z, double tau, double* s,
              double* sd) const;
-  // The Taylor coefficients of the motion in r from za at local time ta (into r.taylor), and
-  // the state dt later.
-  void Expand(Regime& r, const Eigen::VectorXd& za, double ta) const;
+  // The Taylor coefficients of the motion in r from za at local time ta (into r.taylor), with
+  // as many terms as dt <= span needs, and the state dt later.
+  void Expand(Regime& r, const Eigen::VectorXd& za, double ta, double span) const;
   void Evaluate(const Regime& r, double dt, Eigen::VectorXd* out) const;
   // The earliest crossing of the motion in r from za at ta to zb at tb; `expanded`: r.taylor
   // already holds the expansion about (za, ta).
@@ -91,8 +93,6 @@ class PiecewiseStepper {
   double Locate(const Regime& r, int i, int direction, double ta, double hi);
   // Moves the switch to its next piece; false, with *why, once the step's budget is spent.
   bool Switched(const Crossing& c, int* budget, std::string* why);
-  // From z at local time t to the step's end, by Taylor pieces, switching as needed.
-  bool FinishStep(Eigen::VectorXd* z, double t, int* budget, std::string* why);
 
   const DynamicModel& model_;
   const double h_;
