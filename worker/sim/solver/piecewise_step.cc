@@ -116,6 +116,9 @@ PiecewiseStepper::PiecewiseStepper(const DynamicModel& model, double h)
   za_.resize(2 * n_);
   zb_.resize(2 * n_);
   zc_.resize(2 * n_);
+  start_values_.assign(2 * switches_list_.size(), 0.0);
+  last_u_.assign(2 * static_cast<size_t>(ni_), 0.0);
+  end_values_.assign(2 * switches_list_.size(), 0.0);
   hold_ = std::make_unique<Hold>();
   for (auto* c : {&hold_->c0, &hold_->c1, &hold_->c2, &hold_->c3}) c->assign(ni_, 0.0);
   sub_u_.assign(4 * static_cast<size_t>(ni_), 0.0);
@@ -183,7 +186,7 @@ PiecewiseStepper::Regime& PiecewiseStepper::Current() {
 void PiecewiseStepper::Value(int i, const Regime& r, const Eigen::VectorXd& z, double tau,
                              double* s, double* sd) const {
   const Switch& sw = switches_list_[i];
-  const Eigen::Ref<const Eigen::VectorXd> q = z.head(n_), qd = z.tail(n_);
+  const Eigen::Ref<const Eigen::VectorXd> qd = z.tail(n_);
   double input = 0.0, input_rate = 0.0;
   const int k = sw.rate() ? 1 : 0;
   for (int j = 0; j < ni_; ++j) {
@@ -192,8 +195,13 @@ void PiecewiseStepper::Value(int i, const Regime& r, const Eigen::VectorXd& z, d
     input_rate += sw.b[j] * hold_->At(j, k + 1, tau);
   }
   if (!sw.rate()) {
-    *s = sw.a.dot(q) + input;
-    *sd = sw.a.dot(qd) + input_rate;
+    double x = input, v = input_rate;
+    for (int row = 0; row < n_; ++row) {
+      x += sw.a[row] * z[row];
+      v += sw.a[row] * z[n_ + row];
+    }
+    *s = x;
+    *sd = v;
     return;
   }
   // s' = a q'' + b u'', q'' from the regime's equations.
@@ -262,8 +270,15 @@ bool PiecewiseStepper::FindCrossing(Regime& r, const Eigen::VectorXd& za, double
     const Switch& sw = switches_list_[i];
     const double lower = sw.Lower(pieces_[i]), upper = sw.Upper(pieces_[i]);
     double sa, sda, sb, sdb;
-    Value(i, r, za, ta, &sa, &sda);
+    if (start_known_) {
+      sa = start_values_[2 * i];
+      sda = start_values_[2 * i + 1];
+    } else {
+      Value(i, r, za, ta, &sa, &sda);
+    }
     Value(i, r, zb, tb, &sb, &sdb);
+    end_values_[2 * i] = sb;
+    end_values_[2 * i + 1] = sdb;
     int direction = sb > upper ? 1 : sb < lower ? -1 : 0;
     double hi = tb;
     if (direction == 0) {
@@ -400,6 +415,11 @@ bool PiecewiseStepper::Step(const double* u0, const double* ud0, const double* u
   double* udb = ub + ni_;
   // Sub-step k of the current regime spans [k h / m, (k + 1) h / m]. On that grid a sub-step
   // is one exact product; from a switch to the next grid point, a Taylor piece.
+  // The last step's end values hold at this start unless an input jumped in between.
+  start_known_ = start_known_ && std::equal(u0, u0 + ni_, last_u_.begin()) &&
+                 std::equal(ud0, ud0 + ni_, last_u_.begin() + ni_);
+  std::copy(u1, u1 + ni_, last_u_.begin());
+  std::copy(ud1, ud1 + ni_, last_u_.begin() + ni_);
   double t = 0.0;
   int k = 0;  // the sub-step that starts at or contains t
   bool on_grid = true;
@@ -428,9 +448,13 @@ bool PiecewiseStepper::Step(const double* u0, const double* ud0, const double* u
       za_ = zc_;
       t = c.time;
       on_grid = false;
+      start_known_ = false;
       if (!Switched(c, &budget, why)) return false;
       continue;
     }
+    // The end's switching values are the next sub-step's start values (same regime).
+    std::swap(start_values_, end_values_);
+    start_known_ = true;
     za_ = zb_;
     t = tb;
     ++k;

@@ -105,6 +105,11 @@ class PiecewiseStepper {
   std::unique_ptr<Hold> hold_;
   std::vector<double> sub_u_;     // a sub-step's end inputs
   Eigen::VectorXd za_, zb_, zc_;  // scratch states
+  // (s, s') of every switch at the checked interval's start and end; the start's are known
+  // when the previous interval of the same regime ended there.
+  std::vector<double> start_values_, end_values_;
+  bool start_known_ = false;
+  std::vector<double> last_u_;  // the last step's end inputs (u1, ud1)
 };
 
 }  // namespace sprung::sim
