@@ -37,7 +37,8 @@ namespace sprung::sim {
 
 struct SolverOptions {
   enum class Method {
-    // Today the same as kFixedStep. Adaptive steps are not the default yet: without event
+    // kFixedStep, and exact steps with located switches for a piecewise-linear model (which
+    // kFixedStep leaves to RK4). Adaptive steps are not the default yet: without event
     // location a Berg friction reset lands on a step end (4e-5 metric error on the top-mount
     // car), and step-control decisions flip between CPUs (docs/models.md, "Solver").
     kAuto,
