@@ -14,7 +14,7 @@ add_executable(sprung_bench_suite suite_main.cc bench_util.cc line_process.cc si
   coordinator_bench.cc replicas_bench.cc storage_bench.cc optimiser_bench.cc)
 target_link_libraries(sprung_bench_suite PRIVATE sprung_worker_service sprung_grpc_evaluator
   sprung_in_process_evaluator sprung_study sprung_storage_postgres sprung_storage_memory
-  sprung_pg_testing sprung_test_support
+  sprung_pg_testing sprung_test_support sprung_reliability_support
   sprung_cli_client sprung_coordinator_service sprung_bayesian GTest::gtest
   nlohmann_json::nlohmann_json)
 target_compile_definitions(sprung_bench_suite PRIVATE

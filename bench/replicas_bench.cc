@@ -15,6 +15,7 @@
 #include "cli/client/studies_client.h"
 #include "storage/postgres/testing/local_postgres.h"
 #include "tests/support/coordinator_process.h"
+#include "tests/support/reliability/study_checks.h"
 #include "tests/support/worker_process.h"
 
 namespace sprung::bench {
@@ -24,24 +25,8 @@ constexpr int kVariables = 30;
 constexpr int kWorkers = 3;
 
 v1::StudySpec Zdt1Spec(int seed, int population, int generations) {
-  v1::StudySpec spec;
-  spec.set_name(absl::StrCat("zdt1-", seed));
-  spec.mutable_model()->set_topology("zdt1");
-  (*spec.mutable_model()->mutable_parameters())["n"] = kVariables;
-  for (int i = 1; i <= kVariables; ++i) {
-    auto* v = spec.add_variables();
-    v->set_name(absl::StrCat("x", i));
-    v->set_lower(0);
-    v->set_upper(1);
-  }
-  for (const char* f : {"f1", "f2"}) {
-    auto* o = spec.add_objectives();
-    o->set_name(f);
-    o->mutable_metric()->set_output(f);
-    o->mutable_metric()->set_kind("value");
-  }
-  spec.mutable_algorithm()->mutable_nsga2()->set_population_size(population);
-  spec.mutable_algorithm()->mutable_nsga2()->set_generations(generations);
+  v1::StudySpec spec =
+      testing::ZdtStudy(absl::StrCat("zdt1-", seed), population, generations, kVariables);
   spec.set_seed(seed);
   spec.set_batch_size(64);
   return spec;

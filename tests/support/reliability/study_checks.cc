@@ -21,12 +21,13 @@ absl::StatusOr<v1::StudySpec> QuarterCarStudy(int generations, double seconds) {
   return spec;
 }
 
-v1::StudySpec ZdtStudy(const std::string& name, int population, int generations) {
+v1::StudySpec ZdtStudy(const std::string& name, int population, int generations,
+                       int variables) {
   v1::StudySpec spec;
   spec.set_name(name);
   spec.mutable_model()->set_topology("zdt1");
-  (*spec.mutable_model()->mutable_parameters())["n"] = 3;
-  for (int i = 1; i <= 3; ++i) {
+  (*spec.mutable_model()->mutable_parameters())["n"] = variables;
+  for (int i = 1; i <= variables; ++i) {
     auto* v = spec.add_variables();
     v->set_name(absl::StrCat("x", i));
     v->set_lower(0);

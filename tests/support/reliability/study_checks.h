@@ -27,9 +27,11 @@ namespace sprung::testing {
 // few milliseconds and a study a few seconds on two single-threaded workers.
 absl::StatusOr<v1::StudySpec> QuarterCarStudy(int generations, double seconds = 2.0);
 
-// ZDT1 with three variables, NSGA-II of `population` for `generations`: a study whose
-// evaluations cost microseconds, so what a test measures is the coordinator, not the model.
-v1::StudySpec ZdtStudy(const std::string& name, int population, int generations);
+// ZDT1 with `variables` variables (3 unless told), NSGA-II of `population` for `generations`: a
+// study whose evaluations cost microseconds, so what a test measures is the coordinator, not
+// the model.
+v1::StudySpec ZdtStudy(const std::string& name, int population, int generations,
+                       int variables = 3);
 
 // Polls GetStudy every 20 ms until `done` holds; returns that study. DEADLINE_EXCEEDED
 // (naming the last state and message) after `timeout`; a GetStudy error ends the wait.
