@@ -48,14 +48,21 @@ USER 10001:10001
 FROM debian:bookworm AS build
 WORKDIR /src
 COPY scripts/packages.txt scripts/packages.txt
+# Extra CAs of the build's network (deploy/build-ca/README.md), for this stage only.
+COPY deploy/build-ca/ /usr/local/share/ca-certificates/sprung-build/
+ENV NODE_EXTRA_CA_CERTS=/etc/ssl/certs/ca-certificates.crt
 RUN apt-get update \
+ && apt-get install -y --no-install-recommends ca-certificates \
+ && update-ca-certificates \
  && grep -v '^\s*#' scripts/packages.txt | sed '/^\s*$/d' \
     | xargs apt-get install -y --no-install-recommends \
  && (command -v npm || apt-get install -y --no-install-recommends npm) \
  && rm -rf /var/lib/apt/lists/*
 COPY . .
+# The dashboard first: its download fails in seconds where the C++ compile takes minutes.
 RUN cmake -S . -B /build -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=OFF \
- && cmake --build /build -j"$(nproc)" --target sprung-worker sprung-coordinator sprung sprung_web \
+ && cmake --build /build --target sprung_web
+RUN cmake --build /build -j"$(nproc)" --target sprung-worker sprung-coordinator sprung \
  && strip /build/worker/sprung-worker /build/coordinator/sprung-coordinator /build/cli/sprung
 
 FROM runtime AS worker
