@@ -26,7 +26,8 @@ double CpuSeconds(const std::function<void()>& fn) {
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &a);
   fn();
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &b);
-  return static_cast<double>(b.tv_sec - a.tv_sec) + 1e-9 * static_cast<double>(b.tv_nsec - a.tv_nsec);
+  return static_cast<double>(b.tv_sec - a.tv_sec) +
+         1e-9 * static_cast<double>(b.tv_nsec - a.tv_nsec);
 }
 
 double Median(std::vector<double> values) {
@@ -113,6 +114,17 @@ v1::EvaluateRequest RoadRequest(const std::string& topology, double duration, do
 }
 
 void Progress(const std::string& line) { std::cerr << "[bench] " << line << std::endl; }
+
+absl::StatusOr<LocalWorkers> StartLocalWorkers(int count) {
+  LocalWorkers workers;
+  for (int i = 0; i < count; ++i) {
+    auto started = testing::WorkerProcess::Start({});
+    if (!started.ok()) return started.status();
+    workers.addresses.push_back((*started)->address());
+    workers.processes.push_back(*std::move(started));
+  }
+  return workers;
+}
 
 absl::StatusOr<nlohmann::json> RunJsonCommand(const std::string& command) {
   FILE* pipe = popen(command.c_str(), "r");

@@ -5,12 +5,14 @@
 
 #include <chrono>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "absl/status/statusor.h"
 #include "nlohmann/json.hpp"
 #include "sprung/v1/simulator.pb.h"
+#include "tests/support/worker_process.h"
 
 namespace sprung::bench {
 
@@ -55,6 +57,14 @@ v1::EvaluateRequest RoadRequest(const std::string& topology, double duration, do
 // Runs a shell command and parses what it prints as JSON (the Python comparisons print one
 // document). INTERNAL when it cannot run, exits non-zero or prints something else.
 absl::StatusOr<nlohmann::json> RunJsonCommand(const std::string& command);
+
+// `count` sprung-worker processes on loopback at their default options, and their addresses;
+// the workers stop when the value is destroyed.
+struct LocalWorkers {
+  std::vector<std::unique_ptr<testing::WorkerProcess>> processes;
+  std::vector<std::string> addresses;
+};
+absl::StatusOr<LocalWorkers> StartLocalWorkers(int count);
 
 // One line a human reads while the suite runs (stderr, so stdout stays Markdown).
 void Progress(const std::string& line);

@@ -98,17 +98,13 @@ void RunCoordinatorSection(const SuiteOptions& options) {
     return;
   }
   const int workers = 3;
-  coordinator::GrpcEvaluatorOptions grpc_options;
-  std::vector<std::unique_ptr<testing::WorkerProcess>> processes;
-  for (int i = 0; i < workers; ++i) {
-    auto started = testing::WorkerProcess::Start({});
-    if (!started.ok()) {
-      std::cout << "Skipped: " << started.status() << "\n\n";
-      return;
-    }
-    grpc_options.targets.push_back((*started)->address());
-    processes.push_back(*std::move(started));
+  auto started = StartLocalWorkers(workers);
+  if (!started.ok()) {
+    std::cout << "Skipped: " << started.status() << "\n\n";
+    return;
   }
+  coordinator::GrpcEvaluatorOptions grpc_options;
+  grpc_options.targets = started->addresses;
   auto grpc = coordinator::GrpcEvaluator::Create(grpc_options);
   if (!grpc.ok()) {
     std::cout << "Skipped: " << grpc.status() << "\n\n";

@@ -34,8 +34,8 @@ v1::StudySpec Zdt1Spec(int seed, int population, int generations) {
 
 // Stored evaluations per second over all studies, from the first submission to the last
 // completion; NAN when a study did not complete.
-double RunReplicas(pgtest::LocalPostgres& pg, const std::vector<std::string>& workers,
-                   int replicas, int population, int generations) {
+double RunReplicas(pgtest::LocalPostgres& pg, const std::vector<std::string>& workers, int replicas,
+                   int population, int generations) {
   auto db = pg.CreateUniqueDatabase(absl::StrCat("replicas", replicas));
   if (!db.ok()) return NAN;
   std::vector<std::unique_ptr<testing::CoordinatorProcess>> coordinators;
@@ -88,16 +88,10 @@ void RunReplicaSection(const SuiteOptions& options) {
     std::cout << "Skipped: no local PostgreSQL (" << pg.status() << ").\n\n";
     return;
   }
-  std::vector<std::unique_ptr<testing::WorkerProcess>> processes;
-  std::vector<std::string> workers;
-  for (int i = 0; i < kWorkers; ++i) {
-    auto started = testing::WorkerProcess::Start({});
-    if (!started.ok()) {
-      std::cout << "Skipped: " << started.status() << "\n\n";
-      return;
-    }
-    workers.push_back((*started)->address());
-    processes.push_back(*std::move(started));
+  auto workers = StartLocalWorkers(kWorkers);
+  if (!workers.ok()) {
+    std::cout << "Skipped: " << workers.status() << "\n\n";
+    return;
   }
   const int population = options.quick ? 100 : 200;
   const int generations = options.quick ? 10 : 50;
@@ -108,12 +102,11 @@ void RunReplicaSection(const SuiteOptions& options) {
     std::vector<double> rates;
     for (int r = 0; r < runs; ++r) {
       Progress(absl::StrCat("replicas: ", replicas, " coordinators, run ", r + 1, " of ", runs));
-      rates.push_back(RunReplicas(**pg, workers, replicas, population, generations));
+      rates.push_back(RunReplicas(**pg, workers->addresses, replicas, population, generations));
     }
     const double median = Median(rates);
     best = std::max(best, median);
-    rows.push_back({std::to_string(replicas), Fixed(median, 0),
-                    Fixed(median / replicas, 0)});
+    rows.push_back({std::to_string(replicas), Fixed(median, 0), Fixed(median / replicas, 0)});
   }
   std::cout << absl::StrFormat(
       "Each coordinator (a `sprung-coordinator` process, `--lease-ttl 15`) runs one NSGA-II "
@@ -123,9 +116,10 @@ void RunReplicaSection(const SuiteOptions& options) {
       "to the last completion; median of %d runs.\n\n",
       kVariables, population, generations, kWorkers, runs);
   PrintTable({"coordinators", "evaluations / s stored", "per coordinator"}, rows);
-  RecordTarget("Stored evaluations / s, ZDT1 through workers with PostgreSQL (best of 1-3 "
-               "coordinators)",
-               ">= 50000", best, 50000, /*higher_is_better=*/true, 0);
+  RecordTarget(
+      "Stored evaluations / s, ZDT1 through workers with PostgreSQL (best of 1-3 "
+      "coordinators)",
+      ">= 50000", best, 50000, /*higher_is_better=*/true, 0);
 }
 
 }  // namespace sprung::bench

@@ -12,8 +12,8 @@
 //  - after each (sub-)step, every switching variable is checked at the end, and between the
 //    ends through the cubic Hermite polynomial of s and s' (a graze that enters and leaves a
 //    piece within one step is found there and confirmed exactly);
-//  - a crossing is located to about 1e-15 of the step by the Illinois method on the regime's
-//    Taylor series about the sub-step's start (at most 20 terms, as many as leave
+//  - a crossing is located to 1e-14 of the step by a safeguarded Newton iteration on the
+//    regime's Taylor series about the sub-step's start (at most 20 terms, as many as leave
 //    (|lambda| tau)^K / K! < 1e-18), the state is carried to that instant and the piece
 //    changes; a Taylor piece takes the new regime to its next sub-step boundary, and exact
 //    sub-steps go on from there, all checked the same way.
@@ -58,7 +58,6 @@ class PiecewiseStepper {
             std::string* why);
 
   std::int64_t switches() const { return switches_; }
-  int regimes() const { return static_cast<int>(regimes_.size()); }
 
   static constexpr int kMaxSwitchesPerStep = 1000;
 
@@ -89,7 +88,7 @@ class PiecewiseStepper {
   // already holds the expansion about (za, ta).
   bool FindCrossing(Regime& r, const Eigen::VectorXd& za, double ta, const Eigen::VectorXd& zb,
                     double tb, bool expanded, Crossing* found);
-  // The instant in (ta, hi] where switch i passes its break (Illinois on the expansion).
+  // The instant in (ta, hi] where switch i passes its break (Newton on the expansion, safeguarded by the bracket).
   double Locate(const Regime& r, int i, int direction, double ta, double hi);
   // Moves the switch to its next piece; false, with *why, once the step's budget is spent.
   bool Switched(const Crossing& c, int* budget, std::string* why);
